@@ -1,0 +1,7 @@
+file(GLOB LF_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(linefocus ${LF_APP_SOURCES})
+target_link_libraries(linefocus PRIVATE lf_sim yaml-cpp)
+if(LF_BUILD_HW)
+  target_link_libraries(linefocus PRIVATE lf_hw)
+endif()
+target_compile_definitions(linefocus PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,7 @@
+file(GLOB LF_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
+foreach(src ${LF_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lf_sim benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

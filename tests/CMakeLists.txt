@@ -1,0 +1,18 @@
+include(GoogleTest)
+# One executable per area. Tests find scenes and data through LF_SOURCE_DIR.
+function(lf_add_test_area name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${ARGN})
+  target_link_libraries(${name} PRIVATE lf_sim GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+file(GLOB LF_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
+lf_add_test_area(unit unit ${LF_TEST_SUPPORT})
+lf_add_test_area(integration integration ${LF_TEST_SUPPORT})
+lf_add_test_area(fidelity fidelity ${LF_TEST_SUPPORT})
