@@ -1,7 +1,11 @@
+file(READ ${PROJECT_SOURCE_DIR}/scenes/lego.yaml LF_LEGO_YAML)
+configure_file(embedded_scene.h.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scene.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/lego.yaml)
+
 file(GLOB LF_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(linefocus ${LF_APP_SOURCES})
+target_include_directories(linefocus PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(linefocus PRIVATE lf_sim yaml-cpp)
 if(LF_BUILD_HW)
   target_link_libraries(linefocus PRIVATE lf_hw)
 endif()
-target_compile_definitions(linefocus PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,3 +16,9 @@ file(GLOB LF_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
 lf_add_test_area(unit unit ${LF_TEST_SUPPORT})
 lf_add_test_area(integration integration ${LF_TEST_SUPPORT})
 lf_add_test_area(fidelity fidelity ${LF_TEST_SUPPORT})
+
+# An independent ENVI reader opens a simulated cube (skipped where python3-spectral is missing).
+add_test(NAME envi_cube_opens_in_spectral
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_envi_spectral.py
+          $<TARGET_FILE:linefocus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-work/spectral)
+set_tests_properties(envi_cube_opens_in_spectral PROPERTIES SKIP_RETURN_CODE 77 LABELS integration)

@@ -1,0 +1,56 @@
+// linefocus: continuous autofocus for push-broom hyperspectral cameras — command line entry.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "lf/core/input_error.h"
+#include "scan_command.h"
+
+namespace {
+
+void print_help() {
+  std::cout << R"(usage: linefocus COMMAND [options]
+
+linefocus keeps a push-broom (line-scanning) hyperspectral camera in focus while it scans curved,
+sloped or stepped objects: a tilted laser ahead of the camera line maps the height profile and a
+vertical stage refocuses the camera during the scan.
+
+commands:
+  scan [SCENE.yaml]   simulate a scan on the digital twin (default: scenes/lego.yaml)
+                      'linefocus scan --help' for its options
+
+options:
+  -h, --help          this help
+  --version           print the version
+
+exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
+)";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+      print_help();
+      return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "--version") {
+      std::cout << "linefocus 0.1.0\n";
+      return 0;
+    }
+    const std::string command = args[0];
+    args.erase(args.begin());
+    if (command == "scan") return lf::app::run_scan_command(args);
+    std::cerr << "linefocus: error: unknown command '" << command << "' (see 'linefocus --help')\n";
+    return 2;
+  } catch (const lf::InputError& e) {
+    std::cerr << "linefocus: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "linefocus: failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,203 @@
+#include "run_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "lf/core/input_error.h"
+#include "lf/log/event_format.h"
+
+namespace lf::app {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void stage_keys(std::vector<ConfigKey>& keys, const std::string& prefix, sim::StageParams& s) {
+  keys.push_back({prefix + "counts_per_mm", &s.counts_per_mm, 0, 1e6, true, "true counts per mm"});
+  keys.push_back({prefix + "speed_gain_counts_per_s", &s.speed_gain_counts_per_s, 0, 1e6, true,
+                  "counts/s per speed-setting unit"});
+  keys.push_back({prefix + "speed_offset_counts_per_s", &s.speed_offset_counts_per_s, -1e6, 1e6,
+                  false, "counts/s at setting 0"});
+  keys.push_back({prefix + "max_speed_mm_s", &s.max_speed_mm_s, 0, 1000, true, "speed cap"});
+  keys.push_back({prefix + "accel_mm_s2", &s.accel_mm_s2, 0, 1e5, true, "acceleration"});
+  keys.push_back({prefix + "decel_mm_s2", &s.decel_mm_s2, 0, 1e5, true, "deceleration"});
+  keys.push_back({prefix + "pause_s", &s.pause_s, 0, 10, false,
+                  "pause when a new command arrives during a move"});
+}
+
+bool parse_double(const std::string& text, double& out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [p, ec] = std::from_chars(b, e, out);
+  return ec == std::errc() && p == e && std::isfinite(out);
+}
+
+}  // namespace
+
+std::vector<ConfigKey> config_keys(RunConfig& cfg) {
+  std::vector<ConfigKey> k;
+  auto& cam = cfg.rig.camera;
+  k.push_back({"camera.pixels", &cam.pixels, 1, 16384, false, "spatial pixels per line"});
+  k.push_back({"camera.bands", &cam.bands, 1, 1024, false, "spectral bands"});
+  k.push_back({"camera.wavelength_min_nm", &cam.wavelength_min_nm, 200, 3000, false, "first band"});
+  k.push_back({"camera.wavelength_max_nm", &cam.wavelength_max_nm, 200, 3000, false, "last band"});
+  k.push_back({"camera.gsd_mm", &cam.gsd_mm, 0, 10, true, "pixel footprint across the line"});
+  k.push_back({"camera.frame_period_s", &cam.frame_period_s, 0, 10, true, "time between lines"});
+  k.push_back({"camera.dof_mm", &cam.dof_mm, 0, 100, true, "depth of field either side of focus"});
+  k.push_back({"camera.sigma0_px", &cam.sigma0_px, 0, 100, true, "in-focus blur (Gaussian sigma)"});
+  k.push_back({"camera.read_noise_dn", &cam.read_noise_dn, 0, 65535, false, "read noise"});
+  auto& rig = cfg.rig;
+  k.push_back({"rig.laser.tilt_deg", &rig.laser.tilt_deg, 0, 60, false, "beam tilt from vertical"});
+  k.push_back({"rig.laser.offset_mm", &rig.laser.offset_mm, 0, 200, false,
+               "true laser-to-FOV distance at the focal plane"});
+  k.push_back({"rig.laser.standoff_mm", &rig.laser.standoff_mm, 60, 260, false,
+               "reading with the surface at the focal plane"});
+  k.push_back({"rig.laser.noise_mm", &rig.laser.noise_mm, 0, 50, false, "raw white noise (1 sigma)"});
+  k.push_back({"rig.laser.average_count", &rig.laser.average_count, 1, 4096, false,
+               "sensor moving average (raw samples)"});
+  k.push_back({"rig.laser.raw_rate_hz", &rig.laser.raw_rate_hz, 1, 100000, false, "raw rate"});
+  k.push_back({"rig.laser.latency_s", &rig.laser.latency_s, 0, 1, false, "sensor to application"});
+  stage_keys(k, "rig.x.", rig.x);
+  stage_keys(k, "rig.z.", rig.z);
+  k.push_back({"rig.timing.command_latency_s", &rig.timing.command_latency_s, 0, 1, false,
+               "controller to stage"});
+  k.push_back({"rig.timing.tick_jitter_s", &rig.timing.tick_jitter_s, 0, 1, false,
+               "timer ticks fire up to this late"});
+  k.push_back({"rig.focus_offset_mm", &rig.focus_offset_mm, -50, 50, false,
+               "focal plane above the surface at the start"});
+  auto& c = cfg.controller;
+  k.push_back({"controller.refocus_period_mm", &c.refocus_period_mm, 0, 100, true,
+               "travel between refocus decisions"});
+  k.push_back({"controller.deadband_mm", &c.deadband_mm, 0, 100, false, "smallest adjustment"});
+  k.push_back({"controller.recommand_threshold_mm", &c.recommand_threshold_mm, 0, 100, false,
+               "do not interrupt a move for a target this close"});
+  k.push_back({"controller.tick_period_s", &c.tick_period_s, 0.001, 10, false, "control period"});
+  k.push_back({"controller.scan_speed_setting", &c.scan_speed_setting, 1, 1000, false,
+               "X speed setting during the scan"});
+  k.push_back({"controller.scan_length_mm", &c.scan_length_mm, 0, 480, true,
+               "scan length (default: the scene's)"});
+  k.push_back({"controller.prerun_z_travel_counts", &c.prerun_z_travel_counts, 1, 1e6, false,
+               "pre-run Z calibration move"});
+  k.push_back({"controller.prerun_z_speed_setting", &c.prerun_z_speed_setting, 1, 1000, false,
+               "pre-run Z speed setting"});
+  k.push_back({"controller.speed_setting_min", &c.speed_setting_min, 1, 1000, false, ""});
+  k.push_back({"controller.speed_setting_max", &c.speed_setting_max, 1, 1000, false, ""});
+  auto& cal = c.calibration;
+  k.push_back({"calibration.x_counts_per_mm", &cal.x_counts_per_mm, 0, 1e6, true,
+               "believed X counts per mm"});
+  k.push_back({"calibration.laser_offset_mm", &cal.laser_offset_mm, 0, 200, false,
+               "believed laser-to-FOV distance"});
+  k.push_back({"calibration.z_velocity_a", &cal.z_velocity_a, -1e6, 1e6, false,
+               "velocity law: setting = a + b * counts/s"});
+  k.push_back({"calibration.z_velocity_b", &cal.z_velocity_b, 0, 1e6, true, ""});
+  k.push_back({"sim.dt_s", &cfg.sim.dt_s, 1e-6, 0.01, false, "simulation time step"});
+  k.push_back({"sim.seed", &cfg.sim.seed, 0, 1.8e19, false, "random seed"});
+  k.push_back({"sim.max_time_s", &cfg.sim.max_time_s, 1, 1e6, false, "simulated-time limit"});
+  return k;
+}
+
+void apply_setting(RunConfig& cfg, const std::string& assignment, const std::string& origin) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError(origin + " '" + assignment + "': expected key=value");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  if (key == "controller.policy") {
+    cfg.controller.policy = parse_focus_policy(text);
+    return;
+  }
+  for (auto& k : config_keys(cfg)) {
+    if (k.key != key) continue;
+    double v = 0;
+    if (!parse_double(text, v)) {
+      throw InputError(origin + " " + key + "='" + text + "': not a number");
+    }
+    const bool low = k.min_exclusive ? !(v > k.min) : !(v >= k.min);
+    if (low || v > k.max) {
+      std::ostringstream os;
+      os << origin << " " << key << "=" << text << ": out of range, must be "
+         << (k.min_exclusive ? "> " : ">= ") << k.min << " and <= " << k.max;
+      throw InputError(os.str());
+    }
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, double>) {
+            *p = v;
+          } else {
+            if (v != std::floor(v)) {
+              throw InputError(origin + " " + key + "=" + text + ": must be a whole number");
+            }
+            *p = static_cast<T>(v);
+          }
+        },
+        k.target);
+    return;
+  }
+  throw InputError(origin + " " + key + ": unknown config key (see 'linefocus scan --help-keys')");
+}
+
+void apply_speed_preset(RunConfig& cfg, const std::string& speed) {
+  if (speed == "normal") {
+    cfg.controller.scan_speed_setting = 150;
+    cfg.rig.camera.frame_period_s = 0.030;
+  } else if (speed == "high") {
+    cfg.controller.scan_speed_setting = 450;
+    cfg.rig.camera.frame_period_s = 0.010;
+  } else {
+    throw InputError("--speed " + speed + ": unknown speed (known: normal, high)");
+  }
+  cfg.speed = speed;
+}
+
+std::string resolved_config_yaml(RunConfig& cfg) {
+  // Nested maps from dotted keys, in table order.
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "scene" << YAML::Value << cfg.scene_path;
+  out << YAML::Key << "speed" << YAML::Value << cfg.speed;
+  out << YAML::Key << "controller_policy" << YAML::Value
+      << std::string(to_string(cfg.controller.policy));
+  std::vector<std::string> open;
+  for (auto& k : config_keys(cfg)) {
+    std::vector<std::string> parts;
+    std::stringstream ss(k.key);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    const std::string leaf = parts.back();
+    parts.pop_back();
+    std::size_t common = 0;
+    while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
+    while (open.size() > common) {
+      out << YAML::EndMap;
+      open.pop_back();
+    }
+    while (open.size() < parts.size()) {
+      out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
+      open.push_back(parts[open.size()]);
+    }
+    out << YAML::Key << leaf << YAML::Value;
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, double>) {
+            out << format_number(*p);
+          } else {
+            out << std::to_string(*p);
+          }
+        },
+        k.target);
+  }
+  while (!open.empty()) {
+    out << YAML::EndMap;
+    open.pop_back();
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace lf::app

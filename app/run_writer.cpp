@@ -1,0 +1,106 @@
+#include "run_writer.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "lf/log/event_format.h"
+
+namespace lf::app {
+namespace {
+
+std::FILE* open_or_throw(const std::filesystem::path& p) {
+  std::FILE* f = std::fopen(p.c_str(), "wb");
+  if (!f) throw std::runtime_error(p.string() + ": cannot open for writing");
+  return f;
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(p.string() + ": write failed");
+}
+
+const std::string& n(double v) {
+  thread_local std::string s;
+  s = format_number(v);
+  return s;
+}
+
+}  // namespace
+
+RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, bool cube,
+                     const std::string& description)
+    : folder_(folder) {
+  lines_csv_ = open_or_throw(folder.file("lines.csv"));
+  std::fputs("line,t_s,x_mm,z_focal_mm,surface_mm,defocus_mm,in_dof,in_dof_line,max_defocus_line_mm\n",
+             lines_csv_);
+  if (cube) {
+    const auto wavelengths = sim::band_wavelengths_nm(camera);
+    cube_ = std::make_unique<sim::EnviWriter>(folder.file("cube").string(), camera.pixels,
+                                              camera.bands, wavelengths, description);
+    quicklook_ = std::make_unique<sim::Quicklook>(camera.pixels, camera.bands, wavelengths);
+  }
+}
+
+RunWriter::~RunWriter() {
+  if (lines_csv_) std::fclose(lines_csv_);
+}
+
+void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t> bil) {
+  metrics_.add(r);
+  std::string row = std::to_string(r.line) + "," + n(r.t_s) + ",";
+  row += n(r.x_mm) + ",";
+  row += n(r.z_focal_mm) + ",";
+  row += n(r.surface_mm) + ",";
+  row += n(r.defocus_mm) + ",";
+  row += (r.in_dof ? "1," : "0,");
+  row += n(r.in_dof_line) + ",";
+  row += n(r.max_defocus_line_mm) + "\n";
+  if (std::fputs(row.c_str(), lines_csv_) < 0) {
+    throw std::runtime_error(folder_.file("lines.csv").string() + ": write failed");
+  }
+  if (cube_ && !bil.empty()) {
+    cube_->append_line(bil);
+    quicklook_->add_line(bil);
+  }
+}
+
+sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
+  std::fclose(lines_csv_);
+  lines_csv_ = nullptr;
+  std::int64_t adjustments = 0;
+  std::string refocus = "t_s,x_mm,adjust_mm,speed_setting\n";
+  std::string prerun;
+  for (const auto& d : result.diagnostics) {
+    if (d.name == "refocus") {
+      ++adjustments;
+      refocus += n(d.value("t_s").value_or(0)) + "," + n(d.value("x_mm").value_or(0)) + "," +
+                 n(d.value("adjust_mm").value_or(0)) + "," +
+                 std::to_string(static_cast<long long>(d.value("speed_setting").value_or(0))) +
+                 "\n";
+    } else if (d.name == "prerun") {
+      prerun = "z_steps_per_mm: " + n(d.value("z_steps_per_mm").value_or(0)) + "\n" +
+               "z_steps_per_mm_stderr: " + n(d.value("z_steps_per_mm_stderr").value_or(0)) +
+               "\n" + "x_counts_per_s: " + n(d.value("x_counts_per_s").value_or(0)) + "\n" +
+               "reference_distance_mm: " + n(d.value("reference_distance_mm").value_or(0)) + "\n";
+    }
+  }
+  write_text(folder_.file("refocus.csv"), refocus);
+  write_text(folder_.file("prerun.yaml"), prerun.empty() ? "{}\n" : prerun);
+  const sim::RunMetrics m = metrics_.result(adjustments, result.max_z_speed_mm_s);
+  std::string metrics = "in_dof_track: " + n(m.in_dof_track) + "\n";
+  metrics += "in_dof_line: " + n(m.in_dof_line) + "\n";
+  metrics += "rms_defocus_mm: " + n(m.rms_defocus_mm) + "\n";
+  metrics += "max_defocus_mm: " + n(m.max_defocus_mm) + "\n";
+  metrics += "adjustments: " + std::to_string(m.adjustments) + "\n";
+  metrics += "max_z_speed_mm_s: " + n(m.max_z_speed_mm_s) + "\n";
+  metrics += "lines: " + std::to_string(m.lines) + "\n";
+  write_text(folder_.file("metrics.yaml"), metrics);
+  if (cube_) {
+    cube_->finish();
+    quicklook_->write_png(folder_.file("quicklook.png").string());
+  }
+  return m;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,227 @@
+#include "scan_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "embedded_scene.h"
+#include "lf/core/input_error.h"
+#include "lf/core/scan_controller.h"
+#include "lf/log/event_log_writer.h"
+#include "lf/runtime/session.h"
+#include "lf/sim/scene.h"
+#include "lf/sim/sim_harness.h"
+#include "progress_bar.h"
+#include "run_config.h"
+#include "run_folder.h"
+#include "run_writer.h"
+
+namespace lf::app {
+namespace {
+
+// Bands of the built-in default run: 1600 x 40 x ~1270 lines x 2 bytes = 163 MB, written in a few
+// seconds; the full 160 bands would be 650 MB.
+constexpr int kDefaultRunBands = 40;
+
+struct ScanOptions {
+  std::optional<std::string> scene_path;
+  std::string controller = "thesis";
+  std::string speed = "normal";
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> settings;
+  std::optional<std::string> out_dir;
+  bool no_cube = false;
+  bool help = false;
+  bool help_keys = false;
+};
+
+std::string need_value(const std::vector<std::string>& args, std::size_t& i) {
+  if (i + 1 >= args.size()) throw InputError(args[i] + ": missing value");
+  return args[++i];
+}
+
+ScanOptions parse(const std::vector<std::string>& args) {
+  ScanOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (a == "--help-keys") {
+      o.help_keys = true;
+    } else if (a == "--controller") {
+      o.controller = need_value(args, i);
+    } else if (a == "--speed") {
+      o.speed = need_value(args, i);
+    } else if (a == "--seed") {
+      const std::string v = need_value(args, i);
+      try {
+        std::size_t used = 0;
+        const unsigned long long s = std::stoull(v, &used);
+        if (used != v.size() || v.front() == '-') throw std::invalid_argument(v);
+        o.seed = s;
+      } catch (const std::exception&) {
+        throw InputError("--seed " + v + ": not a non-negative whole number");
+      }
+    } else if (a == "--set") {
+      o.settings.push_back(need_value(args, i));
+    } else if (a == "--out") {
+      o.out_dir = need_value(args, i);
+    } else if (a == "--no-cube") {
+      o.no_cube = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("unknown option " + a + " (see 'linefocus scan --help')");
+    } else if (!o.scene_path) {
+      o.scene_path = a;
+    } else {
+      throw InputError("unexpected argument " + a + ": scan takes one scene file");
+    }
+  }
+  return o;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+void print_scan_help() {
+  std::cout <<
+      R"(usage: linefocus scan [SCENE.yaml] [options]
+
+Simulates one scan of SCENE on the digital twin of the thesis rig: the controller runs the
+pre-run (Z steps/mm against the laser, reference distance at the camera line, blind-area map and
+X speed), then scans while refocusing the camera with the chosen policy. Without a scene it runs
+the built-in default: scenes/lego.yaml, normal speed, the thesis controller, 40 of 160 bands.
+
+options:
+  --controller NAME   focus policy: none | thesis | thesis-compat            (default thesis)
+                        none           pre-run and scan, Z never moves during the scan
+                        thesis         the thesis method with correct arithmetic
+                        thesis-compat  the thesis code bit for bit, defects included
+  --speed SPEED       normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s,
+                      10 ms lines)                                            (default normal)
+  --seed N            random seed of the twin (laser noise, camera noise, timing)  (default 1)
+  --set KEY=VALUE     override any config key, e.g. --set controller.refocus_period_mm=2;
+                      repeatable; 'linefocus scan --help-keys' lists every key with its range
+  --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>)
+  --no-cube           skip rendering the hyperspectral cube (metrics and logs only; fast)
+  -h, --help          this help
+
+The run folder holds config.yaml (fully resolved config), events.jsonl (every controller input
+and output, for replay), lines.csv (ground truth per camera line), refocus.csv (one row per Z
+adjustment), prerun.yaml, metrics.yaml, cube.hdr + cube.raw (ENVI BIL uint16) and quicklook.png.
+It is written as <DIR>.partial and renamed when complete.
+
+exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
+)";
+}
+
+int run_scan_command(const std::vector<std::string>& args) {
+  const ScanOptions opt = parse(args);
+  RunConfig cfg;
+  if (opt.help) {
+    print_scan_help();
+    return 0;
+  }
+  if (opt.help_keys) {
+    for (const auto& k : config_keys(cfg)) {
+      std::cout << k.key << "  (" << (k.min_exclusive ? ">" : ">=") << " " << k.min << ", <= "
+                << k.max << ")  " << k.help << "\n";
+    }
+    std::cout << "controller.policy  (none | thesis | thesis-compat)\n";
+    return 0;
+  }
+
+  // Validate everything before any file is written.
+  cfg.controller.policy = parse_focus_policy(opt.controller);
+  apply_speed_preset(cfg, opt.speed);
+  sim::Scene scene;
+  const bool embedded = !opt.scene_path;
+  if (embedded) {
+    scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+    scene.name = "lego";
+    cfg.scene_path = "(embedded) scenes/lego.yaml";
+    cfg.rig.camera.bands = kDefaultRunBands;
+  } else {
+    scene = sim::load_scene(*opt.scene_path);
+    cfg.scene_path = *opt.scene_path;
+  }
+  cfg.controller.scan_length_mm = scene.scan_length_mm;
+  if (opt.seed) cfg.sim.seed = *opt.seed;
+  for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  if (cfg.rig.camera.wavelength_max_nm <= cfg.rig.camera.wavelength_min_nm) {
+    throw InputError("camera.wavelength_max_nm must be above camera.wavelength_min_nm");
+  }
+  cfg.sim.render_cube = !opt.no_cube;
+
+  const std::string run_name = scene.name + "-" + std::string(to_string(cfg.controller.policy)) +
+                               "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
+  const std::filesystem::path out = opt.out_dir ? *opt.out_dir : "runs/" + run_name;
+  if (embedded && cfg.sim.render_cube) {
+    std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
+              << "to stay small; --set camera.bands=160 gives the full cube\n";
+  }
+
+  RunFolder folder(out);
+  {
+    std::ofstream c(folder.file("config.yaml"));
+    c << resolved_config_yaml(cfg);
+    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
+  }
+  EventLogWriter events(folder.file("events.jsonl").string());
+  ScanController controller(cfg.controller);
+  Session session(controller, &events);
+  RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
+                   "linefocus simulated scan of " + scene.name);
+  sim::SimHarness harness(scene, cfg.rig, cfg.sim);
+  ProgressBar bar("scan " + run_name);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const sim::RunResult result = harness.run(session, &writer, [&](ControllerState s, double f) {
+    bar.update(std::string(to_string(s)), f);
+  });
+  bar.update(std::string(to_string(result.final_state)), 1.0);
+  bar.finish();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const sim::RunMetrics m = writer.finish(result);
+  if (result.final_state != ControllerState::kDone) {
+    std::cerr << "linefocus: scan failed: " << result.end_reason << " (partial run kept in "
+              << folder.work_path().string() << ")\n";
+    return 1;
+  }
+  folder.commit();
+
+  double spm = 0, spm_err = 0, xsps = 0, dref = 0;
+  for (const auto& d : result.diagnostics) {
+    if (d.name == "prerun") {
+      spm = d.value("z_steps_per_mm").value_or(0);
+      spm_err = d.value("z_steps_per_mm_stderr").value_or(0);
+      xsps = d.value("x_counts_per_s").value_or(0);
+      dref = d.value("reference_distance_mm").value_or(0);
+    }
+  }
+  std::cout << "linefocus scan: " << scene.name << " (" << to_string(cfg.controller.policy)
+            << ", " << cfg.speed << " speed, seed " << cfg.sim.seed << ")\n";
+  std::cout << "  pre-run      Z " << fmt("%.1f", spm)
+            << (spm_err > 0 ? " +- " + fmt("%.1f", spm_err) : std::string()) << " counts/mm, X "
+            << fmt("%.1f", xsps) << " counts/s, reference " << fmt("%.3f", dref) << " mm\n";
+  std::cout << "  lines        " << m.lines << "\n";
+  std::cout << "  in DOF       track " << fmt("%.1f", 100 * m.in_dof_track) << " %, whole line "
+            << fmt("%.1f", 100 * m.in_dof_line) << " %\n";
+  std::cout << "  defocus      RMS " << fmt("%.3f", m.rms_defocus_mm) << " mm, max "
+            << fmt("%.3f", m.max_defocus_mm) << " mm (track)\n";
+  std::cout << "  refocus      " << m.adjustments << " adjustments, Z up to "
+            << fmt("%.2f", m.max_z_speed_mm_s) << " mm/s\n";
+  std::cout << "  time         " << fmt("%.1f", result.sim_time_s) << " s simulated in "
+            << fmt("%.2f", wall_s) << " s\n";
+  std::cout << "  run folder   " << folder.final_path().string() << "\n";
+  return 0;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,37 @@
+#pragma once
+// Plain configuration of the scan controller: what it is told (procedure parameters) and what it
+// believes about the rig (calibration results). The twin's true parameters live in sim/ and are
+// never visible here.
+#include <cstdint>
+
+#include "lf/core/focus_policy.h"
+
+namespace lf {
+
+/// What the controller believes about the rig. Until calibrations run, these are the thesis's
+/// values (RIG.md "Calibrations"; data/thesis-logs README for the fitted velocity law).
+struct CalibrationBelief {
+  double x_counts_per_mm = 631.0;  ///< horizontal stage, automatic calibration
+  double laser_offset_mm = 13.65;  ///< laser spot ahead of the camera line, along x
+  /// Z velocity law: speed_setting = a + b * counts_per_s. The coefficients in force during the
+  /// thesis's logged runs (fitted to all 81 testable refocus rows).
+  double z_velocity_a = -22.1491;
+  double z_velocity_b = 0.112218;
+};
+
+struct ControllerConfig {
+  FocusPolicy policy = FocusPolicy::kThesis;
+  double refocus_period_mm = 3.0;
+  double deadband_mm = 0.5;           ///< no adjustment smaller than this
+  double recommand_threshold_mm = 0.5;  ///< no new target within this of a running move's target
+  double tick_period_s = 0.1;         ///< FOCUS_FRAMERATE in the thesis code
+  std::int64_t scan_speed_setting = 150;  ///< 150 normal (2.1 mm/s), 450 high (6.2 mm/s)
+  double scan_length_mm = 80.0;       ///< the scan ends when the camera line has moved this far
+  std::int64_t prerun_z_travel_counts = 8000;  ///< pre-run Z calibration move (down)
+  std::int64_t prerun_z_speed_setting = 400;
+  std::int64_t speed_setting_min = 50;
+  std::int64_t speed_setting_max = 1000;  ///< above 1000 the 8SMC1 Z stage slips
+  CalibrationBelief calibration;
+};
+
+}  // namespace lf

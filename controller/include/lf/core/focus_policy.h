@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+#include <string_view>
+
+namespace lf {
+
+/// How the controller refocuses during the scan. All policies run the same pre-run.
+enum class FocusPolicy {
+  kNone,          ///< never moves Z during the scan (the thesis's "no focusing" run)
+  kThesis,        ///< the thesis method with correct arithmetic
+  kThesisCompat,  ///< bit-faithful to the thesis code (section 7.8.1), defects included
+};
+
+std::string_view to_string(FocusPolicy policy);
+/// Throws lf::InputError naming the known policies for an unknown name.
+FocusPolicy parse_focus_policy(std::string_view name);
+
+}  // namespace lf

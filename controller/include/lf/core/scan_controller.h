@@ -1,0 +1,65 @@
+#pragma once
+// The scan procedure of the thesis (RIG.md "The thesis method"): a pre-run that calibrates Z
+// steps/mm against the laser, reads the reference distance at the camera line and maps the blind
+// area while measuring the X speed, then the scan with continuous refocusing by the chosen policy.
+// Pure: time arrives in the inputs, nothing here reads a clock or touches a device.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "lf/core/controller_config.h"
+#include "lf/core/refocus_policy.h"
+#include "lf/core/scan_observation.h"
+#include "lf/core/steps_per_mm.h"
+#include "lf/io/events.h"
+
+namespace lf {
+
+class ScanController {
+ public:
+  explicit ScanController(const ControllerConfig& config);
+  ~ScanController();
+  ScanController(const ScanController&) = delete;
+  ScanController& operator=(const ScanController&) = delete;
+
+  Output handle(const Input& input);
+
+  ControllerState state() const;
+  /// Valid once the pre-run is over.
+  const PreRunResult& prerun() const { return prerun_; }
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  enum class Phase { kIdle, kZDown, kZUp, kXBack, kXBackWait, kXForward, kScanning, kDone, kFault };
+
+  void on_axis(const AxisState& s);
+  void on_tick(Time t, Output& out);
+  void start(Time t, Output& out);
+  void stop(Output& out, Phase end_phase, const std::string& why);
+  ScanObservation observe(Time t) const;
+  void finish_z_calibration(Time t, Output& out);
+  void finish_x_speed(const ScanObservation& obs, Output& out);
+  bool compat() const { return config_.policy == FocusPolicy::kThesisCompat; }
+  std::int64_t blind_area_counts() const;
+
+  ControllerConfig config_;
+  Phase phase_ = Phase::kIdle;
+  std::optional<AxisState> x_state_, z_state_;
+  DisplacementSample laser_;
+  PreRunResult prerun_;
+  ThesisCompatCalibrationList compat_pairs_;
+  std::vector<DistancePositionPair> pairs_;
+  int prerun_tick_counter_ = 0;  ///< mPreRunCounter: ticks spent moving X forward (compat)
+  std::int64_t x_back_counts_ = 0;
+  std::int64_t x_last_refocus_counts_ = 0;
+  int reference_wait_ticks_ = 0;
+  struct TimedPosition {
+    Time t;
+    std::int64_t counts;
+  };
+  std::vector<TimedPosition> x_forward_track_;
+  std::unique_ptr<RefocusPolicy> refocus_;
+};
+
+}  // namespace lf

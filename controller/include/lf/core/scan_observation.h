@@ -1,0 +1,29 @@
+#pragma once
+// What the controller knows at one timer tick: the newest stage positions and laser reading.
+#include <cstdint>
+
+#include "lf/io/samples.h"
+
+namespace lf {
+
+struct ScanObservation {
+  Time t{};
+  std::int64_t x_counts = 0;
+  std::int64_t z_counts = 0;
+  bool x_moving = false;
+  bool z_moving = false;
+  bool z_at_limit = false;
+  DisplacementSample laser;
+};
+
+/// Where the scan started and what the pre-run measured: the frame every refocus works in.
+struct PreRunResult {
+  std::int64_t x_initial_counts = 0;  ///< X position at the start (the camera line at s = 0)
+  std::int64_t z_initial_counts = 0;
+  double z_steps_per_mm = 0.0;        ///< Z counts per laser mm
+  double z_steps_per_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
+  double x_counts_per_s = 0.0;
+  double reference_distance_mm = 0.0;  ///< laser distance at the camera line: the one to follow
+};
+
+}  // namespace lf

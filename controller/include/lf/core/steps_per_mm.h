@@ -1,0 +1,46 @@
+#pragma once
+// Z stage counts per laser mm from (laser distance, Z position) pairs recorded while Z moves over
+// a still target: the pre-run calibration (thesis 5.4.2).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace lf {
+
+struct DistancePositionPair {
+  double distance_mm = 0.0;
+  std::int64_t z_counts = 0;
+};
+
+/// DisplacementSensor::addCalibratedPosition / getCalibratedStepsPerMm (7.8.3), defects included:
+/// a reading is stored only if it is below the last stored one; the result is the mean of
+/// int(|dP|)/|dD| over consecutive stored pairs, truncated to int. The list is never cleared by
+/// the thesis code (defect 9): keep one instance across scans to reproduce that.
+class ThesisCompatCalibrationList {
+ public:
+  /// Returns true when the pair was stored. A distance below 1 mm is the thesis's "invalid".
+  bool add(double distance_mm, std::int64_t z_counts);
+  /// -1 when empty, as in the thesis.
+  int steps_per_mm() const;
+  const std::vector<DistancePositionPair>& pairs() const { return pairs_; }
+
+ private:
+  std::vector<DistancePositionPair> pairs_;
+};
+
+/// Mean of truncated pairwise ratios as above, on an already selected list of pairs.
+int thesis_compat_steps_per_mm(const std::vector<DistancePositionPair>& stored_pairs);
+
+struct LinearFit {
+  double slope = 0.0;         ///< counts per mm
+  double intercept = 0.0;     ///< counts at distance 0
+  double slope_stderr = 0.0;  ///< standard error of the slope (counts per mm)
+  double residual_rms = 0.0;  ///< counts
+  std::size_t n = 0;
+};
+
+/// Least squares of z counts against distance over every pair; |slope| is counts per laser mm.
+/// nullopt with fewer than 3 pairs or no spread in distance.
+std::optional<LinearFit> fit_counts_per_mm(const std::vector<DistancePositionPair>& pairs);
+
+}  // namespace lf

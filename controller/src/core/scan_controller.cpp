@@ -1,0 +1,291 @@
+#include "lf/core/scan_controller.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <type_traits>
+
+#include "lf/core/thesis_compat_refocus.h"
+#include "lf/core/thesis_refocus.h"
+
+namespace lf {
+namespace {
+
+// The thesis starts the scan with startBackward: a move 400000 counts away (7.8.4).
+constexpr std::int64_t kScanMoveCounts = 400000;
+// A valid reference distance is waited for this many ticks before the pre-run gives up.
+constexpr int kReferenceWaitTicks = 20;
+
+Diagnostic make_diagnostic(std::string name, Time t,
+                           std::vector<std::pair<std::string, double>> values,
+                           std::string text = {}) {
+  Diagnostic d;
+  d.name = std::move(name);
+  d.values.emplace_back("t_s", to_seconds(t));
+  for (auto& v : values) d.values.push_back(std::move(v));
+  d.text = std::move(text);
+  return d;
+}
+
+// X speed from the timestamps of the positions reported while X moved forward: a least-squares
+// slope over the middle 80 % of the move, which leaves out the acceleration and deceleration.
+std::optional<double> fitted_speed_counts_per_s(const std::vector<std::pair<double, double>>& tx) {
+  if (tx.size() < 4) return std::nullopt;
+  const double t0 = tx.front().first, t1 = tx.back().first;
+  const double lo = t0 + 0.1 * (t1 - t0), hi = t1 - 0.1 * (t1 - t0);
+  double n = 0, st = 0, sx = 0;
+  for (const auto& [t, x] : tx) {
+    if (t < lo || t > hi) continue;
+    n += 1;
+    st += t;
+    sx += x;
+  }
+  if (n < 3) return std::nullopt;
+  const double mt = st / n, mx = sx / n;
+  double stt = 0, stx = 0;
+  for (const auto& [t, x] : tx) {
+    if (t < lo || t > hi) continue;
+    stt += (t - mt) * (t - mt);
+    stx += (t - mt) * (x - mx);
+  }
+  if (stt <= 0) return std::nullopt;
+  return std::abs(stx / stt);
+}
+
+}  // namespace
+
+ScanController::ScanController(const ControllerConfig& config) : config_(config) {}
+ScanController::~ScanController() = default;
+
+ControllerState ScanController::state() const {
+  switch (phase_) {
+    case Phase::kIdle: return ControllerState::kIdle;
+    case Phase::kScanning: return ControllerState::kScanning;
+    case Phase::kDone: return ControllerState::kDone;
+    case Phase::kFault: return ControllerState::kFault;
+    default: return ControllerState::kPreRun;
+  }
+}
+
+Output ScanController::handle(const Input& input) {
+  Output out;
+  std::visit(
+      [&](const auto& in) {
+        using T = std::decay_t<decltype(in)>;
+        if constexpr (std::is_same_v<T, AxisState>) {
+          on_axis(in);
+        } else if constexpr (std::is_same_v<T, DisplacementSample>) {
+          laser_ = in;
+        } else if constexpr (std::is_same_v<T, TimerTick>) {
+          on_tick(in.t, out);
+        } else if constexpr (std::is_same_v<T, OperatorRequest>) {
+          if (in.kind == OperatorRequest::Kind::kStartScan) {
+            start(in.t, out);
+          } else if (phase_ != Phase::kDone && phase_ != Phase::kFault) {
+            stop(out, Phase::kDone, "stopped by the operator");
+          }
+        }
+      },
+      input);
+  out.state = state();
+  const bool active = phase_ != Phase::kIdle && phase_ != Phase::kDone && phase_ != Phase::kFault;
+  if (active && (std::holds_alternative<TimerTick>(input) ||
+                 std::holds_alternative<OperatorRequest>(input))) {
+    out.wake_at = time_of(input) + duration_from_seconds(config_.tick_period_s);
+  }
+  return out;
+}
+
+void ScanController::on_axis(const AxisState& s) {
+  if (s.axis == AxisId::kX) {
+    x_state_ = s;
+    if (phase_ == Phase::kXForward && s.moving) {
+      x_forward_track_.push_back({s.t_sample, s.position_counts});
+    }
+  } else {
+    z_state_ = s;
+  }
+}
+
+ScanObservation ScanController::observe(Time t) const {
+  ScanObservation obs;
+  obs.t = t;
+  obs.x_counts = x_state_->position_counts;
+  obs.z_counts = z_state_->position_counts;
+  obs.x_moving = x_state_->moving;
+  obs.z_moving = z_state_->moving;
+  obs.z_at_limit = z_state_->limit_low || z_state_->limit_high;
+  obs.laser = laser_;
+  return obs;
+}
+
+std::int64_t ScanController::blind_area_counts() const {
+  if (compat()) {
+    // FOCUS_MEASUREMENT_DISPLACEMENT * FOCUS_XSTEPS_PER_MM, both ints: 13 * 631 = 8203 (defect 8).
+    return static_cast<std::int64_t>(static_cast<int>(config_.calibration.laser_offset_mm) *
+                                     static_cast<int>(config_.calibration.x_counts_per_mm));
+  }
+  return std::llround(config_.calibration.laser_offset_mm * config_.calibration.x_counts_per_mm);
+}
+
+void ScanController::start(Time t, Output& out) {
+  if (phase_ != Phase::kIdle) return;
+  if (!x_state_ || !z_state_) {
+    stop(out, Phase::kFault, "no stage position received before the start");
+    return;
+  }
+  prerun_.x_initial_counts = x_state_->position_counts;
+  prerun_.z_initial_counts = z_state_->position_counts;
+  out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
+  out.commands.push_back(
+      move_absolute(AxisId::kZ, prerun_.z_initial_counts + config_.prerun_z_travel_counts));
+  out.diagnostics.push_back(make_diagnostic("phase", t, {}, "pre-run: Z steps/mm calibration"));
+  phase_ = Phase::kZDown;
+}
+
+void ScanController::stop(Output& out, Phase end_phase, const std::string& why) {
+  out.commands.push_back(stop_axis(AxisId::kX));
+  out.commands.push_back(stop_axis(AxisId::kZ));
+  out.commands.push_back(CameraCommand{CameraCommand::Kind::kStop});
+  Diagnostic d;
+  d.name = end_phase == Phase::kFault ? "fault" : "done";
+  d.text = why;
+  out.diagnostics.push_back(std::move(d));
+  phase_ = end_phase;
+}
+
+void ScanController::on_tick(Time t, Output& out) {
+  if (phase_ == Phase::kIdle || phase_ == Phase::kDone || phase_ == Phase::kFault) return;
+  if (x_state_->fault || z_state_->fault) {
+    stop(out, Phase::kFault, "a stage reported a fault");
+    return;
+  }
+  const ScanObservation obs = observe(t);
+  switch (phase_) {
+    case Phase::kZDown:
+      if (obs.z_moving) {
+        if (compat()) {
+          compat_pairs_.add(obs.laser.valid() ? obs.laser.distance_mm : 0.0, obs.z_counts);
+        } else if (obs.laser.valid()) {
+          pairs_.push_back({obs.laser.distance_mm, obs.z_counts});
+        }
+      } else {
+        out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
+        out.commands.push_back(move_absolute(AxisId::kZ, prerun_.z_initial_counts));
+        phase_ = Phase::kZUp;
+      }
+      break;
+    case Phase::kZUp:
+      if (obs.z_moving) {
+        // Correct arithmetic uses the way back too: the sensor's averaging lag biases the two
+        // directions in opposite ways, so together they cancel.
+        if (!compat() && obs.laser.valid()) pairs_.push_back({obs.laser.distance_mm, obs.z_counts});
+      } else {
+        finish_z_calibration(t, out);
+      }
+      break;
+    case Phase::kXBack:
+      x_back_counts_ = prerun_.x_initial_counts + blind_area_counts();
+      out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
+      out.commands.push_back(move_absolute(AxisId::kX, x_back_counts_));
+      phase_ = Phase::kXBackWait;
+      break;
+    case Phase::kXBackWait:
+      if (obs.x_moving) break;
+      if (!compat() && !obs.laser.valid()) {
+        if (++reference_wait_ticks_ > kReferenceWaitTicks) {
+          stop(out, Phase::kFault, "no valid laser distance at the camera line for the reference");
+        }
+        break;
+      }
+      // mInitialDisp = getDisplacement(): 0 when invalid in the thesis code.
+      prerun_.reference_distance_mm = obs.laser.valid() ? obs.laser.distance_mm : 0.0;
+      x_last_refocus_counts_ = obs.x_counts;
+      out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
+      out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_initial_counts));
+      x_forward_track_.clear();
+      phase_ = Phase::kXForward;
+      if (compat()) {
+        refocus_ = std::make_unique<ThesisCompatRefocus>(config_, prerun_, x_last_refocus_counts_);
+      } else {
+        refocus_ = std::make_unique<ThesisRefocus>(config_, prerun_);
+      }
+      break;
+    case Phase::kXForward:
+      if (obs.x_moving) {
+        ++prerun_tick_counter_;
+        refocus_->add_sample(obs);
+      } else {
+        finish_x_speed(obs, out);
+      }
+      break;
+    case Phase::kScanning: {
+      const double s_mm = static_cast<double>(prerun_.x_initial_counts - obs.x_counts) /
+                          config_.calibration.x_counts_per_mm;
+      if (s_mm >= config_.scan_length_mm) {
+        stop(out, Phase::kDone, "scan length reached");
+        break;
+      }
+      if (config_.policy != FocusPolicy::kNone) refocus_->refocus(obs, out);
+      refocus_->add_sample(obs);
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void ScanController::finish_z_calibration(Time t, Output& out) {
+  if (compat()) {
+    prerun_.z_steps_per_mm = compat_pairs_.steps_per_mm();
+    prerun_.z_steps_per_mm_stderr = 0.0;
+  } else {
+    const auto fit = fit_counts_per_mm(pairs_);
+    if (fit) {
+      prerun_.z_steps_per_mm = std::abs(fit->slope);
+      prerun_.z_steps_per_mm_stderr = fit->slope_stderr;
+    }
+  }
+  if (!(prerun_.z_steps_per_mm > 0)) {
+    stop(out, Phase::kFault, "pre-run Z calibration got too few valid laser readings");
+    return;
+  }
+  out.diagnostics.push_back(make_diagnostic(
+      "z_calibration", t,
+      {{"z_steps_per_mm", prerun_.z_steps_per_mm},
+       {"z_steps_per_mm_stderr", prerun_.z_steps_per_mm_stderr},
+       {"pairs", static_cast<double>(compat() ? compat_pairs_.pairs().size() : pairs_.size())}}));
+  phase_ = Phase::kXBack;
+}
+
+void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
+  const double steps_travelled = static_cast<double>(std::llabs(obs.x_counts - x_last_refocus_counts_));
+  if (compat()) {
+    // time_spent_ms = mPreRunCounter * FOCUS_FRAMERATE: the nominal tick, not a clock (defect 3).
+    const double time_spent_ms = prerun_tick_counter_ * std::round(config_.tick_period_s * 1000);
+    prerun_.x_counts_per_s = time_spent_ms > 0 ? steps_travelled * 1000 / time_spent_ms : 0.0;
+  } else {
+    std::vector<std::pair<double, double>> tx;
+    tx.reserve(x_forward_track_.size());
+    for (const auto& p : x_forward_track_) {
+      tx.emplace_back(to_seconds(p.t), static_cast<double>(p.counts));
+    }
+    prerun_.x_counts_per_s = fitted_speed_counts_per_s(tx).value_or(0.0);
+  }
+  if (!(prerun_.x_counts_per_s > 0)) {
+    stop(out, Phase::kFault, "pre-run could not measure the X speed");
+    return;
+  }
+  out.diagnostics.push_back(
+      make_diagnostic("prerun", obs.t,
+                      {{"z_steps_per_mm", prerun_.z_steps_per_mm},
+                       {"z_steps_per_mm_stderr", prerun_.z_steps_per_mm_stderr},
+                       {"x_counts_per_s", prerun_.x_counts_per_s},
+                       {"reference_distance_mm", prerun_.reference_distance_mm}}));
+  out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
+  out.commands.push_back(move_absolute(AxisId::kX, obs.x_counts - kScanMoveCounts));
+  out.commands.push_back(CameraCommand{CameraCommand::Kind::kStart});
+  phase_ = Phase::kScanning;
+}
+
+}  // namespace lf

@@ -1,0 +1,79 @@
+#include "lf/core/thesis_compat_refocus.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace lf {
+
+ThesisCompatRefocus::ThesisCompatRefocus(const ControllerConfig& config,
+                                         const PreRunResult& prerun,
+                                         std::int64_t x_last_refocus_counts)
+    // The thesis keeps these in ints (FOCUS_REFOCUS_DIST, FOCUS_XSTEPS_PER_MM,
+    // FOCUS_MEASUREMENT_DISPLACEMENT, getCalibratedStepsPerMm): 13.65 mm becomes 13 mm.
+    : refocus_dist_mm_(static_cast<int>(config.refocus_period_mm)),
+      x_steps_per_mm_(static_cast<int>(config.calibration.x_counts_per_mm)),
+      laser_offset_mm_(static_cast<int>(config.calibration.laser_offset_mm)),
+      z_steps_per_mm_(static_cast<int>(prerun.z_steps_per_mm)),
+      law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b},
+      prerun_(prerun),
+      x_last_refocus_counts_(x_last_refocus_counts) {}
+
+void ThesisCompatRefocus::add_sample(const ScanObservation& obs) {
+  // getDisplacement() returns 0 for anything outside raw 40..4055.
+  const double displacement = obs.laser.valid() ? obs.laser.distance_mm : 0.0;
+  if (displacement < 1) return;
+  FocusPoint point;
+  point.xpos_in_um = static_cast<int>(
+      (static_cast<double>(obs.x_counts - prerun_.x_initial_counts) / x_steps_per_mm_ -
+       laser_offset_mm_) *
+      1000);
+  const double displacement_in_mm = displacement - prerun_.reference_distance_mm;
+  point.zfinal_position =
+      static_cast<int>(static_cast<double>(obs.z_counts) + displacement_in_mm * z_steps_per_mm_);
+  points_.push_back(point);
+}
+
+void ThesisCompatRefocus::refocus(const ScanObservation& obs, Output& out) {
+  const std::int64_t xcur = obs.x_counts;
+  const std::int64_t zcur = obs.z_counts;
+  // Integer division: fires once 4 whole mm have passed for FOCUS_REFOCUS_DIST = 3 (defect 1).
+  if (std::llabs((xcur - x_last_refocus_counts_) / x_steps_per_mm_) <= std::abs(refocus_dist_mm_)) {
+    return;
+  }
+  x_last_refocus_counts_ = xcur;
+  if (points_.empty()) return;
+  std::int64_t zfinal = zcur;
+  // Truncated to whole mm before comparing (defect 2).
+  const int target_xpos = static_cast<int>(
+      static_cast<double>(xcur - prerun_.x_initial_counts) / x_steps_per_mm_ - refocus_dist_mm_);
+  while (!points_.empty() && points_.front().xpos_in_um >= target_xpos * 1000) {
+    zfinal = points_.front().zfinal_position;
+    points_.pop_front();
+  }
+  const std::int64_t number_of_steps = std::llabs(zcur - zfinal);
+  if (!(std::abs(static_cast<double>(number_of_steps) / z_steps_per_mm_) > 0.5)) return;
+
+  const ThesisCompatSpeed speed = thesis_compat_speed(number_of_steps, law_, refocus_dist_mm_,
+                                                      x_steps_per_mm_, prerun_.x_counts_per_s);
+  const bool adjust = !(obs.z_moving &&
+                        std::abs(static_cast<double>(z_last_sent_counts_ - zfinal) /
+                                 z_steps_per_mm_) < 0.5);
+  z_last_sent_counts_ = zfinal;  // updated even when the command is not sent
+  if (!adjust) return;
+
+  out.commands.push_back(set_speed(AxisId::kZ, speed.commanded));
+  out.commands.push_back(move_absolute(AxisId::kZ, zfinal));
+  Diagnostic d;
+  d.name = "refocus";
+  d.values = {
+      {"t_s", to_seconds(obs.t)},
+      {"x_mm", -static_cast<double>(xcur - prerun_.x_initial_counts) / x_steps_per_mm_},
+      {"adjust_mm", static_cast<double>(zcur - zfinal) / z_steps_per_mm_},
+      {"speed_setting", static_cast<double>(speed.commanded)},
+      {"velocity_printed", static_cast<double>(speed.printed)},
+      {"target_counts", static_cast<double>(zfinal)},
+  };
+  out.diagnostics.push_back(std::move(d));
+}
+
+}  // namespace lf

@@ -1,0 +1,75 @@
+#include "lf/core/thesis_refocus.h"
+
+#include <cmath>
+
+namespace lf {
+
+ThesisRefocus::ThesisRefocus(const ControllerConfig& config, const PreRunResult& prerun)
+    : config_(config),
+      prerun_(prerun),
+      law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b} {}
+
+double ThesisRefocus::scan_position_mm(std::int64_t x_counts) const {
+  // The scan runs towards lower X counts (the thesis's startBackward).
+  return static_cast<double>(prerun_.x_initial_counts - x_counts) /
+         config_.calibration.x_counts_per_mm;
+}
+
+void ThesisRefocus::add_sample(const ScanObservation& obs) {
+  if (!obs.laser.valid()) return;
+  Target target;
+  target.laser_s_mm = scan_position_mm(obs.x_counts) + config_.calibration.laser_offset_mm;
+  target.z_counts = static_cast<double>(obs.z_counts) +
+                    (obs.laser.distance_mm - prerun_.reference_distance_mm) * prerun_.z_steps_per_mm;
+  targets_.push_back(target);
+}
+
+void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
+  if (obs.z_at_limit && !warned_limit_) {
+    warned_limit_ = true;
+    Diagnostic d;
+    d.name = "warning";
+    d.values = {{"t_s", to_seconds(obs.t)}, {"z_counts", static_cast<double>(obs.z_counts)}};
+    d.text = "Z stage is at a travel end: focus cannot follow the surface further";
+    out.diagnostics.push_back(std::move(d));
+  }
+  const double s_mm = scan_position_mm(obs.x_counts);
+  if (last_refocus_s_mm_ && s_mm - *last_refocus_s_mm_ < config_.refocus_period_mm) return;
+  last_refocus_s_mm_ = s_mm;
+
+  // The move made now should be done when the camera line reaches s + period.
+  const double aim_s_mm = s_mm + config_.refocus_period_mm;
+  std::optional<double> z_target;
+  while (!targets_.empty() && targets_.front().laser_s_mm <= aim_s_mm) {
+    z_target = targets_.front().z_counts;
+    targets_.pop_front();
+  }
+  if (!z_target) return;
+  const auto target_counts = static_cast<std::int64_t>(std::llround(*z_target));
+  const double move_counts = static_cast<double>(target_counts - obs.z_counts);
+  if (std::abs(move_counts) / prerun_.z_steps_per_mm <= config_.deadband_mm) return;
+  if (obs.z_moving && last_sent_counts_ &&
+      std::abs(static_cast<double>(*last_sent_counts_ - target_counts)) / prerun_.z_steps_per_mm <
+          config_.recommand_threshold_mm) {
+    return;
+  }
+  const double time_s =
+      config_.refocus_period_mm * config_.calibration.x_counts_per_mm / prerun_.x_counts_per_s;
+  const std::int64_t setting = speed_setting_for_move(
+      move_counts, time_s, law_, config_.speed_setting_min, config_.speed_setting_max);
+  out.commands.push_back(set_speed(AxisId::kZ, setting));
+  out.commands.push_back(move_absolute(AxisId::kZ, target_counts));
+  last_sent_counts_ = target_counts;
+  Diagnostic d;
+  d.name = "refocus";
+  d.values = {
+      {"t_s", to_seconds(obs.t)},
+      {"x_mm", s_mm},
+      {"adjust_mm", -move_counts / prerun_.z_steps_per_mm},
+      {"speed_setting", static_cast<double>(setting)},
+      {"target_counts", static_cast<double>(target_counts)},
+  };
+  out.diagnostics.push_back(std::move(d));
+}
+
+}  // namespace lf

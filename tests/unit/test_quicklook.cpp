@@ -1,0 +1,114 @@
+// RGB quicklook: band choice by hand and the PNG read back with OpenCV.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lf/sim/camera_params.h"
+#include "lf/sim/quicklook.h"
+
+namespace lf::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The pid keeps concurrent runs (two build trees, parallel ctest) out of each other's files.
+fs::path temp_png(const std::string& name) {
+  return fs::temp_directory_path() /
+         ("lf_test_quicklook_" + name + "_" + std::to_string(::getpid()) + ".png");
+}
+
+TEST(Quicklook, PicksTheNearestBands) {
+  // 640 -> 630 (10 nm off, 700 is 60), 550 -> 552 (2, 545 is 5), 460 -> 455 (5, 470 is 10).
+  const std::vector<double> wavelengths = {400, 455, 470, 545, 552, 700, 630};
+  Quicklook q(4, 7, wavelengths);
+  EXPECT_EQ(q.rgb_bands(), (std::array<int, 3>{6, 4, 1}));
+}
+
+TEST(Quicklook, TieKeepsTheLowerBand) {
+  Quicklook q(4, 2, {450, 470});  // 460 is 10 nm from both
+  EXPECT_EQ(q.rgb_bands()[2], 0);
+}
+
+TEST(Quicklook, DefaultCameraBands) {
+  // 160 centres 400..1000 nm, step 600/159 = 3.7736 nm: 640 nm is band 63.6 -> 64,
+  // 550 nm is 39.75 -> 40, 460 nm is 15.9 -> 16.
+  const CameraParams params;
+  Quicklook q(params.pixels, params.bands, band_wavelengths_nm(params));
+  EXPECT_EQ(q.rgb_bands(), (std::array<int, 3>{64, 40, 16}));
+}
+
+TEST(Quicklook, WritesAStretchedBgrPng) {
+  constexpr int kPixels = 20;
+  constexpr int kLines = 7;
+  Quicklook q(kPixels, 3, {460, 550, 640});  // bands: 0 blue, 1 green, 2 red
+  for (int l = 0; l < kLines; ++l) {
+    std::vector<std::uint16_t> line(3 * kPixels);
+    for (int p = 0; p < kPixels; ++p) {
+      line[0 * kPixels + p] = static_cast<std::uint16_t>(100 * (kPixels - 1 - p));  // blue falls
+      line[1 * kPixels + p] = 5000;                                                 // green flat
+      line[2 * kPixels + p] = static_cast<std::uint16_t>(100 * p);                  // red rises
+    }
+    q.add_line(line);
+  }
+  const fs::path path = temp_png("stretch");
+  fs::remove(path);
+  q.write_png(path.string());
+  const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, kPixels);
+  EXPECT_EQ(image.rows, kLines);
+  EXPECT_EQ(image.type(), CV_8UC3);
+  // 140 samples of 0..1900: the 2nd and 98th percentiles are 0 and 1900, a full-range stretch.
+  const auto first = image.at<cv::Vec3b>(3, 0);
+  const auto middle = image.at<cv::Vec3b>(3, 10);
+  const auto last = image.at<cv::Vec3b>(3, kPixels - 1);
+  EXPECT_EQ(first[2], 0);  // red, stored last (BGR)
+  EXPECT_EQ(last[2], 255);
+  EXPECT_EQ(middle[2], 134);  // 255 * 1000 / 1900 = 134.2
+  EXPECT_EQ(first[0], 255);   // blue
+  EXPECT_EQ(last[0], 0);
+  EXPECT_EQ(middle[1], 0);  // a flat channel maps to black, not a division by zero
+  fs::remove(path);
+}
+
+TEST(Quicklook, DecimatesPixelsPastTheLineLimit) {
+  Quicklook q(4, 1, {550});
+  const std::vector<std::uint16_t> line = {0, 1000, 2000, 3000};
+  for (int l = 0; l <= Quicklook::kDecimateAboveLines; ++l) q.add_line(line);
+  EXPECT_EQ(q.width_px(), 2);
+  const fs::path path = temp_png("long");
+  q.write_png(path.string());
+  const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(image.cols, 2);
+  EXPECT_EQ(image.rows, Quicklook::kDecimateAboveLines + 1);
+  // Pairs average to 500 and 2500, the whole range: black then white in every line.
+  EXPECT_EQ(image.at<cv::Vec3b>(0, 0)[1], 0);
+  EXPECT_EQ(image.at<cv::Vec3b>(0, 1)[1], 255);
+  EXPECT_EQ(image.at<cv::Vec3b>(4000, 1)[1], 255);
+  fs::remove(path);
+}
+
+TEST(Quicklook, ErrorsNameThePath) {
+  Quicklook q(2, 1, {550});
+  EXPECT_THROW(q.write_png(temp_png("empty").string()), std::runtime_error);
+  q.add_line(std::vector<std::uint16_t>{1, 2});
+  const std::string bad_path = "/nonexistent_dir/q.png";
+  try {
+    q.write_png(bad_path);
+    FAIL() << "expected a throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad_path), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(q.add_line(std::vector<std::uint16_t>{1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lf::sim
