@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "compare_command.h"
 #include "lf/core/input_error.h"
+#include "fidelity_command.h"
+#include "replay_command.h"
 #include "scan_command.h"
 
 namespace {
@@ -19,6 +22,10 @@ vertical stage refocuses the camera during the scan.
 commands:
   scan [SCENE.yaml]   simulate a scan on the digital twin (default: scenes/lego.yaml)
                       'linefocus scan --help' for its options
+  compare SCENE...    run controllers x speeds x seeds and tabulate them against the oracle
+                      ('linefocus compare --help')
+  fidelity            check the twin against the thesis's observations (F1-F10), one table
+  replay PATH         replay a run folder or a thesis log, open loop ('linefocus replay --help')
 
 options:
   -h, --help          this help
@@ -44,6 +51,9 @@ int main(int argc, char** argv) {
     const std::string command = args[0];
     args.erase(args.begin());
     if (command == "scan") return lf::app::run_scan_command(args);
+    if (command == "compare") return lf::app::run_compare_command(args);
+    if (command == "replay") return lf::app::run_replay_command(args);
+    if (command == "fidelity") return lf::app::run_fidelity_command(args);
     std::cerr << "linefocus: error: unknown command '" << command << "' (see 'linefocus --help')\n";
     return 2;
   } catch (const lf::InputError& e) {

@@ -10,6 +10,7 @@
 
 #include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
+#include "lf/sim/scan_run.h"
 
 namespace lf::app {
 namespace {
@@ -27,6 +28,12 @@ void stage_keys(std::vector<ConfigKey>& keys, const std::string& prefix, sim::St
   keys.push_back({prefix + "decel_mm_s2", &s.decel_mm_s2, 0, 1e5, true, "deceleration"});
   keys.push_back({prefix + "pause_s", &s.pause_s, 0, 10, false,
                   "pause when a new command arrives during a move"});
+  keys.push_back({prefix + "slip_above_setting", &s.slip_above_setting, 1, 1e6, false,
+                  "speed setting above which the motor loses counts"});
+  keys.push_back({prefix + "slip_fraction", &s.slip_fraction, 0, 1, false,
+                  "fraction of travel lost above that setting"});
+  keys.push_back({prefix + "microstep_max_setting", &s.microstep_max_setting, 0, 1e6, false,
+                  "highest setting in 1/8-step mode"});
 }
 
 bool parse_double(const std::string& text, double& out) {
@@ -61,8 +68,37 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
                "sensor moving average (raw samples)"});
   k.push_back({"rig.laser.raw_rate_hz", &rig.laser.raw_rate_hz, 1, 100000, false, "raw rate"});
   k.push_back({"rig.laser.latency_s", &rig.laser.latency_s, 0, 1, false, "sensor to application"});
+  k.push_back({"rig.laser.correlated_noise_mm", &rig.laser.correlated_noise_mm, 0, 50, false,
+               "correlated (AR(1)) noise, 1 sigma"});
+  k.push_back({"rig.laser.correlated_noise_time_s", &rig.laser.correlated_noise_time_s, 1e-4, 10,
+               false, "correlation time of that noise"});
+  k.push_back({"rig.laser.linearity_mm", &rig.laser.linearity_mm, 0, 10, false,
+               "amplitude of the fixed linearity error"});
+  k.push_back({"rig.laser.triangulation_deg", &rig.laser.triangulation_deg, 1, 80, false,
+               "angle between beam and receiver"});
+  k.push_back({"rig.laser.spot_diameter_start_mm", &rig.laser.spot_diameter_start_mm, 0.01, 20,
+               false, "spot 1/e^2 diameter at the range start"});
+  k.push_back({"rig.laser.spot_diameter_end_mm", &rig.laser.spot_diameter_end_mm, 0.01, 20, false,
+               "spot 1/e^2 diameter at the range end"});
+  k.push_back({"rig.laser.min_return", &rig.laser.min_return, 0, 1, false,
+               "weakest relative return that still reads"});
+  k.push_back({"rig.laser.saturation", &rig.laser.saturation, 0, 1e6, true,
+               "specular and lamp light that saturates"});
+  k.push_back({"rig.laser.specular_gain", &rig.laser.specular_gain, 0, 1e6, false,
+               "light a fully specular patch sends back"});
+  k.push_back({"rig.laser.footprint_rate_hz", &rig.laser.footprint_rate_hz, 1, 100000, false,
+               "spot evaluations per second"});
   stage_keys(k, "rig.x.", rig.x);
   stage_keys(k, "rig.z.", rig.z);
+  k.push_back({"rig.vibration.frequency_hz", &rig.vibration.frequency_hz, 0.1, 1000, false,
+               "camera rocking mode"});
+  k.push_back({"rig.vibration.damping", &rig.vibration.damping, 1e-4, 2, false, "its damping ratio"});
+  k.push_back({"rig.vibration.accel_gain", &rig.vibration.accel_gain, 0, 1e4, false,
+               "line of sight per quasi-static stage deflection"});
+  k.push_back({"rig.vibration.ripple_gain", &rig.vibration.ripple_gain, 0, 1e4, false,
+               "full-step ripple excitation per mm/s above the threshold"});
+  k.push_back({"rig.vibration.ripple_speed_mm_s", &rig.vibration.ripple_speed_mm_s, 0, 100, false,
+               "Z speed above which full-step ripple shakes the camera"});
   k.push_back({"rig.timing.command_latency_s", &rig.timing.command_latency_s, 0, 1, false,
                "controller to stage"});
   k.push_back({"rig.timing.tick_jitter_s", &rig.timing.tick_jitter_s, 0, 1, false,
@@ -143,12 +179,8 @@ void apply_setting(RunConfig& cfg, const std::string& assignment, const std::str
 }
 
 void apply_speed_preset(RunConfig& cfg, const std::string& speed) {
-  if (speed == "normal") {
-    cfg.controller.scan_speed_setting = 150;
-    cfg.rig.camera.frame_period_s = 0.030;
-  } else if (speed == "high") {
-    cfg.controller.scan_speed_setting = 450;
-    cfg.rig.camera.frame_period_s = 0.010;
+  if (speed == "normal" || speed == "high") {
+    sim::apply_scan_speed(speed == "high", cfg.controller, cfg.rig);
   } else {
     throw InputError("--speed " + speed + ": unknown speed (known: normal, high)");
   }

@@ -1,5 +1,6 @@
 #include "run_writer.h"
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,11 +21,7 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
   if (!out) throw std::runtime_error(p.string() + ": write failed");
 }
 
-const std::string& n(double v) {
-  thread_local std::string s;
-  s = format_number(v);
-  return s;
-}
+std::string n(double v) { return format_number(v); }
 
 }  // namespace
 
@@ -32,7 +29,9 @@ RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, b
                      const std::string& description)
     : folder_(folder) {
   lines_csv_ = open_or_throw(folder.file("lines.csv"));
-  std::fputs("line,t_s,x_mm,z_focal_mm,surface_mm,defocus_mm,in_dof,in_dof_line,max_defocus_line_mm\n",
+  std::fputs("line,t_s,x_mm,z_focal_mm,surface_mm,defocus_mm,in_dof,in_dof_line,max_defocus_line_mm,"
+             "rms_defocus_line_mm,line_of_sight_offset_px,rms_distortion_px,max_distortion_px,"
+             "sharpness,sharpness_in_focus,laser_mm,laser_true_mm,z_stage_mm\n",
              lines_csv_);
   if (cube) {
     const auto wavelengths = sim::band_wavelengths_nm(camera);
@@ -55,7 +54,17 @@ void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t>
   row += n(r.defocus_mm) + ",";
   row += (r.in_dof ? "1," : "0,");
   row += n(r.in_dof_line) + ",";
-  row += n(r.max_defocus_line_mm) + "\n";
+  row += n(r.max_defocus_line_mm) + ",";
+  row += n(r.rms_defocus_line_mm) + ",";
+  row += n(r.line_of_sight_offset_px) + ",";
+  row += n(r.rms_distortion_px) + ",";
+  row += n(r.max_distortion_px) + ",";
+  row += n(r.sharpness) + ",";
+  row += n(r.sharpness_in_focus) + ",";
+  // An invalid laser reading is an empty field, not a number that looks like a distance.
+  row += (std::isnan(r.laser_mm) ? std::string() : n(r.laser_mm)) + ",";
+  row += (std::isnan(r.laser_true_mm) ? std::string() : n(r.laser_true_mm)) + ",";
+  row += n(r.z_stage_mm) + "\n";
   if (std::fputs(row.c_str(), lines_csv_) < 0) {
     throw std::runtime_error(folder_.file("lines.csv").string() + ": write failed");
   }
@@ -92,6 +101,15 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   metrics += "in_dof_line: " + n(m.in_dof_line) + "\n";
   metrics += "rms_defocus_mm: " + n(m.rms_defocus_mm) + "\n";
   metrics += "max_defocus_mm: " + n(m.max_defocus_mm) + "\n";
+  metrics += "rms_defocus_line_mm: " + n(m.rms_defocus_line_mm) + "\n";
+  metrics += "max_defocus_line_mm: " + n(m.max_defocus_line_mm) + "\n";
+  metrics += "longest_out_of_focus_mm: " + n(m.longest_out_of_focus_mm) + "\n";
+  metrics += "longest_out_of_focus_start_mm: " + n(m.longest_out_of_focus_start_mm) + "\n";
+  metrics += "artifact_lines: " + std::to_string(m.artifact_lines) + "\n";
+  metrics += "max_jitter_px: " + n(m.max_jitter_px) + "\n";
+  metrics += "rms_distortion_px: " + n(m.rms_distortion_px) + "\n";
+  metrics += "max_distortion_px: " + n(m.max_distortion_px) + "\n";
+  metrics += "sharpness_ratio: " + n(m.sharpness_ratio) + "\n";
   metrics += "adjustments: " + std::to_string(m.adjustments) + "\n";
   metrics += "max_z_speed_mm_s: " + n(m.max_z_speed_mm_s) + "\n";
   metrics += "lines: " + std::to_string(m.lines) + "\n";

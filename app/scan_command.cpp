@@ -12,8 +12,12 @@
 #include "lf/core/scan_controller.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/runtime/session.h"
+#include "lf/sim/line_quality_probe.h"
+#include "lf/sim/oracle_driver.h"
 #include "lf/sim/scene.h"
 #include "lf/sim/sim_harness.h"
+#include "oracle_config.h"
+#include "plot_scripts.h"
 #include "progress_bar.h"
 #include "run_config.h"
 #include "run_folder.h"
@@ -34,6 +38,8 @@ struct ScanOptions {
   std::vector<std::string> settings;
   std::optional<std::string> out_dir;
   bool no_cube = false;
+  bool plots = false;
+  bool no_vibration_artifacts = false;
   bool help = false;
   bool help_keys = false;
 };
@@ -71,6 +77,10 @@ ScanOptions parse(const std::vector<std::string>& args) {
       o.out_dir = need_value(args, i);
     } else if (a == "--no-cube") {
       o.no_cube = true;
+    } else if (a == "--plots") {
+      o.plots = true;
+    } else if (a == "--no-vibration-artifacts") {
+      o.no_vibration_artifacts = true;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option " + a + " (see 'linefocus scan --help')");
     } else if (!o.scene_path) {
@@ -100,10 +110,12 @@ X speed), then scans while refocusing the camera with the chosen policy. Without
 the built-in default: scenes/lego.yaml, normal speed, the thesis controller, 40 of 160 bands.
 
 options:
-  --controller NAME   focus policy: none | thesis | thesis-compat            (default thesis)
+  --controller NAME   none | thesis | thesis-compat | oracle                (default thesis)
                         none           pre-run and scan, Z never moves during the scan
                         thesis         the thesis method with correct arithmetic
                         thesis-compat  the thesis code bit for bit, defects included
+                        oracle         the physical limit (sim only): Z planned from the exact
+                                       surface under the stage's real limits; defines 100 %
   --speed SPEED       normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s,
                       10 ms lines)                                            (default normal)
   --seed N            random seed of the twin (laser noise, camera noise, timing)  (default 1)
@@ -111,11 +123,17 @@ options:
                       repeatable; 'linefocus scan --help-keys' lists every key with its range
   --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>)
   --no-cube           skip rendering the hyperspectral cube (metrics and logs only; fast)
+  --no-vibration-artifacts
+                      oracle only: no move over 5 mm at a setting above 600 (full-step mode),
+                      the thesis's threshold for visible vibration artifacts
+  --plots             after the run, draw track.png, defocus.png and excerpt.png into the run
+                      folder with scripts/plot_run.py (needs python3-matplotlib, python3-numpy)
   -h, --help          this help
 
 The run folder holds config.yaml (fully resolved config), events.jsonl (every controller input
 and output, for replay), lines.csv (ground truth per camera line), refocus.csv (one row per Z
-adjustment), prerun.yaml, metrics.yaml, cube.hdr + cube.raw (ENVI BIL uint16) and quicklook.png.
+adjustment), prerun.yaml, metrics.yaml, cube.hdr + cube.raw (ENVI BIL uint16), quicklook.png and
+focus_band.png (the 550 nm band the sharpness is measured on, 16-bit).
 It is written as <DIR>.partial and renamed when complete.
 
 exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
@@ -138,8 +156,13 @@ int run_scan_command(const std::vector<std::string>& args) {
     return 0;
   }
 
-  // Validate everything before any file is written.
-  cfg.controller.policy = parse_focus_policy(opt.controller);
+  // Validate everything before any file is written. The oracle is not a controller policy: the
+  // controller runs `none` and the oracle drives Z (lf/sim/oracle_driver.h).
+  const bool oracle = opt.controller == "oracle";
+  cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(opt.controller);
+  if (opt.no_vibration_artifacts && !oracle) {
+    throw InputError("--no-vibration-artifacts applies to --controller oracle only");
+  }
   apply_speed_preset(cfg, opt.speed);
   sim::Scene scene;
   const bool embedded = !opt.scene_path;
@@ -160,8 +183,10 @@ int run_scan_command(const std::vector<std::string>& args) {
   }
   cfg.sim.render_cube = !opt.no_cube;
 
-  const std::string run_name = scene.name + "-" + std::string(to_string(cfg.controller.policy)) +
-                               "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
+  const std::string controller_name =
+      oracle ? "oracle" : std::string(to_string(cfg.controller.policy));
+  const std::string run_name =
+      scene.name + "-" + controller_name + "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
   const std::filesystem::path out = opt.out_dir ? *opt.out_dir : "runs/" + run_name;
   if (embedded && cfg.sim.render_cube) {
     std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
@@ -172,6 +197,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   {
     std::ofstream c(folder.file("config.yaml"));
     c << resolved_config_yaml(cfg);
+    if (oracle) c << oracle_config_yaml(opt.no_vibration_artifacts);
     if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
   }
   EventLogWriter events(folder.file("events.jsonl").string());
@@ -180,9 +206,16 @@ int run_scan_command(const std::vector<std::string>& args) {
   RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
                    "linefocus simulated scan of " + scene.name);
   sim::SimHarness harness(scene, cfg.rig, cfg.sim);
+  sim::LineQualityProbe probe(scene, cfg.rig.camera, true, cfg.sim.seed, &writer);
+  std::optional<sim::OracleDriver> oracle_driver;
+  if (oracle) {
+    oracle_driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
+                          oracle_options(cfg, opt.no_vibration_artifacts));
+    harness.set_z_driver(&*oracle_driver);
+  }
   ProgressBar bar("scan " + run_name);
   const auto wall_start = std::chrono::steady_clock::now();
-  const sim::RunResult result = harness.run(session, &writer, [&](ControllerState s, double f) {
+  const sim::RunResult result = harness.run(session, &probe, [&](ControllerState s, double f) {
     bar.update(std::string(to_string(s)), f);
   });
   bar.update(std::string(to_string(result.final_state)), 1.0);
@@ -190,6 +223,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const sim::RunMetrics m = writer.finish(result);
+  if (probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
   if (result.final_state != ControllerState::kDone) {
     std::cerr << "linefocus: scan failed: " << result.end_reason << " (partial run kept in "
               << folder.work_path().string() << ")\n";
@@ -206,7 +240,7 @@ int run_scan_command(const std::vector<std::string>& args) {
       dref = d.value("reference_distance_mm").value_or(0);
     }
   }
-  std::cout << "linefocus scan: " << scene.name << " (" << to_string(cfg.controller.policy)
+  std::cout << "linefocus scan: " << scene.name << " (" << controller_name
             << ", " << cfg.speed << " speed, seed " << cfg.sim.seed << ")\n";
   std::cout << "  pre-run      Z " << fmt("%.1f", spm)
             << (spm_err > 0 ? " +- " + fmt("%.1f", spm_err) : std::string()) << " counts/mm, X "
@@ -216,11 +250,18 @@ int run_scan_command(const std::vector<std::string>& args) {
             << fmt("%.1f", 100 * m.in_dof_line) << " %\n";
   std::cout << "  defocus      RMS " << fmt("%.3f", m.rms_defocus_mm) << " mm, max "
             << fmt("%.3f", m.max_defocus_mm) << " mm (track)\n";
+  std::cout << "  out of focus longest " << fmt("%.2f", m.longest_out_of_focus_mm) << " mm (from x = "
+            << fmt("%.2f", m.longest_out_of_focus_start_mm) << " mm)\n";
+  std::cout << "  image        sharpness " << fmt("%.3f", m.sharpness_ratio)
+            << " of all-in-focus, distortion RMS " << fmt("%.2f", m.rms_distortion_px)
+            << " px, max " << fmt("%.2f", m.max_distortion_px) << " px, " << m.artifact_lines
+            << " jitter lines\n";
   std::cout << "  refocus      " << m.adjustments << " adjustments, Z up to "
             << fmt("%.2f", m.max_z_speed_mm_s) << " mm/s\n";
   std::cout << "  time         " << fmt("%.1f", result.sim_time_s) << " s simulated in "
             << fmt("%.2f", wall_s) << " s\n";
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
+  if (opt.plots) return run_plot_script("plot_run.py", folder.final_path()) ? 0 : 1;
   return 0;
 }
 

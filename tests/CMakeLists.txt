@@ -16,6 +16,7 @@ file(GLOB LF_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
 lf_add_test_area(unit unit ${LF_TEST_SUPPORT})
 lf_add_test_area(integration integration ${LF_TEST_SUPPORT})
 lf_add_test_area(fidelity fidelity ${LF_TEST_SUPPORT})
+lf_add_test_area(replay replay ${LF_TEST_SUPPORT})
 
 # An independent ENVI reader opens a simulated cube (skipped where python3-spectral is missing).
 add_test(NAME envi_cube_opens_in_spectral

@@ -12,8 +12,11 @@ namespace {
 
 constexpr int kMaxTaps = 2 * kMaxBlurRadiusPx + 1;
 // Bands are processed in fixed-width chunks so the accumulators stay in registers and the
-// compiler vectorises the chunk even at -O2 (a runtime trip count alone would not be).
-constexpr int kChunk = 8;
+// compiler vectorises the chunk even at -O2 (a runtime trip count alone would not be). 16 floats
+// are 4 SSE registers: 4 independent add chains hide most of the add latency across taps, which
+// an 8-float chunk (2 chains) is bound by; 32 floats spill to the stack and run 4x slower.
+constexpr int kWideChunk = 16;
+constexpr int kNarrowChunk = 8;
 
 // Fills weights[0 .. 2r] with the normalised sampled Gaussian and returns the radius r.
 // exp is evaluated once per pixel: w_k = g^(k^2) with g = exp(-1/(2 sigma^2)), built by the
@@ -30,7 +33,7 @@ int gaussian_weights(float sigma_px, std::array<float, kMaxTaps>& weights) {
   double w = 1.0;
   double ratio = g;
   double sum = 1.0;
-  std::array<double, kMaxBlurRadiusPx + 1> half{};
+  std::array<double, kMaxBlurRadiusPx + 1> half;  // only [0, radius] is written and read
   half[0] = 1.0;
   for (int k = 1; k <= radius; ++k) {
     w *= ratio;
@@ -45,6 +48,22 @@ int gaussian_weights(float sigma_px, std::array<float, kMaxTaps>& weights) {
     weights[radius - k] = wk;
   }
   return radius;
+}
+
+// dst[0, W) = sum over taps of weights[t] * rows[t][c + (0, W)].
+template <int W>
+void blur_chunk(const float* const* rows, const float* weights, int taps, std::size_t c,
+                float* dst) {
+  float acc[W] = {};
+  for (int t = 0; t < taps; ++t) {
+    const float w = weights[t];
+    const float* const row = rows[t] + c;
+    // Fully unrolled so acc lives in registers; -O2 would otherwise keep it in memory.
+#pragma GCC unroll 16
+    for (int j = 0; j < W; ++j) acc[j] += w * row[j];
+  }
+#pragma GCC unroll 16
+  for (int j = 0; j < W; ++j) dst[c + j] = acc[j];
 }
 
 }  // namespace
@@ -71,15 +90,14 @@ void blur_across_track_block(std::span<const float> sigma_px, std::span<const fl
   if (bands <= 0 || in.size() != pixels * stride || out_block.size() % stride != 0 ||
       first_pixel + block_pixels > pixels) {
     throw std::invalid_argument(
-        "blur_across_track: need in.size() == pixels * bands and the output block inside the line"
-        " (pixels " +
+        "blur_across_track: need in.size() == pixels * bands and the "
+        "output block inside the line (pixels " +
         std::to_string(pixels) + ", bands " + std::to_string(bands) + ", in " +
         std::to_string(in.size()) + ", block of " + std::to_string(out_block.size()) +
         " values at pixel " + std::to_string(first_pixel) + ")");
   }
   if (block_pixels == 0) return;
 
-  const std::size_t full_chunks_end = stride - stride % kChunk;
   const float* const src = in.data();
   const int last_pixel = static_cast<int>(pixels) - 1;
   std::array<float, kMaxTaps> weights;
@@ -95,16 +113,14 @@ void blur_across_track_block(std::span<const float> sigma_px, std::span<const fl
     }
     float* const dst = out_block.data() + i * stride;
 
-    for (std::size_t c = 0; c < full_chunks_end; c += kChunk) {
-      float acc[kChunk] = {};
-      for (int t = 0; t < taps; ++t) {
-        const float w = weights[t];
-        const float* const row = rows[t] + c;
-        for (int j = 0; j < kChunk; ++j) acc[j] += w * row[j];
-      }
-      for (int j = 0; j < kChunk; ++j) dst[c + j] = acc[j];
+    std::size_t c = 0;
+    for (; c + kWideChunk <= stride; c += kWideChunk) {
+      blur_chunk<kWideChunk>(rows.data(), weights.data(), taps, c, dst);
     }
-    for (std::size_t b = full_chunks_end; b < stride; ++b) {
+    for (; c + kNarrowChunk <= stride; c += kNarrowChunk) {
+      blur_chunk<kNarrowChunk>(rows.data(), weights.data(), taps, c, dst);
+    }
+    for (std::size_t b = c; b < stride; ++b) {
       float acc = 0.0f;
       for (int t = 0; t < taps; ++t) acc += weights[t] * rows[t][b];
       dst[b] = acc;

@@ -108,6 +108,7 @@ void scaled(float w, const float* x, float* y, std::size_t n) {
   constexpr std::size_t kChunk = 8;
   const std::size_t end = n - n % kChunk;
   for (std::size_t i = 0; i < end; i += kChunk) {
+#pragma GCC unroll 8
     for (std::size_t j = 0; j < kChunk; ++j) {
       y[i + j] = kAccumulate ? y[i + j] + w * x[i + j] : w * x[i + j];
     }
@@ -125,6 +126,7 @@ LineScene line_scene_from(const Scene& scene, const std::vector<double>& wavelen
   out.height_mm = [&scene](double x_mm, double y_mm) { return scene.height_mm(x_mm, y_mm); };
   out.surface_at = [&scene](double x_mm, double y_mm) { return scene.surface_at(x_mm, y_mm); };
   out.track_y_mm = scene.track_y_mm;
+  out.height_field = &scene.height;
   out.material_reflectance.reserve(scene.materials.size());
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
     out.material_reflectance.push_back(scene.materials[m].sample(wavelengths_nm));
@@ -161,21 +163,28 @@ LineRenderer::LineRenderer(LineScene scene, const CameraParams& params)
   }
   normal_quantiles_ = make_normal_quantiles();
 
-  // 5-point Gauss-Hermite (probabilists'): nodes 0, +-sqrt(5 -+ sqrt(10)) sigma, weights
-  // 4! / (5 He4(x)^2). It integrates a function against the Gaussian exactly up to degree 9, so
-  // five scene samples reproduce the along-track PSF's variance and kurtosis exactly.
-  const double inner = std::sqrt(5.0 - std::sqrt(10.0));
-  const double outer = std::sqrt(5.0 + std::sqrt(10.0));
-  auto weight = [](double x) {
-    const double he4 = x * x * x * x - 6.0 * x * x + 3.0;
-    return 24.0 / (5.0 * he4 * he4);
-  };
-  along_nodes_ = {-outer, -inner, 0.0, inner, outer};
-  double weight_sum = 0.0;
-  for (double x : along_nodes_) {
-    along_weights_.push_back(weight(x));
-    weight_sum += along_weights_.back();
+  // Gauss-Hermite rules (probabilists'): an n-point rule integrates a function against the
+  // Gaussian exactly up to degree 2n - 1, so both reproduce the along-track PSF's variance.
+  // 5 points: nodes 0, +-sqrt(5 -+ sqrt(10)) sigma, weights 4! / (5 He4(x)^2).
+  // 3 points: nodes 0, +-sqrt(3) sigma, weights 2/3, 1/6, 1/6.
+  if (params_.along_track_samples == 5) {
+    const double inner = std::sqrt(5.0 - std::sqrt(10.0));
+    const double outer = std::sqrt(5.0 + std::sqrt(10.0));
+    auto weight = [](double x) {
+      const double he4 = x * x * x * x - 6.0 * x * x + 3.0;
+      return 24.0 / (5.0 * he4 * he4);
+    };
+    along_nodes_ = {-outer, -inner, 0.0, inner, outer};
+    for (double x : along_nodes_) along_weights_.push_back(weight(x));
+  } else if (params_.along_track_samples == 3) {
+    along_nodes_ = {-std::sqrt(3.0), 0.0, std::sqrt(3.0)};
+    along_weights_ = {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0};
+  } else {
+    along_nodes_ = {0.0};
+    along_weights_ = {1.0};
   }
+  double weight_sum = 0.0;
+  for (double w : along_weights_) weight_sum += w;
   // The weights sum to 1 analytically; renormalise so rounding cannot dim a white target.
   for (double& w : along_weights_) w /= weight_sum;
 
@@ -211,6 +220,12 @@ void LineRenderer::surface_heights(double x_fov_mm, std::span<float> out_mm) con
     throw std::invalid_argument("LineRenderer::surface_heights: need " +
                                 std::to_string(params_.pixels) + " values, got " +
                                 std::to_string(out_mm.size()));
+  }
+  if (scene_.height_field) {
+    for (int p = 0; p < params_.pixels; ++p) {
+      out_mm[p] = static_cast<float>(scene_.height_field->at(x_fov_mm, pixel_y_mm(p)));
+    }
+    return;
   }
   for (int p = 0; p < params_.pixels; ++p) {
     out_mm[p] = static_cast<float>(scene_.height_mm(x_fov_mm, pixel_y_mm(p)));
@@ -319,15 +334,18 @@ void LineRenderer::expose(std::span<const float> dz_mm, std::span<const float> r
     std::fill(signal + n, signal + n_padded, 0.0f);
     std::fill(z + n, z + n_padded, 0.0f);
     for (std::size_t i = 0; i < n_padded; i += kLanes) {
+#pragma GCC unroll 8
       for (std::size_t k = 0; k < kLanes; ++k)
         signal[i + k] = std::max(white_dn * signal[i + k], 0.0f);
     }
     for (std::size_t i = 0; i < n_padded; i += kLanes) {
+#pragma GCC unroll 8
       for (std::size_t k = 0; k < kLanes; ++k) {
         sigma[i + k] = sqrt_non_negative(read_var + signal[i + k] * inv_gain);
       }
     }
     for (std::size_t i = 0; i < n_padded; i += kLanes) {
+#pragma GCC unroll 8
       for (std::size_t k = 0; k < kLanes; ++k) {
         const std::size_t j = i + k;
         const float value =

@@ -166,6 +166,18 @@ double stone_height_mm(const StoneGenerator& g, double x_mm, double y_mm) {
   return std::max(0.0, z_mm + rough_mm);
 }
 
+double profile_height_mm(const ProfileGenerator& g, double x_mm, double) {
+  const auto& pts = g.points_x_mm_height_mm;
+  if (pts.empty()) return 0.0;
+  if (x_mm <= pts.front().first) return pts.front().second;
+  if (x_mm >= pts.back().first) return pts.back().second;
+  const auto hi = std::upper_bound(pts.begin(), pts.end(), x_mm,
+                                   [](double value, const auto& p) { return value < p.first; });
+  const auto lo = hi - 1;
+  const double f = (x_mm - lo->first) / (hi->first - lo->first);
+  return lo->second + f * (hi->second - lo->second);
+}
+
 namespace {
 struct GeneratorEval {
   double x_mm;
@@ -176,6 +188,7 @@ struct GeneratorEval {
   double operator()(const LegoGenerator& g) const { return lego_height_mm(g, x_mm, y_mm); }
   double operator()(const ArmGenerator& g) const { return arm_height_mm(g, x_mm, y_mm); }
   double operator()(const StoneGenerator& g) const { return stone_height_mm(g, x_mm, y_mm); }
+  double operator()(const ProfileGenerator& g) const { return profile_height_mm(g, x_mm, y_mm); }
 };
 }  // namespace
 

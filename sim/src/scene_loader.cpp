@@ -333,6 +333,26 @@ HeightField load_height_image(const MapReader& r, const GridSpec& grid) {
   });
 }
 
+/// A list of at least two [x_mm, height_mm] points, x increasing, heights >= 0.
+std::vector<std::pair<double, double>> parse_profile_points(const Context& ctx, const YAML::Node& n,
+                                                            const std::string& pp) {
+  const YAML::Node list = as_list(ctx, n, pp);
+  if (list.size() < 2) fail(ctx, list.Mark(), pp, "needs at least two [x_mm, height_mm] points");
+  std::vector<std::pair<double, double>> points;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto pt = as_pair(ctx, list[i], item_path(pp, i));
+    if (i > 0 && !(pt.first > points.back().first)) {
+      fail(ctx, list[i].Mark(), item_path(pp, i),
+           "x must increase (" + fmt(pt.first) + " after " + fmt(points.back().first) + ")");
+    }
+    if (pt.second < 0.0)
+      fail(ctx, list[i].Mark(), item_path(pp, i),
+           "height must be >= 0 (got " + fmt(pt.second) + ")");
+    points.push_back(pt);
+  }
+  return points;
+}
+
 HeightGenerator parse_generator(const Context& ctx, const YAML::Node& n, const Scene& s) {
   if (!n.IsMap()) {
     fail(ctx, n.Mark(), "height",
@@ -421,21 +441,8 @@ HeightGenerator parse_generator(const Context& ctx, const YAML::Node& n, const S
                       {"generator", "profile_mm", "center_y_mm", "half_width_mm", "width_variation",
                        "roughness_mm", "roughness_correlation_mm", "seed"});
     StoneGenerator g;
-    const std::string pp = r.path("profile_mm");
-    const YAML::Node list = as_list(ctx, r.require("profile_mm"), pp);
-    if (list.size() < 2) fail(ctx, list.Mark(), pp, "needs at least two [x_mm, height_mm] points");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const auto pt = as_pair(ctx, list[i], item_path(pp, i));
-      if (i > 0 && !(pt.first > g.profile_x_mm_height_mm.back().first)) {
-        fail(ctx, list[i].Mark(), item_path(pp, i),
-             "x must increase (" + fmt(pt.first) + " after " +
-                 fmt(g.profile_x_mm_height_mm.back().first) + ")");
-      }
-      if (pt.second < 0.0)
-        fail(ctx, list[i].Mark(), item_path(pp, i),
-             "height must be >= 0 (got " + fmt(pt.second) + ")");
-      g.profile_x_mm_height_mm.push_back(pt);
-    }
+    g.profile_x_mm_height_mm =
+        parse_profile_points(ctx, r.require("profile_mm"), r.path("profile_mm"));
     g.center_y_mm = r.number("center_y_mm", cy);
     g.half_width_mm = r.number("half_width_mm", g.half_width_mm, R::kPositive);
     g.width_variation = r.number("width_variation", g.width_variation, R::kFraction);
@@ -447,8 +454,13 @@ HeightGenerator parse_generator(const Context& ctx, const YAML::Node& n, const S
     if (r.has("seed")) g.seed = as_seed(ctx, r.get("seed"), r.path("seed"));
     return g;
   }
+  if (name == "profile") {
+    const MapReader r(ctx, n, "height", {"generator", "profile_mm"});
+    return ProfileGenerator{
+        parse_profile_points(ctx, r.require("profile_mm"), r.path("profile_mm"))};
+  }
   fail(ctx, gn.Mark(), "height.generator",
-       "unknown generator '" + name + "' (known: flat, plane, block, lego, arm, stone)");
+       "unknown generator '" + name + "' (known: flat, plane, block, lego, arm, stone, profile)");
 }
 
 SurfaceRegion parse_region(const Context& ctx, const YAML::Node& n, const std::string& path,

@@ -8,6 +8,7 @@
 #include "lf/sim/laser_model.h"
 #include "lf/sim/line_renderer.h"
 #include "lf/sim/stage_model.h"
+#include "lf/sim/vibration_model.h"
 
 namespace lf::sim {
 namespace {
@@ -41,6 +42,7 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
   StageModel x_stage(AxisId::kX, rig_.x);
   StageModel z_stage(AxisId::kZ, rig_.z);
   LaserModel laser(scene_, rig_.laser);
+  VibrationModel vibration(rig_.vibration);
   LineRenderer renderer(scene_, rig_.camera);
   std::mt19937_64 laser_rng = stream(sim_.seed, 1);
   std::mt19937_64 camera_rng = stream(sim_.seed, 2);
@@ -118,26 +120,38 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
           capture_start_s = to_seconds(now);
           scan_start_x_mm = x_fov_mm();
           next_frame = 0;
+          if (z_driver_) z_driver_->start(to_seconds(now), x_stage, z_stage, z_focal_mm());
         } else if (cc->kind == CameraCommand::Kind::kStop) {
           capturing = false;
         }
       }
     }
+    if (capturing && z_driver_) {
+      Output driven;
+      z_driver_->step(to_seconds(now), driven);
+      for (const auto& c : driven.commands) {
+        pending.push_back({now + duration_from_seconds(rig_.timing.command_latency_s), c});
+      }
+      for (auto& d : driven.diagnostics) result.diagnostics.push_back(std::move(d));
+    }
     x_stage.advance(sim_.dt_s);
     z_stage.advance(sim_.dt_s);
     laser.advance_to(now, x_fov_mm(), z_focal_mm(), laser_rng);
+    vibration.advance(sim_.dt_s, z_stage.acceleration_mm_s2(), z_stage.velocity_mm_s(),
+                      z_stage.moving() && z_stage.full_step_mode());
 
     if (capturing) {
       result.max_z_speed_mm_s = std::max(result.max_z_speed_mm_s, std::abs(z_stage.velocity_mm_s()));
       const double t_s = to_seconds(now);
       while (capture_start_s + static_cast<double>(next_frame) * rig_.camera.frame_period_s <= t_s) {
-        const double x_world = x_fov_mm();
+        // The camera looks where its line of sight points: shifted along the scan by vibration.
+        const double x_world = x_fov_mm() + vibration.offset_mm();
         const double z_focal = z_focal_mm();
         renderer.surface_heights(x_world, surface);
         LineRecord rec;
         rec.line = next_frame++;
         rec.t_s = t_s;
-        rec.x_mm = x_world - scene_.scan_start_x_mm;
+        rec.x_mm = x_fov_mm() - scene_.scan_start_x_mm;
         rec.z_focal_mm = z_focal;
         rec.surface_mm = surface[static_cast<std::size_t>(track)];
         rec.defocus_mm = std::abs(rec.surface_mm - z_focal);
@@ -151,6 +165,11 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
         }
         rec.in_dof_line = static_cast<double>(in) / static_cast<double>(pixels);
         rec.max_defocus_line_mm = worst;
+        rec.line_of_sight_offset_px = vibration.offset_mm() / rig_.camera.gsd_mm;
+        const DisplacementSample laser_now = laser.latest();
+        rec.laser_mm = laser_now.valid() ? laser_now.distance_mm : std::nan("");
+        rec.laser_true_mm = laser.centre_distance_mm(x_fov_mm(), z_focal).value_or(std::nan(""));
+        rec.z_stage_mm = z_focal - z_focal_start_mm;
         if (sim_.render_cube) renderer.render(x_world, z_focal, surface, camera_rng, bil);
         if (lines) lines->on_line(rec, bil);
         ++result.lines;

@@ -15,7 +15,7 @@ double StageModel::speed_counts_per_s(std::int64_t setting) const {
 }
 
 double StageModel::travel_mm() const {
-  return (position_counts_ - static_cast<double>(params_.start_counts)) / params_.counts_per_mm;
+  return (physical_counts() - static_cast<double>(params_.start_counts)) / params_.counts_per_mm;
 }
 
 double StageModel::velocity_mm_s() const {
@@ -115,15 +115,19 @@ void StageModel::advance(double dt_s) {
         position_counts_ += direction_ * step;
         speed_counts_per_s_ = v_next;
       }
+      if (speed_setting_ > params_.slip_above_setting) {
+        lost_counts_ += direction_ * std::min(step, remaining) * params_.slip_fraction;
+      }
       break;
     }
   }
-  // Limit switches: motion stops at once at a travel end.
-  limit_low_ = position_counts_ <= static_cast<double>(params_.limit_low_counts);
-  limit_high_ = position_counts_ >= static_cast<double>(params_.limit_high_counts);
+  // Limit switches sit on the mechanics, so they see the physical position: motion stops at once.
+  const double low = static_cast<double>(params_.limit_low_counts);
+  const double high = static_cast<double>(params_.limit_high_counts);
+  limit_low_ = physical_counts() <= low;
+  limit_high_ = physical_counts() >= high;
   if ((limit_low_ && direction_ < 0) || (limit_high_ && direction_ > 0)) {
-    position_counts_ = std::clamp(position_counts_, static_cast<double>(params_.limit_low_counts),
-                                  static_cast<double>(params_.limit_high_counts));
+    position_counts_ = std::clamp(physical_counts(), low, high) + lost_counts_;
     if (mode_ == Mode::kMoving || mode_ == Mode::kStopping) {
       speed_counts_per_s_ = 0.0;
       mode_ = Mode::kIdle;

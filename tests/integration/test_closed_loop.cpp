@@ -35,13 +35,13 @@ TEST(ClosedLoop, ThesisCompatRunsToTheEndOnLego) {
 }
 
 TEST(ClosedLoop, SameSeedSameLines) {
-  const auto a = test::simulate("lego.yaml", FocusPolicy::kThesis, 150, 7);
-  const auto b = test::simulate("lego.yaml", FocusPolicy::kThesis, 150, 7);
+  const auto a = test::simulate("lego.yaml", FocusPolicy::kThesis, false, 7);
+  const auto b = test::simulate("lego.yaml", FocusPolicy::kThesis, false, 7);
   ASSERT_EQ(a.lines.size(), b.lines.size());
   for (std::size_t i = 0; i < a.lines.size(); ++i) {
     ASSERT_EQ(a.lines[i].z_focal_mm, b.lines[i].z_focal_mm) << i;
   }
-  const auto c = test::simulate("lego.yaml", FocusPolicy::kThesis, 150, 8);
+  const auto c = test::simulate("lego.yaml", FocusPolicy::kThesis, false, 8);
   bool differs = a.lines.size() != c.lines.size();
   for (std::size_t i = 0; !differs && i < a.lines.size(); ++i) {
     differs = a.lines[i].z_focal_mm != c.lines[i].z_focal_mm;

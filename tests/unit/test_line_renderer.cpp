@@ -99,34 +99,46 @@ TEST(LineRenderer, DefocusLowersCheckerContrastAsTheMtfPredicts) {
   EXPECT_GT(sd_blurred, 0.005 * sd_sharp);
 }
 
-TEST(LineRenderer, AlongTrackEdgeSpreadHasTheAlongTrackSigma) {
+// The line response R(x) rises from 0 to 1 as the camera passes a black-to-white edge at x = 0;
+// dR/dx is the along-track PSF mirrored, so its second moment is sigma_along^2.
+double edge_response_second_moment(int along_track_samples, double* total) {
   CameraParams params;
   params.pixels = 16;
   params.bands = 8;
   params.read_noise_dn = 0.0;
   params.gain_e_per_dn = 1e12;  // no shot noise: DN = round(40000 * reflectance)
-  // Black before x = 0, white after.
+  params.along_track_samples = along_track_samples;
   LineRenderer renderer(
       two_material_scene(params, 0.0f, 1.0f,
                          [](double x_mm, double) { return material(x_mm >= 0.0 ? 1 : 0); }),
       params);
-  // dz = 10 mm: sigma 1.93793 px across; along = 0.5 * 1.93793 lines * 0.063 mm = 0.061045 mm.
-  const double sigma_along_mm = 0.5 * std::sqrt(0.47 * 0.47 + 1.88 * 1.88) * 0.063;
-  // The line response R(x) rises from 0 to 1 as the camera passes the edge; dR/dx is the
-  // along-track PSF mirrored, so its second moment about the edge is sigma_along^2.
   constexpr double kStepMm = 0.0002;
-  double previous = 0.0, second_moment = 0.0, total = 0.0;
+  double previous = 0.0, second_moment = 0.0;
+  *total = 0.0;
   for (double x = -0.3; x <= 0.3; x += kStepMm) {
     const auto bil = render_flat(renderer, x, 10.0, 3);
     const double r = band_mean(bil, params)[8] / 40000.0;
     const double x_mid = x - kStepMm / 2.0;
     second_moment += (r - previous) * x_mid * x_mid;
-    total += r - previous;
+    *total += r - previous;
     previous = r;
   }
-  EXPECT_NEAR(total, 1.0, 1e-4);
-  EXPECT_NEAR(second_moment, sigma_along_mm * sigma_along_mm,
-              0.03 * sigma_along_mm * sigma_along_mm);
+  return second_moment;
+}
+
+TEST(LineRenderer, AlongTrackEdgeSpreadHasTheAlongTrackSigma) {
+  // dz = 10 mm: sigma 1.93793 px across; along = 0.5 * 1.93793 lines * 0.063 mm = 0.061045 mm.
+  const double sigma_along_mm = 0.5 * std::sqrt(0.47 * 0.47 + 1.88 * 1.88) * 0.063;
+  for (int samples : {5, 3}) {
+    double total = 0.0;
+    const double second_moment = edge_response_second_moment(samples, &total);
+    EXPECT_NEAR(total, 1.0, 1e-4) << samples;
+    EXPECT_NEAR(second_moment, sigma_along_mm * sigma_along_mm,
+                0.03 * sigma_along_mm * sigma_along_mm)
+        << samples;
+  }
+  double total = 0.0;
+  EXPECT_NEAR(edge_response_second_moment(1, &total), 0.0, 1e-7);  // a hard edge
 }
 
 TEST(LineRenderer, PixelYMappingAndGroundTruthHeights) {
@@ -235,6 +247,9 @@ TEST(LineRenderer, RejectsBadInput) {
   EXPECT_THROW(renderer.render(0.0, 0.0, surface, rng, bil), std::out_of_range);
   std::vector<std::uint16_t> short_bil(31);
   EXPECT_THROW(renderer.render(0.0, 0.0, surface, rng, short_bil), std::invalid_argument);
+  params.along_track_samples = 4;
+  EXPECT_THROW({ LineRenderer bad(scene, params); }, lf::InputError);
+  params.along_track_samples = 5;
   params.gsd_mm = 0.0;
   EXPECT_THROW({ LineRenderer bad(scene, params); }, lf::InputError);
 }

@@ -40,7 +40,7 @@ TEST(SceneGenerators, BlockInsideAndOutside) {
   EXPECT_EQ(block_height_mm(g, 30.0, 15.1), 0.0);
 }
 
-// The lego.yaml structure: x 15-63, first step 16 mm (studs at x 19, 27), second 32 mm (studs at
+// A lego structure at x 15-63, first step 16 mm (studs at x 19, 27), second 32 mm (studs at
 // x 35, 43, 51, 59), 32 mm wide centred on y = 0 (studs at y -12, -4, 4, 12).
 LegoGenerator thesis_lego() {
   LegoGenerator g;

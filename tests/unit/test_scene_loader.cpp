@@ -231,10 +231,10 @@ TEST(SceneLoader, VeinsCoverPartOfTheStoneWithSoftEdges) {
 
 TEST(SceneLoader, SpecularPatchAndLamp) {
   const Scene s = load_scene((kScenes / "specular.yaml").string());
-  EXPECT_EQ(s.specular_at(16.0, 0.0), 1.0);
+  EXPECT_EQ(s.specular_at(28.0, 0.0), 1.0);
   EXPECT_EQ(s.specular_at(5.0, 0.0), 0.0);
-  EXPECT_NEAR(s.lamp_irradiance_at(30.0, 0.0), 5.0, 1e-9);
-  EXPECT_NEAR(s.lamp_irradiance_at(34.0, 0.0), 5.0 * std::exp(-2.0), 1e-9);  // at the 1/e^2 radius
+  EXPECT_NEAR(s.lamp_irradiance_at(44.0, 0.0), 5.0, 1e-9);
+  EXPECT_NEAR(s.lamp_irradiance_at(48.0, 0.0), 5.0 * std::exp(-2.0), 1e-9);  // at the 1/e^2 radius
   EXPECT_NEAR(s.lamp_irradiance_at(0.0, 0.0), 0.0, 1e-9);
 }
 

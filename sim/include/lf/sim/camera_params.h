@@ -28,6 +28,10 @@ struct CameraParams {
   double along_track_factor = 0.5;
   /// Scan distance between consecutive lines: 2.1 mm/s (normal speed) * 30 ms.
   double line_pitch_mm = 0.063;
+  /// Scene samples per pixel for the along-track PSF: 5, 3 (Gauss-Hermite rules, both exact for
+  /// the PSF's variance) or 1 (no along-track blur). Each sample is a Scene::surface_at call, the
+  /// main cost of a line on a textured scene, so 3 or 1 trade fidelity for speed.
+  int along_track_samples = 5;
   double frame_period_s = 0.030;
 
   double full_scale_dn = 65535.0;
@@ -72,6 +76,10 @@ inline void validate(const CameraParams& params) {
   if (!(params.sigma0_px >= 0.0)) fail("sigma0_px must be >= 0");
   if (!(params.along_track_factor >= 0.0)) fail("along_track_factor must be >= 0");
   if (!(params.line_pitch_mm > 0.0)) fail("line_pitch_mm must be > 0");
+  if (params.along_track_samples != 1 && params.along_track_samples != 3 &&
+      params.along_track_samples != 5) {
+    fail("along_track_samples must be 1, 3 or 5");
+  }
   if (!(params.frame_period_s > 0.0)) fail("frame_period_s must be > 0");
   if (!(params.full_scale_dn > 0.0 && params.full_scale_dn <= 65535.0)) {
     fail("full_scale_dn must be in (0, 65535] (uint16 samples)");

@@ -15,6 +15,21 @@ struct LineRecord {
   bool in_dof = false;       ///< defocus_mm <= depth of field on the track pixel
   double in_dof_line = 0.0;  ///< fraction of the line's pixels within the depth of field
   double max_defocus_line_mm = 0.0;
+  double rms_defocus_line_mm = 0.0;  ///< RMS |surface - focal plane| over the line's pixels
+  /// Along-track displacement of the line of sight by vibration, in pixels (0 until a vibration
+  /// model sets it); line_defocus.h says how the distortion below combines it.
+  double line_of_sight_offset_px = 0.0;
+  double rms_distortion_px = 0.0;  ///< image displacement over the line's pixels (line_defocus.h)
+  double max_distortion_px = 0.0;
+  /// Focus measure of the line (focus_measure.h) as rendered and rendered all in focus, in DN^2;
+  /// both 0 when the run does not measure sharpness.
+  double sharpness = 0.0;
+  double sharpness_in_focus = 0.0;
+  /// The laser's newest output when the line was taken (NaN while it reports no measurement) and
+  /// the noise-free distance along its centre ray: their difference is the sensor's error.
+  double laser_mm = 0.0;
+  double laser_true_mm = 0.0;
+  double z_stage_mm = 0.0;  ///< camera height change since the start (true, up positive)
 };
 
 /// Receives each line as it is captured; bil is empty when no cube is rendered.

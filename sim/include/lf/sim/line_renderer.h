@@ -21,6 +21,9 @@ struct LineScene {
   /// Reflectance 0..1 of each material at each band: [material][band], indexed by SurfacePoint.
   std::vector<std::vector<float>> material_reflectance;
   double track_y_mm = 0.0;  ///< world y of the camera line's centre pixel
+  /// When set, heights are read from it directly (the hot path of every simulated line) rather
+  /// than through height_mm.
+  const HeightField* height_field = nullptr;
 };
 
 /// Views a Scene as a LineScene. The scene is referenced, not copied: it must outlive the result.

@@ -6,6 +6,7 @@
 #include "lf/sim/camera_params.h"
 #include "lf/sim/laser_model.h"
 #include "lf/sim/stage_model.h"
+#include "lf/sim/vibration_model.h"
 
 namespace lf::sim {
 
@@ -20,6 +21,7 @@ struct RigConfig {
   StageParams z = default_z_stage();
   LaserParams laser;
   CameraParams camera;
+  VibrationParams vibration;
   TimingParams timing;
   /// Focal plane height at the start relative to the surface under the camera line (0: the
   /// initial focusing put the first line in focus).

@@ -100,8 +100,15 @@ struct StoneGenerator {
   std::uint64_t seed = 1;
 };
 
+/// `profile`: a measured height profile along x (for example rebuilt from a run's laser samples
+/// by `linefocus replay --to-scene`): (x mm, height mm) points joined by straight lines, held at
+/// the end values outside them, the same for every y.
+struct ProfileGenerator {
+  std::vector<std::pair<double, double>> points_x_mm_height_mm;  ///< >= 2, x increasing
+};
+
 using HeightGenerator = std::variant<FlatGenerator, PlaneGenerator, BlockGenerator, LegoGenerator,
-                                     ArmGenerator, StoneGenerator>;
+                                     ArmGenerator, StoneGenerator, ProfileGenerator>;
 
 double flat_height_mm(const FlatGenerator& g, double x_mm, double y_mm);
 double plane_height_mm(const PlaneGenerator& g, double x_mm, double y_mm);
@@ -109,6 +116,7 @@ double block_height_mm(const BlockGenerator& g, double x_mm, double y_mm);
 double lego_height_mm(const LegoGenerator& g, double x_mm, double y_mm);
 double arm_height_mm(const ArmGenerator& g, double x_mm, double y_mm);
 double stone_height_mm(const StoneGenerator& g, double x_mm, double y_mm);
+double profile_height_mm(const ProfileGenerator& g, double x_mm, double y_mm);
 /// Dispatches to the generator held by the variant.
 double generator_height_mm(const HeightGenerator& g, double x_mm, double y_mm);
 

@@ -10,6 +10,7 @@
 #include "lf/sim/line_record.h"
 #include "lf/sim/rig_config.h"
 #include "lf/sim/scene.h"
+#include "lf/sim/z_driver.h"
 
 namespace lf::sim {
 
@@ -29,11 +30,15 @@ class SimHarness {
  public:
   SimHarness(const Scene& scene, const RigConfig& rig, const SimParams& sim);
   RunResult run(Session& session, LineSink* lines, const ProgressFn& progress = {});
+  /// Lets driver command the Z stage while the camera captures (the oracle); null for none. The
+  /// driver must outlive run().
+  void set_z_driver(ZDriver* driver) { z_driver_ = driver; }
 
  private:
   const Scene& scene_;
   RigConfig rig_;
   SimParams sim_;
+  ZDriver* z_driver_ = nullptr;
 };
 
 }  // namespace lf::sim

@@ -21,6 +21,13 @@ struct StageParams {
   std::int64_t start_counts = 1000000;  ///< the thesis sets every position to 1000000 at start
   std::int64_t limit_low_counts = 0;
   std::int64_t limit_high_counts = 2000000;
+  /// Above this setting the motor slips: the counter keeps counting but the stage moves this
+  /// fraction less ("above 1000 makes z-stage occasionally slip and lose track of position").
+  std::int64_t slip_above_setting = 1000;
+  double slip_fraction = 0.03;
+  /// Settings up to this run in 1/8-microstep mode, above in full-step mode (8SMC1 divisor rule);
+  /// full-step mode is what makes the camera vibrate.
+  std::int64_t microstep_max_setting = 600;
 };
 
 class StageModel final : public Axis {
@@ -36,9 +43,13 @@ class StageModel final : public Axis {
 
   /// Counts moved per second at a speed setting (the mapping a velocity calibration discovers).
   double speed_counts_per_s(std::int64_t setting) const;
+  /// The step counter: what the controller is told.
   double position_counts() const { return position_counts_; }
+  /// Counts the motor really moved (differs from the counter once it has slipped).
+  double physical_counts() const { return position_counts_ - lost_counts_; }
   /// True travel from the start position in mm (positive towards higher counts).
   double travel_mm() const;
+  bool full_step_mode() const { return speed_setting_ > params_.microstep_max_setting; }
   double velocity_mm_s() const;  ///< signed, towards higher counts
   double acceleration_mm_s2() const { return last_accel_mm_s2_; }
   bool moving() const { return mode_ != Mode::kIdle; }
@@ -64,6 +75,7 @@ class StageModel final : public Axis {
   std::optional<double> pending_target_;
   std::int64_t speed_setting_ = 100;
   bool limit_low_ = false, limit_high_ = false;
+  double lost_counts_ = 0.0;
 };
 
 }  // namespace lf::sim

@@ -1,0 +1,15 @@
+#pragma once
+#include <string>
+
+#include "run_config.h"
+
+namespace lf::app {
+
+/// Reads a run's config.yaml (the text resolved_config_yaml writes) back into a RunConfig. The
+/// top-level `scene`, `speed` (a preset, applied before the other keys) and `controller_policy`
+/// are special; every other leaf is a dotted key set through apply_setting, so ranges and types
+/// are checked exactly as for --set. Strict: an unknown or duplicate key, a list or a bad value
+/// throws lf::InputError "<file>:<line>: <key>: <problem>". Keys left out keep their defaults.
+RunConfig load_run_config(const std::string& config_yaml_path);
+
+}  // namespace lf::app

@@ -1,0 +1,201 @@
+#include "thesis_log_files.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <type_traits>
+
+#include "lf/core/input_error.h"
+
+namespace lf::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CsvRow {
+  int line = 0;  ///< 1-based line in the file
+  std::map<std::string, std::string> fields;
+};
+
+/// Fields of one line; quoted fields may hold commas and doubled quotes.
+std::vector<std::string> split_line(const std::string& line, const std::string& where) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        out.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else if (c != '\r') {
+      out.back() += c;
+    }
+  }
+  if (quoted) throw InputError(where + ": unterminated quoted field");
+  return out;
+}
+
+std::vector<CsvRow> read_csv(const fs::path& path, const std::vector<std::string>& required) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open");
+  std::string text;
+  if (!std::getline(in, text)) throw InputError(path.string() + ":1: empty file (no header)");
+  const auto header = split_line(text, path.string() + ":1");
+  for (const auto& col : required) {
+    if (std::find(header.begin(), header.end(), col) == header.end()) {
+      throw InputError(path.string() + ":1: missing column '" + col + "'");
+    }
+  }
+  std::vector<CsvRow> rows;
+  for (int line = 2; std::getline(in, text); ++line) {
+    if (text.empty() || text == "\r") continue;
+    const std::string where = path.string() + ":" + std::to_string(line);
+    const auto f = split_line(text, where);
+    if (f.size() != header.size()) {
+      throw InputError(where + ": " + std::to_string(f.size()) + " fields, the header has " +
+                       std::to_string(header.size()));
+    }
+    CsvRow row{line, {}};
+    for (std::size_t i = 0; i < f.size(); ++i) row.fields[header[i]] = f[i];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string where(const fs::path& path, const CsvRow& row, const std::string& col) {
+  return path.string() + ":" + std::to_string(row.line) + ": " + col;
+}
+
+template <typename T>
+std::optional<T> optional_number(const fs::path& path, const CsvRow& row, const std::string& col) {
+  const std::string& s = row.fields.at(col);
+  if (s.empty()) return std::nullopt;
+  T v{};
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  bool ok = r.ec == std::errc() && r.ptr == s.data() + s.size();
+  if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(v);
+  if (!ok) throw InputError(where(path, row, col) + ": '" + s + "' is not a number");
+  return v;
+}
+
+template <typename T>
+T number(const fs::path& path, const CsvRow& row, const std::string& col) {
+  const auto v = optional_number<T>(path, row, col);
+  if (!v) throw InputError(where(path, row, col) + ": empty");
+  return *v;
+}
+
+fs::path sibling(const fs::path& prefix, const std::string& suffix) {
+  return prefix.parent_path() / (prefix.filename().string() + suffix);
+}
+
+}  // namespace
+
+bool is_thesis_run(const fs::path& prefix) {
+  std::error_code ec;
+  return fs::is_regular_file(sibling(prefix, "_calibration.csv"), ec);
+}
+
+std::vector<std::string> thesis_runs_in(const fs::path& dir) {
+  std::vector<std::string> runs;
+  std::error_code ec;
+  const std::string suffix = "_calibration.csv";
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > suffix.size() && name.ends_with(suffix) && !name.starts_with("audit")) {
+      runs.push_back(name.substr(0, name.size() - suffix.size()));
+    }
+  }
+  // By object, the normal-speed run first (the order they ran in and the README's).
+  auto key = [](const std::string& run) {
+    const auto us = run.rfind('_');
+    const std::string speed = us == std::string::npos ? "" : run.substr(us + 1);
+    return std::pair(run.substr(0, us), speed == "normal" ? 0 : speed == "high" ? 1 : 2);
+  };
+  std::sort(runs.begin(), runs.end(),
+            [&](const std::string& a, const std::string& b) { return key(a) < key(b); });
+  return runs;
+}
+
+ThesisRunLog read_thesis_run(const fs::path& prefix) {
+  ThesisRunLog log;
+  log.name = prefix.filename().string();
+  const auto us = log.name.rfind('_');
+  log.object = us == std::string::npos ? log.name : log.name.substr(0, us);
+  log.speed = us == std::string::npos ? "" : log.name.substr(us + 1);
+  if (log.speed != "normal" && log.speed != "high") {
+    throw InputError(prefix.string() + ": a thesis run is named <object>_normal or <object>_high");
+  }
+
+  const fs::path cal = sibling(prefix, "_calibration.csv");
+  for (const auto& row :
+       read_csv(cal, {"index", "displacement_mm", "zstage_steps", "raw_count", "flag"})) {
+    ThesisCalibrationRow r;
+    r.index = number<int>(cal, row, "index");
+    r.displacement_mm = number<double>(cal, row, "displacement_mm");
+    r.zstage_steps = number<std::int64_t>(cal, row, "zstage_steps");
+    r.raw_count = number<int>(cal, row, "raw_count");
+    r.flag = row.fields.at("flag");
+    log.calibration.push_back(r);
+  }
+
+  const fs::path ref = sibling(prefix, "_refocus.csv");
+  for (const auto& row : read_csv(ref, {"index", "x_mm", "adjust_mm", "velocity", "flag"})) {
+    ThesisRefocusRow r;
+    r.index = number<int>(ref, row, "index");
+    r.x_mm = optional_number<double>(ref, row, "x_mm");
+    r.adjust_mm = optional_number<double>(ref, row, "adjust_mm");
+    r.velocity = optional_number<std::int64_t>(ref, row, "velocity");
+    r.flag = row.fields.at("flag");
+    // Without the audit: clean rows only (fixed rows may have used the law).
+    r.testable = r.flag.empty() && r.adjust_mm && r.velocity;
+    log.refocus.push_back(r);
+  }
+  log.testable_from = "clean rows (no audit_refocus.csv)";
+
+  const fs::path dir = prefix.parent_path();
+  std::error_code ec;
+  const fs::path audit = dir / "audit_refocus.csv";
+  if (fs::is_regular_file(audit, ec)) {
+    std::map<int, bool> testable;
+    for (const auto& row : read_csv(audit, {"run", "index", "testable"})) {
+      if (row.fields.at("run") != log.name) continue;
+      const std::string& t = row.fields.at("testable");
+      if (t != "True" && t != "False") {
+        throw InputError(where(audit, row, "testable") + ": expected True or False, got '" + t +
+                         "'");
+      }
+      testable[number<int>(audit, row, "index")] = t == "True";
+    }
+    if (!testable.empty()) {
+      for (auto& r : log.refocus) {
+        const auto it = testable.find(r.index);
+        r.testable = it != testable.end() && it->second && r.adjust_mm && r.velocity;
+      }
+      log.testable_from = "audit_refocus.csv";
+    }
+  }
+  const fs::path summary = dir / "summary.csv";
+  if (fs::is_regular_file(summary, ec)) {
+    for (const auto& row : read_csv(summary, {"run", "printed_zsteps_per_mm"})) {
+      if (row.fields.at("run") == log.name) {
+        log.printed_z_steps_per_mm = number<int>(summary, row, "printed_zsteps_per_mm");
+      }
+    }
+  }
+  if (log.calibration.empty()) throw InputError(cal.string() + ": no rows");
+  return log;
+}
+
+}  // namespace lf::app

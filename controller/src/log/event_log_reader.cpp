@@ -1,0 +1,302 @@
+#include "lf/log/event_log_reader.h"
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "lf/core/input_error.h"
+#include "lf/log/json_value.h"
+
+namespace lf {
+namespace {
+
+using json::Value;
+using Kind = json::Value::Kind;
+
+// The writer's names (event_format.cpp); the round-trip test keeps the two in step.
+constexpr std::array<std::string_view, 4> kAxisCommandNames = {"move_abs", "move_rel", "set_speed",
+                                                               "stop"};
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem) {
+  throw InputError(path + ": " + problem);
+}
+
+/// The members of one JSON object, each to be taken once; what is left over is an unknown key.
+class Fields {
+ public:
+  Fields(const Value& v, std::string path) : path_(std::move(path)) {
+    if (!v.is(Kind::kObject))
+      fail(path_, "expected an object, got " + std::string(json::describe(v.kind)));
+    for (const auto& m : v.members) {
+      for (const auto* seen : members_) {
+        if (seen->first == m.first) fail(sub(m.first), "duplicate key");
+      }
+      members_.push_back(&m);
+    }
+    used_.assign(members_.size(), false);
+  }
+
+  std::string sub(std::string_view key) const {
+    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  }
+
+  const Value* maybe(std::string_view key) {
+    for (std::size_t i = 0; i < members_.size(); ++i) {
+      if (members_[i]->first == key) {
+        used_[i] = true;
+        return &members_[i]->second;
+      }
+    }
+    return nullptr;
+  }
+
+  const Value& need(std::string_view key) {
+    const Value* v = maybe(key);
+    if (!v) fail(sub(key), "missing key");
+    return *v;
+  }
+
+  /// Every member must have been taken.
+  void done() const {
+    for (std::size_t i = 0; i < members_.size(); ++i) {
+      if (!used_[i]) fail(sub(members_[i]->first), "unknown key");
+    }
+  }
+
+  std::int64_t int64(std::string_view key) {
+    try {
+      return json::to_int64(need(key));
+    } catch (const std::invalid_argument& e) {
+      fail(sub(key), e.what());
+    }
+  }
+  double number(std::string_view key) {
+    try {
+      return json::to_double(need(key));
+    } catch (const std::invalid_argument& e) {
+      fail(sub(key), e.what());
+    }
+  }
+  bool flag(std::string_view key) {
+    const Value& v = need(key);
+    if (!v.is(Kind::kNumber) || (v.text != "0" && v.text != "1")) {
+      fail(sub(key), "expected 0 or 1, got " +
+                         (v.is(Kind::kNumber) ? v.text : std::string(json::describe(v.kind))));
+    }
+    return v.text == "1";
+  }
+  std::string string(std::string_view key) {
+    const Value& v = need(key);
+    if (!v.is(Kind::kString))
+      fail(sub(key), "expected a string, got " + std::string(json::describe(v.kind)));
+    return v.text;
+  }
+  Time time(std::string_view key) { return Time(Duration(int64(key))); }
+
+  /// The index of `name` in `names`, or an error listing them.
+  template <typename Enum, std::size_t N>
+  Enum choice(std::string_view key, const std::array<std::string_view, N>& names) {
+    const std::string s = string(key);
+    for (std::size_t i = 0; i < N; ++i) {
+      if (names[i] == s) return static_cast<Enum>(i);
+    }
+    std::string known;
+    for (auto n : names) known += (known.empty() ? "" : ", ") + std::string(n);
+    fail(sub(key), "unknown value '" + s + "' (known: " + known + ")");
+  }
+
+ private:
+  std::string path_;
+  std::vector<const std::pair<std::string, Value>*> members_;
+  std::vector<bool> used_;
+};
+
+// Names of the contract's enums, in enum order, from the contract's own to_string.
+template <typename Enum, std::size_t N>
+std::array<std::string_view, N> enum_names() {
+  std::array<std::string_view, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = to_string(static_cast<Enum>(i));
+  return out;
+}
+
+Input parse_input(const Value& v) {
+  Fields f(v, "in");
+  const std::string type = f.string("type");
+  Input input;
+  if (type == "axis") {
+    AxisState s;
+    s.axis = f.choice<AxisId>("axis", enum_names<AxisId, 2>());
+    s.position_counts = f.int64("pos");
+    s.moving = f.flag("moving");
+    s.limit_low = f.flag("limit_low");
+    s.limit_high = f.flag("limit_high");
+    s.fault = f.flag("fault");
+    s.t_sample = f.time("t");
+    input = s;
+  } else if (type == "laser") {
+    DisplacementSample s;
+    s.distance_mm = f.number("mm");
+    s.status = f.choice<DistanceStatus>("status", enum_names<DistanceStatus, 4>());
+    s.t_sample = f.time("t");
+    s.t_arrival = f.time("t_arrival");
+    input = s;
+  } else if (type == "line") {
+    LineStats s;
+    s.line = f.int64("line");
+    s.sharpness = f.number("sharpness");
+    s.mean = f.number("mean");
+    s.t_sample = f.time("t");
+    input = s;
+  } else if (type == "tick") {
+    input = TimerTick{f.time("t")};
+  } else if (type == "operator") {
+    OperatorRequest r;
+    r.kind = f.choice<OperatorRequest::Kind>("request",
+                                             std::array<std::string_view, 2>{"start_scan", "stop"});
+    r.t = f.time("t");
+    input = r;
+  } else {
+    fail("in.type", "unknown input type '" + type + "' (known: axis, laser, line, tick, operator)");
+  }
+  f.done();
+  return input;
+}
+
+Command parse_command(const Value& v, const std::string& path) {
+  Fields f(v, path);
+  Command command;
+  if (f.maybe("camera")) {
+    command = CameraCommand{
+        f.choice<CameraCommand::Kind>("camera", std::array<std::string_view, 2>{"start", "stop"})};
+  } else {
+    AxisCommand c;
+    c.axis = f.choice<AxisId>("axis", enum_names<AxisId, 2>());
+    c.kind = f.choice<AxisCommand::Kind>("cmd", kAxisCommandNames);
+    c.value = f.int64("v");
+    command = c;
+  }
+  f.done();
+  return command;
+}
+
+Diagnostic parse_diagnostic(const Value& v, const std::string& path) {
+  if (!v.is(Kind::kObject))
+    fail(path, "expected an object, got " + std::string(json::describe(v.kind)));
+  // {"name":..., <key>:<number>..., "text":...}: the values keep their order; a value may even be
+  // called "text" (a number), the text itself is the string.
+  if (v.members.empty() || v.members.front().first != "name" ||
+      !v.members.front().second.is(Kind::kString)) {
+    fail(path + ".name", "a diagnostic starts with its name (a string)");
+  }
+  Diagnostic d;
+  d.name = v.members.front().second.text;
+  bool have_text = false;
+  for (std::size_t i = 1; i < v.members.size(); ++i) {
+    const auto& [key, value] = v.members[i];
+    const std::string p = path + "." + key;
+    if (have_text) fail(p, "nothing may follow the diagnostic's text");
+    if (key == "text" && value.is(Kind::kString)) {
+      d.text = value.text;
+      have_text = true;
+      continue;
+    }
+    try {
+      d.values.emplace_back(key, json::to_double(value));
+    } catch (const std::invalid_argument& e) {
+      fail(p, e.what());
+    }
+  }
+  return d;
+}
+
+Output parse_output(const Value& v) {
+  Fields f(v, "out");
+  Output out;
+  out.state = f.choice<ControllerState>("state", enum_names<ControllerState, 5>());
+  if (f.maybe("wake_at")) out.wake_at = f.time("wake_at");
+  if (const Value* list = f.maybe("commands")) {
+    if (!list->is(Kind::kArray)) fail("out.commands", "expected a list");
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
+      out.commands.push_back(
+          parse_command(list->items[i], "out.commands[" + std::to_string(i) + "]"));
+    }
+  }
+  if (const Value* list = f.maybe("diagnostics")) {
+    if (!list->is(Kind::kArray)) fail("out.diagnostics", "expected a list");
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
+      out.diagnostics.push_back(
+          parse_diagnostic(list->items[i], "out.diagnostics[" + std::to_string(i) + "]"));
+    }
+  }
+  f.done();
+  return out;
+}
+
+}  // namespace
+
+EventRecord parse_event_record(std::string_view line) {
+  Value root;
+  try {
+    root = json::parse(line);
+  } catch (const json::ParseError& e) {
+    throw InputError("column " + std::to_string(e.offset() + 1) + ": " + e.what());
+  }
+  Fields f(root, "");
+  EventRecord r;
+  try {
+    r.index = json::to_uint64(f.need("n"));
+  } catch (const std::invalid_argument& e) {
+    fail("n", e.what());
+  }
+  r.input = parse_input(f.need("in"));
+  r.output = parse_output(f.need("out"));
+  f.done();
+  return r;
+}
+
+EventLog parse_event_log(std::string_view text, const std::string& name_for_errors) {
+  EventLog log;
+  std::size_t start = 0;
+  std::size_t line_no = 0;
+  while (start < text.size()) {
+    ++line_no;
+    const std::size_t nl = text.find('\n', start);
+    const bool last_unterminated = nl == std::string_view::npos;
+    const std::string_view line =
+        text.substr(start, last_unterminated ? std::string_view::npos : nl - start);
+    start = last_unterminated ? text.size() : nl + 1;
+    const std::string where = name_for_errors + ":" + std::to_string(line_no) + ": ";
+    if (line.find_first_not_of(" \t\r") == std::string_view::npos) {
+      throw InputError(where + "empty line (every line is one record)");
+    }
+    EventRecord r;
+    try {
+      r = parse_event_record(line);
+    } catch (const InputError& e) {
+      if (last_unterminated) {
+        log.truncated_final_record =
+            where + "truncated final record, not replayed (" + e.what() + ")";
+        break;
+      }
+      throw InputError(where + e.what());
+    }
+    if (r.index != log.records.size()) {
+      throw InputError(where + "record n=" + std::to_string(r.index) +
+                       " out of sequence (expected n=" + std::to_string(log.records.size()) + ")");
+    }
+    log.records.push_back(std::move(r));
+  }
+  return log;
+}
+
+EventLog read_event_log(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the event log");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_event_log(text.str(), path);
+}
+
+}  // namespace lf

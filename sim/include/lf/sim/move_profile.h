@@ -1,0 +1,40 @@
+#pragma once
+// A rest-to-rest stage move in closed form, as StageModel runs one: accelerate at accel_mm_s2 to
+// the cruise speed, cruise, decelerate at decel_mm_s2 to stop on the target; a move too short to
+// reach the cruise speed is triangular. The oracle plans with it.
+
+namespace lf::sim {
+
+class MoveProfile {
+ public:
+  /// distance_mm >= 0 (direction is the caller's), cruise and rates > 0.
+  MoveProfile(double distance_mm, double cruise_mm_s, double accel_mm_s2, double decel_mm_s2);
+
+  double duration_s() const { return t_stop_s_; }
+  double peak_speed_mm_s() const { return peak_mm_s_; }
+  /// Distance covered t_s after the start: 0 before it, distance_mm after the end.
+  double position_mm(double t_s) const {
+    if (t_s <= 0.0) return 0.0;
+    if (t_s < t_cruise_s_) return 0.5 * accel_ * t_s * t_s;
+    if (t_s < t_brake_s_) return accel_distance_mm_ + peak_mm_s_ * (t_s - t_cruise_s_);
+    if (t_s < t_stop_s_) {
+      const double left_s = t_stop_s_ - t_s;
+      return distance_mm_ - 0.5 * decel_ * left_s * left_s;
+    }
+    return distance_mm_;
+  }
+
+  /// Time a move of distance_mm takes at this cruise speed.
+  static double duration_s(double distance_mm, double cruise_mm_s, double accel_mm_s2,
+                           double decel_mm_s2);
+
+ private:
+  double distance_mm_, accel_, decel_;
+  double peak_mm_s_ = 0.0;
+  double accel_distance_mm_ = 0.0;
+  double t_cruise_s_ = 0.0;  ///< end of the acceleration
+  double t_brake_s_ = 0.0;   ///< start of the deceleration
+  double t_stop_s_ = 0.0;
+};
+
+}  // namespace lf::sim

@@ -1,0 +1,77 @@
+#pragma once
+// The oracle ("--controller oracle"): the physical limit of refocusing, which defines 100 % in a
+// comparison. Sim only, because it reads ground truth, and not a controller policy for the same
+// reason: the harness runs the `none` controller (same pre-run, X motion and camera lines as every
+// other run) and lets this driver command the Z stage during the scan.
+//
+// When the camera starts it predicts every line's time and position by running a copy of the X
+// stage with the harness's step, reads the exact surface height under each line's track pixel,
+// plans the Z trajectory (oracle_planner.h) and turns it into SetSpeed + MoveAbsolute commands in
+// counts with the twin's true counts/mm and speed mapping (fair for a physical limit). The
+// commands then go through the harness like a controller's: command latency, the stage's
+// acceleration, deceleration and speed-setting limits all apply.
+#include <cstdint>
+#include <vector>
+
+#include "lf/sim/oracle_planner.h"
+#include "lf/sim/rig_config.h"
+#include "lf/sim/scene.h"
+#include "lf/sim/z_driver.h"
+
+namespace lf::sim {
+
+struct OracleOptions {
+  /// The speed settings the stage may be given: the controller's range (ControllerConfig).
+  std::int64_t setting_min = 50;
+  std::int64_t setting_max = 1000;
+  bool no_vibration_artifacts = false;  ///< see OracleParams
+  double knot_period_s = 0.1;
+  double z_step_mm = 0.05;
+};
+
+class OracleDriver final : public ZDriver {
+ public:
+  /// scan_length_mm: where the controller ends the scan (lines are planned a little past it).
+  /// The scene must outlive the driver.
+  OracleDriver(const Scene& scene, const RigConfig& rig, const SimParams& sim,
+               double scan_length_mm, const OracleOptions& options);
+
+  void start(double t_s, const StageModel& x, const StageModel& z, double z_focal_mm) override;
+  void step(double t_s, Output& out) override;
+
+  const OraclePlan& plan() const { return plan_; }
+  /// Lines planned for, and how many of them the plan leaves out of the DOF when its commands are
+  /// replayed through a copy of the Z stage (the planner's closed form checked against the model).
+  std::int64_t planned_lines() const { return static_cast<std::int64_t>(lines_.size()); }
+  std::int64_t replayed_out_of_dof_lines() const { return replayed_out_of_dof_; }
+
+ private:
+  struct StepCommand {
+    std::int64_t issue_step = 0;
+    std::int64_t setting = 0;
+    std::int64_t target_counts = 0;
+    double adjust_mm = 0.0;  ///< target focal height minus the previous one (up positive)
+  };
+  std::int64_t step_of(double t_s) const;
+  double scan_x_at(std::int64_t step) const;
+  std::int64_t replay(StageModel z, double z_focal_mm) const;
+
+  const Scene& scene_;
+  RigConfig rig_;
+  SimParams sim_;
+  double scan_length_mm_;
+  OracleOptions options_;
+  std::int64_t start_step_ = 0;  ///< harness step at which the camera started
+  std::int64_t latency_steps_ = 1;
+  std::vector<OracleLine> lines_;
+  std::vector<std::int64_t> line_steps_;
+  std::vector<double> line_x_mm_;  ///< scan position of each line
+  OraclePlan plan_;
+  std::vector<StepCommand> commands_;
+  std::size_t next_ = 0;
+  std::int64_t replayed_out_of_dof_ = 0;
+  Diagnostic plan_diagnostic_;
+  bool plan_reported_ = false;
+};
+
+}  // namespace lf::sim

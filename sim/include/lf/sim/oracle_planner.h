@@ -1,0 +1,92 @@
+#pragma once
+// The physical limit of refocusing: the Z trajectory a clairvoyant controller that knows the exact
+// surface would command under the stage's real limits. Pure: the oracle driver gives it the camera
+// lines (time, true surface height on the track) and the Z stage's kinematics.
+//
+// Objective, in this order: most lines with the track pixel inside the depth of field, then the
+// least sum of squared track defocus (the lowest RMS).
+//
+// Method: dynamic programming over rest states. The Z stage (StageModel, the 8SMC1) can only run
+// rest-to-rest trapezoids: a command during a move stops the motor and pauses, and a speed change
+// needs a new command. A trajectory is therefore a chain of complete moves, each starting from rest
+// at the speed of one integer setting. The planner discretises the start of a move to knots every
+// knot_period_s and the rest heights to a z_step_mm grid, and searches, backwards from the end of
+// the scan, the best chain over:
+// - hold: stay at rest until the next knot;
+// - move: start at a knot, arrive at a later knot (1..max_move_s ahead) at the surface height there
+//   plus one of nine offsets (0, +-1/4, +-1/2, +-3/4, +-0.95 dof), at the slowest setting that
+//   arrives in time (the trapezoid closest to a straight line between the two rest states);
+//   and for each offset also the earliest knot the fastest allowed setting reaches.
+// A hold followed by the fastest move places a step anywhere on the knot grid, which is what the
+// step problem needs: the out-of-focus stretch of an unavoidable miss is as short as the fastest
+// move allows and, through the RMS term, centred on the step.
+//
+// How close to the true limit: the result is exactly optimal within that family (every chain of
+// complete moves whose starts lie on the knot grid, whose rest heights lie on the z grid and whose
+// targets are surface + offset), scored on the real camera line times. It leaves out: interrupting
+// a running move (in the stage model that stops instantly, an artefact a physical limit must not
+// exploit, and the restart pause makes it worse than a complete move in practice); move starts
+// between knots (costs at most one knot period of placement, ~0.2 mm of scan at normal speed);
+// and rest heights between grid points (0.05 mm at the default step, far inside the 2.5 mm DOF).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace lf::sim {
+
+/// One camera line: when it is taken (s from the start of planning) and the true surface height
+/// under its track pixel.
+struct OracleLine {
+  double t_s = 0.0;
+  double surface_mm = 0.0;
+};
+
+/// The Z stage as the planner sees it, in focal-plane heights (world z, up).
+struct OracleStage {
+  double z0_mm = 0.0;  ///< focal plane at t = 0, stage at rest
+  double accel_mm_s2 = 5.0;
+  double decel_mm_s2 = 10.0;
+  std::int64_t setting_min = 50;
+  /// Cruise speed of settings setting_min, setting_min + 1, ...: non-decreasing.
+  std::vector<double> speed_mm_s;
+  double z_min_mm = -1e9;  ///< focal heights the stage's travel allows
+  double z_max_mm = 1e9;
+};
+
+struct OracleParams {
+  double dof_mm = 2.5;
+  double knot_period_s = 0.1;
+  double z_step_mm = 0.05;
+  double first_move_s = 0.0;      ///< no move starts before this (the command latency)
+  double settle_margin_s = 0.01;  ///< a move ends this long before the next may start
+  double max_move_s = 8.0;
+  /// Keep vibration below the visible threshold: no move longer than vibration_free_move_mm at a
+  /// setting above vibration_above_setting (full-step mode). Thesis 5.6.6: adjustments over
+  /// 5.4-7.1 mm at settings above 600 gave visible artifacts, smaller or slower ones did not.
+  bool no_vibration_artifacts = false;
+  std::int64_t vibration_above_setting = 600;
+  double vibration_free_move_mm = 5.0;
+};
+
+/// A complete move: it starts from rest at start_s and ends at rest on target_mm.
+struct OracleMove {
+  double start_s = 0.0;
+  std::int64_t setting = 0;
+  double target_mm = 0.0;
+};
+
+struct OraclePlan {
+  std::vector<OracleMove> moves;      ///< in time order, each over before the next starts
+  std::int64_t out_of_dof_lines = 0;  ///< on the lines planned for
+  double sum_sq_defocus_mm2 = 0.0;
+};
+
+/// Lines must be in time order. Throws std::invalid_argument on an empty speed table or bad
+/// params.
+OraclePlan plan_oracle(std::span<const OracleLine> lines, const OracleStage& stage,
+                       const OracleParams& params);
+
+/// Focal height at t_s under a plan, from the same closed-form moves the planner scores.
+double planned_focal_mm(const OraclePlan& plan, const OracleStage& stage, double t_s);
+
+}  // namespace lf::sim

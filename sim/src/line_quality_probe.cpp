@@ -1,0 +1,87 @@
+#include "lf/sim/line_quality_probe.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "lf/sim/line_defocus.h"
+
+namespace lf::sim {
+namespace {
+
+CameraParams one_band(CameraParams camera) {
+  camera.bands = 1;
+  camera.wavelength_min_nm = LineQualityProbe::kBandNm;
+  camera.wavelength_max_nm = LineQualityProbe::kBandNm;
+  return camera;
+}
+
+// A stream of its own, so that measuring sharpness or not leaves the harness's draws alone.
+std::mt19937_64 probe_stream(std::uint64_t seed) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    std::uint32_t{0x5a4e}};
+  return std::mt19937_64(seq);
+}
+
+}  // namespace
+
+LineQualityProbe::LineQualityProbe(const Scene& scene, const CameraParams& camera,
+                                   bool measure_sharpness, std::uint64_t seed, LineSink* next)
+    : scene_(scene),
+      camera_(camera),
+      measure_sharpness_(measure_sharpness),
+      band_(scene, one_band(camera)),
+      rng_(probe_stream(seed)),
+      next_(next) {
+  const auto pixels = static_cast<std::size_t>(camera.pixels);
+  surface_mm_.resize(pixels);
+  zero_dz_mm_.assign(pixels, 0.0f);
+  reflectance_.resize(pixels);
+  line_.resize(pixels);
+  line_in_focus_.resize(pixels);
+}
+
+void LineQualityProbe::on_line(const LineRecord& record, std::span<const std::uint16_t> bil) {
+  LineRecord r = record;
+  const double x_world_mm = scene_.scan_start_x_mm + record.x_mm;
+  // The camera sees the ground its (vibrating) line of sight points at; the all-in-focus ideal
+  // is the nominal line.
+  const double seen_x_mm = x_world_mm + record.line_of_sight_offset_px * camera_.gsd_mm;
+  band_.surface_heights(seen_x_mm, surface_mm_);
+  const LineDefocus d =
+      measure_line_defocus(surface_mm_, record.z_focal_mm, camera_, record.line_of_sight_offset_px);
+  r.in_dof_line = d.in_dof_fraction;
+  r.max_defocus_line_mm = d.max_defocus_mm;
+  r.rms_defocus_line_mm = d.rms_defocus_mm;
+  r.rms_distortion_px = d.rms_distortion_px;
+  r.max_distortion_px = d.max_distortion_px;
+  if (measure_sharpness_) {
+    std::mt19937_64 same_noise = rng_;
+    band_.render(seen_x_mm, record.z_focal_mm, surface_mm_, rng_, line_);
+    band_.sample_reflectance(x_world_mm, zero_dz_mm_, reflectance_);
+    band_.expose(zero_dz_mm_, reflectance_, same_noise, line_in_focus_);
+    r.sharpness = as_rendered_.add_line(line_);
+    r.sharpness_in_focus = in_focus_.add_line(line_in_focus_);
+    image_.insert(image_.end(), line_.begin(), line_.end());
+  }
+  ++lines_;
+  if (next_) next_->on_line(r, bil);
+}
+
+void LineQualityProbe::write_band_png(const std::string& path) const {
+  if (!measure_sharpness_ || lines_ == 0) {
+    throw std::runtime_error(path + ": no band image (sharpness not measured or no lines)");
+  }
+  // OpenCV only reads the buffer here; the Mat header needs a non-const pointer.
+  const cv::Mat image(static_cast<int>(lines_), camera_.pixels, CV_16UC1,
+                      const_cast<std::uint16_t*>(image_.data()));
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, image);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!ok) throw std::runtime_error(path + ": cannot write PNG");
+}
+
+}  // namespace lf::sim

@@ -1,0 +1,170 @@
+#include "lf/sim/oracle_driver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <utility>
+
+namespace lf::sim {
+namespace {
+
+// Lines are planned until this long after the camera line passes the scan length: the controller
+// stops the scan at its next tick after that, plus the command latency.
+constexpr double kPlanPastEndS = 0.5;
+// The planner keeps targets this far inside the Z travel.
+constexpr double kTravelMarginMm = 1.0;
+
+}  // namespace
+
+OracleDriver::OracleDriver(const Scene& scene, const RigConfig& rig, const SimParams& sim,
+                           double scan_length_mm, const OracleOptions& options)
+    : scene_(scene), rig_(rig), sim_(sim), scan_length_mm_(scan_length_mm), options_(options) {}
+
+std::int64_t OracleDriver::step_of(double t_s) const { return std::llround(t_s / sim_.dt_s); }
+
+double OracleDriver::scan_x_at(std::int64_t step) const {
+  const auto it = std::upper_bound(line_steps_.begin(), line_steps_.end(), step);
+  if (it == line_steps_.begin()) return line_x_mm_.empty() ? 0.0 : line_x_mm_.front();
+  return line_x_mm_[static_cast<std::size_t>(it - line_steps_.begin()) - 1];
+}
+
+void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& z_now,
+                         double z_focal_mm) {
+  // The harness's clock: step n is at time_from_seconds(n * dt).
+  auto time_at = [&](std::int64_t n) { return time_from_seconds(static_cast<double>(n) * sim_.dt_s); };
+  const std::int64_t n0 = step_of(t_s);
+  start_step_ = n0;
+  const Duration latency = duration_from_seconds(rig_.timing.command_latency_s);
+  latency_steps_ = 1;
+  while (time_at(n0 + latency_steps_) < time_at(n0) + latency) ++latency_steps_;
+
+  // Every line the camera will take, as the harness takes it: X advances, then the lines due.
+  lines_.clear();
+  line_steps_.clear();
+  line_x_mm_.clear();
+  StageModel x = x_now;
+  const double t0_s = to_seconds(time_at(n0));
+  double end_s = std::numeric_limits<double>::infinity();
+  std::int64_t frame = 0;
+  for (std::int64_t n = n0;; ++n) {
+    x.advance(sim_.dt_s);
+    const double now_s = to_seconds(time_at(n));
+    const double scan_x_mm = -x.travel_mm();
+    while (t0_s + static_cast<double>(frame) * rig_.camera.frame_period_s <= now_s) {
+      const double x_world_mm = scene_.scan_start_x_mm + scan_x_mm;
+      lines_.push_back({now_s - t0_s, scene_.height_mm(x_world_mm, scene_.track_y_mm)});
+      line_steps_.push_back(n);
+      line_x_mm_.push_back(scan_x_mm);
+      ++frame;
+    }
+    if (scan_x_mm >= scan_length_mm_ && end_s > now_s) end_s = now_s;
+    if (now_s >= end_s + kPlanPastEndS || now_s - t0_s > sim_.max_time_s) break;
+  }
+
+  const double cpm = rig_.z.counts_per_mm;
+  OracleStage stage;
+  stage.z0_mm = z_focal_mm;
+  stage.accel_mm_s2 = rig_.z.accel_mm_s2;
+  stage.decel_mm_s2 = rig_.z.decel_mm_s2;
+  stage.setting_min = options_.setting_min;
+  for (std::int64_t s = options_.setting_min; s <= options_.setting_max; ++s) {
+    stage.speed_mm_s.push_back(z_now.speed_counts_per_s(s) / cpm);
+  }
+  // Higher counts move the camera down: z_focal = z0 - (counts - counts0) / cpm.
+  const double counts0 = z_now.position_counts();
+  stage.z_min_mm =
+      z_focal_mm - (static_cast<double>(rig_.z.limit_high_counts) - counts0) / cpm + kTravelMarginMm;
+  stage.z_max_mm =
+      z_focal_mm - (static_cast<double>(rig_.z.limit_low_counts) - counts0) / cpm - kTravelMarginMm;
+
+  OracleParams params;
+  params.dof_mm = rig_.camera.dof_mm;
+  params.knot_period_s = options_.knot_period_s;
+  params.z_step_mm = options_.z_step_mm;
+  params.first_move_s = static_cast<double>(latency_steps_) * sim_.dt_s;
+  params.no_vibration_artifacts = options_.no_vibration_artifacts;
+  plan_ = plan_oracle(lines_, stage, params);
+
+  // A command applied at step m moves the stage in that step's advance, so a move meant to start
+  // at start_s is applied one step after it and issued the latency before that.
+  commands_.clear();
+  next_ = 0;
+  double previous_mm = z_focal_mm;
+  for (const auto& m : plan_.moves) {
+    StepCommand c;
+    c.issue_step = n0 + std::llround(m.start_s / sim_.dt_s) + 1 - latency_steps_;
+    c.setting = m.setting;
+    c.target_counts = std::llround(counts0 + (z_focal_mm - m.target_mm) * cpm);
+    c.adjust_mm = m.target_mm - previous_mm;
+    previous_mm = m.target_mm;
+    commands_.push_back(c);
+  }
+  replayed_out_of_dof_ = replay(z_now, z_focal_mm);
+
+  plan_diagnostic_ = Diagnostic{};
+  plan_diagnostic_.name = "oracle_plan";
+  plan_diagnostic_.values = {
+      {"t_s", t_s},
+      {"lines", static_cast<double>(lines_.size())},
+      {"moves", static_cast<double>(plan_.moves.size())},
+      {"planned_out_of_dof_lines", static_cast<double>(plan_.out_of_dof_lines)},
+      {"replayed_out_of_dof_lines", static_cast<double>(replayed_out_of_dof_)},
+      {"planned_rms_defocus_mm",
+       lines_.empty() ? 0.0
+                      : std::sqrt(plan_.sum_sq_defocus_mm2 / static_cast<double>(lines_.size()))}};
+  plan_diagnostic_.text = "oracle: Z trajectory planned from the exact surface";
+  plan_reported_ = false;
+}
+
+std::int64_t OracleDriver::replay(StageModel z, double z_focal_mm) const {
+  if (line_steps_.empty()) return 0;
+  const double travel0_mm = z.travel_mm();
+  std::deque<std::pair<std::int64_t, AxisCommand>> pending;
+  std::size_t next = 0, line = 0;
+  std::int64_t misses = 0;
+  for (std::int64_t n = start_step_; line < line_steps_.size(); ++n) {
+    const Time now = time_from_seconds(static_cast<double>(n) * sim_.dt_s);
+    while (!pending.empty() && pending.front().first <= n) {
+      z.command(pending.front().second, now);
+      pending.pop_front();
+    }
+    while (next < commands_.size() && commands_[next].issue_step <= n) {
+      pending.emplace_back(n + latency_steps_, set_speed(AxisId::kZ, commands_[next].setting));
+      pending.emplace_back(n + latency_steps_,
+                           move_absolute(AxisId::kZ, commands_[next].target_counts));
+      ++next;
+    }
+    z.advance(sim_.dt_s);
+    while (line < line_steps_.size() && line_steps_[line] == n) {
+      const double focal_mm = z_focal_mm - (z.travel_mm() - travel0_mm);
+      misses += std::abs(focal_mm - lines_[line].surface_mm) > rig_.camera.dof_mm ? 1 : 0;
+      ++line;
+    }
+  }
+  return misses;
+}
+
+void OracleDriver::step(double t_s, Output& out) {
+  if (!plan_reported_) {
+    out.diagnostics.push_back(plan_diagnostic_);
+    plan_reported_ = true;
+  }
+  const std::int64_t n = step_of(t_s);
+  while (next_ < commands_.size() && commands_[next_].issue_step <= n) {
+    const StepCommand& c = commands_[next_++];
+    out.commands.push_back(set_speed(AxisId::kZ, c.setting));
+    out.commands.push_back(move_absolute(AxisId::kZ, c.target_counts));
+    Diagnostic d;
+    d.name = "refocus";
+    d.values = {{"t_s", t_s},
+                {"x_mm", scan_x_at(n)},
+                {"adjust_mm", c.adjust_mm},
+                {"speed_setting", static_cast<double>(c.setting)},
+                {"target_counts", static_cast<double>(c.target_counts)}};
+    d.text = "oracle";
+    out.diagnostics.push_back(std::move(d));
+  }
+}
+
+}  // namespace lf::sim

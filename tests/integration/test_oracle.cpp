@@ -1,0 +1,125 @@
+// The oracle through the whole twin (pre-run, harness, stage model, latency) on scenes whose best
+// focus is known by hand, and its place above the controllers on a thesis scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "lf/core/scan_controller.h"
+#include "lf/runtime/session.h"
+#include "lf/sim/line_quality_probe.h"
+#include "lf/sim/oracle_driver.h"
+#include "lf/sim/run_metrics.h"
+#include "lf/sim/scene.h"
+#include "lf/sim/sim_harness.h"
+#include "sim_run.h"
+
+namespace lf {
+namespace {
+
+struct OracleRun {
+  sim::RunResult result;
+  sim::RunMetrics metrics;
+  std::int64_t replayed_out_of_dof = 0;
+  std::int64_t out_of_dof = 0;
+  double first_out_mm = -1.0, last_out_mm = -1.0;  ///< scan positions of the out-of-DOF lines
+};
+
+OracleRun run_oracle(const sim::Scene& scene) {
+  ControllerConfig controller;
+  controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
+  controller.scan_length_mm = scene.scan_length_mm;
+  const sim::RigConfig rig;
+  sim::SimParams params;
+  params.render_cube = false;
+  ScanController c(controller);
+  Session session(c, nullptr);
+  struct Sink final : sim::LineSink {
+    sim::MetricsAccumulator acc;
+    std::int64_t out = 0;
+    double first_mm = -1.0, last_mm = -1.0;
+    void on_line(const sim::LineRecord& r, std::span<const std::uint16_t>) override {
+      acc.add(r);
+      if (r.in_dof) return;
+      ++out;
+      if (first_mm < 0) first_mm = r.x_mm;
+      last_mm = r.x_mm;
+    }
+  } sink;
+  sim::LineQualityProbe probe(scene, rig.camera, false, params.seed, &sink);
+  sim::OracleDriver oracle(scene, rig, params, controller.scan_length_mm, sim::OracleOptions{});
+  sim::SimHarness harness(scene, rig, params);
+  harness.set_z_driver(&oracle);
+  OracleRun run;
+  run.result = harness.run(session, &probe);
+  std::int64_t adjustments = 0;
+  for (const auto& d : run.result.diagnostics) adjustments += d.name == "refocus";
+  run.metrics = sink.acc.result(adjustments, run.result.max_z_speed_mm_s);
+  run.replayed_out_of_dof = oracle.replayed_out_of_dof_lines();
+  run.out_of_dof = sink.out;
+  run.first_out_mm = sink.first_mm;
+  run.last_out_mm = sink.last_mm;
+  return run;
+}
+
+sim::Scene scene_from(const std::string& height_yaml, double length_mm) {
+  const std::string yaml =
+      "description: test\nscan: {start_x_mm: 0, length_mm: " + std::to_string(length_mm) +
+      ", track_y_mm: 0}\ngrid: {mm_per_px: 0.1, x_range_mm: [-25, " +
+      std::to_string(length_mm + 25) + "], y_range_mm: [-45, 45]}\nheight: " + height_yaml +
+      "\nmaterials: [table]\nsurface: {base: table, texture: {amplitude: 0.05, correlation_mm: "
+      "1.0, seed: 1}}\n";
+  return sim::load_scene_from_string(yaml, "test.yaml");
+}
+
+// X at setting 150: 8.8 counts/s per setting unit over 631 counts/mm (rig_config.cpp).
+constexpr double kScanMmS = 150 * 8.8 / 631.0;
+
+TEST(Oracle, FollowsARampWithinTheZSpeedLimitEverywhere) {
+  // 10 mm rise per 21 mm of scan at 2.09 mm/s: Z must move 1.0 mm/s, well inside 0.39..5.66.
+  // The only error is the lag while Z speeds up from rest: at most v^2 / 2a = 0.1 mm.
+  const auto scene = scene_from(
+      "{generator: plane, start_x_mm: 0, height_at_start_mm: 20, rise_mm: 10, run_mm: 21}", 40);
+  const OracleRun run = run_oracle(scene);
+  ASSERT_EQ(run.result.final_state, ControllerState::kDone) << run.result.end_reason;
+  EXPECT_EQ(run.metrics.in_dof_track, 1.0);
+  EXPECT_LT(run.metrics.max_defocus_mm, 0.15);
+  EXPECT_LT(run.metrics.rms_defocus_mm, 0.1);
+}
+
+TEST(Oracle, CrossesAStepAtFullSpeedCentredOnIt) {
+  // A 9 mm block from x = 20: the focal plane must cross the 4 mm between the two DOF bands, at
+  // best at the stage's top speed V (setting 1000, 5.66 mm/s): (9 - 2 * 2.5) / V of scan time,
+  // kScanMmS * 4 / V = 1.48 mm of scan, centred on the edge for the least RMS.
+  const auto scene = scene_from(
+      "{generator: block, start_x_mm: 20, length_mm: 40, width_mm: 60, height_mm: 9}", 45);
+  const OracleRun run = run_oracle(scene);
+  ASSERT_EQ(run.result.final_state, ControllerState::kDone) << run.result.end_reason;
+  const double v_mm_s = (1000 + 22.1491) / 0.112218 / (1555 / std::cos(15 * M_PI / 180));
+  const double stretch_mm = kScanMmS * (9.0 - 5.0) / v_mm_s;
+  const double pitch_mm = kScanMmS * 0.030;
+  // The line on the edge itself sees a height between the two levels and may be in focus, so the
+  // stretch is measured from its first to its last out-of-focus line.
+  std::printf("step: out of focus from %.3f to %.3f mm (%lld lines), expected %.3f mm\n",
+              run.first_out_mm, run.last_out_mm, static_cast<long long>(run.out_of_dof),
+              stretch_mm);
+  EXPECT_NEAR(run.last_out_mm - run.first_out_mm + pitch_mm, stretch_mm, 0.2);
+  EXPECT_NEAR(0.5 * (run.first_out_mm + run.last_out_mm), 20.0, 0.3);
+  EXPECT_NEAR(static_cast<double>(run.out_of_dof), stretch_mm / pitch_mm, 4.0);
+  // Its own replay of the commands through a copy of the Z stage agrees with the run.
+  EXPECT_NEAR(static_cast<double>(run.replayed_out_of_dof), static_cast<double>(run.out_of_dof),
+              2.0);
+}
+
+TEST(Oracle, IsAtLeastAsGoodAsTheThesisControllerOnLego) {
+  const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
+  const OracleRun oracle = run_oracle(scene);
+  const auto thesis = test::simulate("lego.yaml", FocusPolicy::kThesis);
+  ASSERT_EQ(oracle.result.final_state, ControllerState::kDone) << oracle.result.end_reason;
+  EXPECT_GE(oracle.metrics.in_dof_track, thesis.metrics.in_dof_track);
+  EXPECT_LT(oracle.metrics.rms_defocus_mm, thesis.metrics.rms_defocus_mm);
+}
+
+}  // namespace
+}  // namespace lf

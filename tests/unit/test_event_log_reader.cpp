@@ -1,0 +1,247 @@
+// The event log reader against the writer: every Input variant and Output field formats, parses
+// back bit for bit and formats to the same text; bad lines are errors that name the line.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "lf/core/input_error.h"
+#include "lf/core/scan_controller.h"
+#include "lf/log/event_format.h"
+#include "lf/log/event_log_reader.h"
+#include "lf/log/json_value.h"
+#include "lf/runtime/session.h"
+#include "lf/sim/scene.h"
+#include "lf/sim/sim_harness.h"
+
+namespace lf {
+namespace {
+
+Time ns(std::int64_t v) { return Time(Duration(v)); }
+
+// Doubles whose shortest text is unusual: exponents, negative zero, many digits, extremes.
+const double kAwkward[] = {0.1,
+                           -0.0,
+                           1e-300,
+                           123456.78901234567,
+                           170.0109863281250,
+                           5e-324,
+                           1e300,
+                           -2.5,
+                           std::numeric_limits<double>::max(),
+                           1.0 / 3.0};
+
+std::vector<Input> every_input() {
+  std::vector<Input> in;
+  AxisState x{AxisId::kX, 1000000, true, false, true, false, ns(123456789)};
+  AxisState z{AxisId::kZ, -42, false, true, false, true, ns(-5)};
+  in.emplace_back(x);
+  in.emplace_back(z);
+  for (double d : kAwkward) {
+    in.emplace_back(DisplacementSample{d, DistanceStatus::kValid, ns(100000000), ns(102000000)});
+  }
+  in.emplace_back(DisplacementSample{0.0, DistanceStatus::kNoTarget, ns(1), ns(2)});
+  in.emplace_back(DisplacementSample{0.0, DistanceStatus::kSaturated, ns(3), ns(4)});
+  in.emplace_back(DisplacementSample{0.0, DistanceStatus::kError, ns(5), ns(6)});
+  in.emplace_back(LineStats{1277, 0.1, 1e-7, ns(std::numeric_limits<std::int64_t>::max())});
+  in.emplace_back(TimerTick{ns(std::numeric_limits<std::int64_t>::min())});
+  in.emplace_back(OperatorRequest{OperatorRequest::Kind::kStartScan, ns(0)});
+  in.emplace_back(OperatorRequest{OperatorRequest::Kind::kStop, ns(7)});
+  return in;
+}
+
+std::vector<Output> every_output() {
+  std::vector<Output> out;
+  for (int s = 0; s <= 4; ++s) {
+    Output o;
+    o.state = static_cast<ControllerState>(s);
+    out.push_back(o);
+  }
+  Output o;
+  o.state = ControllerState::kScanning;
+  o.wake_at = ns(200000000);
+  o.commands = {set_speed(AxisId::kZ, 1000),
+                move_absolute(AxisId::kZ, -1008000),
+                AxisCommand{AxisId::kX, AxisCommand::Kind::kMoveRelative, 5},
+                stop_axis(AxisId::kX),
+                CameraCommand{CameraCommand::Kind::kStart},
+                CameraCommand{CameraCommand::Kind::kStop}};
+  Diagnostic refocus;
+  refocus.name = "refocus";
+  for (double d : kAwkward)
+    refocus.values.emplace_back("v" + std::to_string(refocus.values.size()), d);
+  refocus.values.emplace_back("text", 3.0);  // a value may be called text; the text is a string
+  refocus.text = "quote \" and backslash \\ inside";
+  Diagnostic bare;
+  bare.name = "done";
+  o.diagnostics = {refocus, bare};
+  out.push_back(o);
+  return out;
+}
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// operator== says -0.0 == 0.0; the bits must match as well.
+void expect_same_bits(const Input& a, const Input& b) {
+  if (const auto* da = std::get_if<DisplacementSample>(&a)) {
+    EXPECT_TRUE(same_bits(da->distance_mm, std::get<DisplacementSample>(b).distance_mm));
+  }
+}
+
+TEST(EventLogReader, EveryInputAndOutputRoundTripsExactly) {
+  const auto inputs = every_input();
+  const auto outputs = every_output();
+  std::uint64_t n = 0;
+  for (const auto& in : inputs) {
+    for (const auto& out : outputs) {
+      const std::string text = to_json_record(n, in, out);
+      const EventRecord r = parse_event_record(text);
+      EXPECT_EQ(r.index, n);
+      EXPECT_EQ(r.input, in) << text;
+      expect_same_bits(r.input, in);
+      EXPECT_EQ(r.output, out) << text;
+      for (std::size_t d = 0; d < out.diagnostics.size(); ++d) {
+        for (std::size_t v = 0; v < out.diagnostics[d].values.size(); ++v) {
+          EXPECT_TRUE(same_bits(r.output.diagnostics[d].values[v].second,
+                                out.diagnostics[d].values[v].second));
+        }
+      }
+      EXPECT_EQ(to_json_record(r.index, r.input, r.output), text);
+      ++n;
+    }
+  }
+}
+
+TEST(EventLogReader, NonFiniteValuesComeBackAsNull) {
+  // The writer has no text for NaN or infinity; null reads back as NaN and formats as null again.
+  Output o;
+  Diagnostic d;
+  d.name = "x";
+  d.values = {{"inf", std::numeric_limits<double>::infinity()}};
+  o.diagnostics = {d};
+  const std::string text = to_json_record(0, Input{TimerTick{}}, o);
+  const EventRecord r = parse_event_record(text);
+  EXPECT_TRUE(std::isnan(r.output.diagnostics[0].values[0].second));
+  EXPECT_EQ(to_json_record(0, r.input, r.output), text);
+}
+
+// Every line of a real simulated run, through the writer's own sink path.
+TEST(EventLogReader, ASimulatedRunRoundTripsLineByLine) {
+  struct Lines final : EventSink {
+    std::vector<std::string> lines;
+    void record(const Input& in, const Output& out) override {
+      lines.push_back(to_json_record(lines.size(), in, out));
+    }
+  } sink;
+  const sim::Scene scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
+  ControllerConfig config;
+  config.policy = FocusPolicy::kThesisCompat;
+  config.scan_length_mm = 20;
+  sim::SimParams params;
+  params.render_cube = false;
+  ScanController controller(config);
+  Session session(controller, &sink);
+  sim::SimHarness(scene, sim::RigConfig{}, params).run(session, nullptr);
+  ASSERT_GT(sink.lines.size(), 500u);
+  std::string text;
+  for (const auto& l : sink.lines) text += l + "\n";
+  const EventLog log = parse_event_log(text, "sim");
+  ASSERT_EQ(log.records.size(), sink.lines.size());
+  EXPECT_FALSE(log.truncated_final_record);
+  for (std::size_t i = 0; i < sink.lines.size(); ++i) {
+    const auto& r = log.records[i];
+    ASSERT_EQ(to_json_record(r.index, r.input, r.output), sink.lines[i]) << "line " << i + 1;
+  }
+}
+
+std::string three_lines() {
+  std::string text;
+  for (std::uint64_t n = 0; n < 3; ++n) {
+    text += to_json_record(n, Input{TimerTick{ns(static_cast<std::int64_t>(n) * 100000000)}},
+                           Output{}) +
+            "\n";
+  }
+  return text;
+}
+
+void expect_error(const std::string& text, const std::string& must_mention) {
+  try {
+    parse_event_log(text, "events.jsonl");
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(must_mention), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(EventLogReader, ErrorsNameTheLineAndTheProblem) {
+  const std::string good = three_lines();
+  const auto second = good.find('\n') + 1;
+  const auto third = good.find('\n', second) + 1;
+  auto with_second = [&](const std::string& line) {
+    return good.substr(0, second) + line + "\n" + good.substr(third);
+  };
+  expect_error(with_second("{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1"), "events.jsonl:2: column");
+  expect_error(
+      with_second(
+          "{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":\"soon\"},\"out\":{\"state\":\"idle\"}}"),
+      "events.jsonl:2: in.t: expected a whole number");
+  expect_error(
+      with_second(
+          "{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1,\"colour\":2},\"out\":{\"state\":\"idle\"}}"),
+      "events.jsonl:2: in.colour: unknown key");
+  expect_error(with_second("{\"n\":1,\"in\":{\"type\":\"axis\",\"axis\":\"X\",\"t\":1},\"out\":{"
+                           "\"state\":\"idle\"}}"),
+               "events.jsonl:2: in.pos: missing key");
+  expect_error(
+      with_second("{\"n\":1,\"in\":{\"type\":\"warp\",\"t\":1},\"out\":{\"state\":\"idle\"}}"),
+      "unknown input type 'warp'");
+  expect_error(
+      with_second("{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{\"state\":\"asleep\"}}"),
+      "events.jsonl:2: out.state: unknown value 'asleep'");
+  expect_error(
+      with_second("{\"n\":5,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{\"state\":\"idle\"}}"),
+      "events.jsonl:2: record n=5 out of sequence (expected n=1)");
+  expect_error(with_second(""), "events.jsonl:2: empty line");
+  expect_error(with_second("\xff\xfe garbage"), "events.jsonl:2:");
+}
+
+TEST(EventLogReader, ATruncatedFinalRecordIsReportedAndTheRestKept) {
+  std::string text = three_lines();
+  text.resize(text.size() - 20);  // the last line cut short, no newline
+  const EventLog log = parse_event_log(text, "events.jsonl");
+  EXPECT_EQ(log.records.size(), 2u);
+  ASSERT_TRUE(log.truncated_final_record);
+  EXPECT_NE(log.truncated_final_record->find("events.jsonl:3: truncated final record"),
+            std::string::npos)
+      << *log.truncated_final_record;
+  // A complete last record without its newline is a record, not a truncation.
+  std::string whole = three_lines();
+  whole.pop_back();
+  const EventLog all = parse_event_log(whole, "events.jsonl");
+  EXPECT_EQ(all.records.size(), 3u);
+  EXPECT_FALSE(all.truncated_final_record);
+}
+
+TEST(JsonValue, NumbersKeepTheirExactText) {
+  const json::Value v = json::parse(R"({"a":-0,"b":1e-300,"c":9223372036854775807,"d":[1,2]})");
+  ASSERT_EQ(v.members.size(), 4u);
+  EXPECT_TRUE(std::signbit(json::to_double(v.members[0].second)));
+  EXPECT_EQ(json::to_double(v.members[1].second), 1e-300);
+  EXPECT_EQ(json::to_int64(v.members[2].second), std::numeric_limits<std::int64_t>::max());
+  EXPECT_THROW(json::to_int64(v.members[1].second), std::invalid_argument);
+  EXPECT_EQ(v.members[3].second.items.size(), 2u);
+  EXPECT_THROW(json::parse("[1,]"), json::ParseError);
+  EXPECT_THROW(json::parse("01"), json::ParseError);
+  EXPECT_THROW(json::parse(std::string(100, '[')), json::ParseError);
+}
+
+}  // namespace
+}  // namespace lf

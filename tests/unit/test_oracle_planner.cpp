@@ -1,0 +1,172 @@
+// The oracle's planner on surfaces whose best focus trajectory can be worked out by hand: ramps
+// within and beyond the stage's speed, and steps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "lf/sim/oracle_planner.h"
+#include "lf/sim/rig_config.h"
+#include "lf/sim/stage_model.h"
+
+namespace lf::sim {
+namespace {
+
+constexpr double kLineS = 0.03;  // normal-speed frame period
+constexpr double kDofMm = 2.5;
+
+// The twin's Z stage (5 mm/s^2 up, 10 down) with its true speed for settings 50..1000.
+OracleStage z_stage(double z0_mm) {
+  const StageParams p = RigConfig::default_z_stage();
+  const StageModel model(AxisId::kZ, p);
+  OracleStage s;
+  s.z0_mm = z0_mm;
+  s.accel_mm_s2 = p.accel_mm_s2;
+  s.decel_mm_s2 = p.decel_mm_s2;
+  s.setting_min = 50;
+  for (std::int64_t setting = 50; setting <= 1000; ++setting) {
+    s.speed_mm_s.push_back(model.speed_counts_per_s(setting) / p.counts_per_mm);
+  }
+  return s;
+}
+
+std::vector<OracleLine> lines_of(const std::function<double(double)>& surface_mm, double end_s) {
+  std::vector<OracleLine> out;
+  for (int i = 0; i * kLineS <= end_s; ++i) out.push_back({i * kLineS, surface_mm(i * kLineS)});
+  return out;
+}
+
+OracleParams params() {
+  OracleParams p;
+  p.dof_mm = kDofMm;
+  return p;
+}
+
+struct Outcome {
+  int out_lines = 0;
+  double first_out_s = -1, last_out_s = -1;
+  double rms_mm = 0;
+};
+
+// Scores the plan on the lines with planned_focal_mm, independently of the planner's own sums.
+Outcome score(const OraclePlan& plan, const OracleStage& stage,
+              const std::vector<OracleLine>& lines) {
+  Outcome o;
+  double sq = 0;
+  for (const auto& l : lines) {
+    const double d = std::abs(planned_focal_mm(plan, stage, l.t_s) - l.surface_mm);
+    sq += d * d;
+    if (d > kDofMm) {
+      ++o.out_lines;
+      if (o.first_out_s < 0) o.first_out_s = l.t_s;
+      o.last_out_s = l.t_s;
+    }
+  }
+  o.rms_mm = std::sqrt(sq / static_cast<double>(lines.size()));
+  return o;
+}
+
+TEST(OraclePlanner, RampWithinTheSpeedLimitIsFollowedEverywhere) {
+  // 1 mm/s, inside 0.39..5.66 mm/s: one slow move tracks it; the only error is the lag while the
+  // stage speeds up from rest, at most v^2 / 2a = 1 / 10 mm.
+  const auto lines = lines_of([](double t) { return 10.0 + 1.0 * t; }, 20.0);
+  const OracleStage stage = z_stage(10.0);
+  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const Outcome o = score(plan, stage, lines);
+  EXPECT_EQ(plan.out_of_dof_lines, 0);
+  EXPECT_EQ(o.out_lines, 0);
+  EXPECT_LT(o.rms_mm, 0.1);
+  EXPECT_NEAR(std::sqrt(plan.sum_sq_defocus_mm2 / static_cast<double>(lines.size())), o.rms_mm,
+              1e-9);
+}
+
+TEST(OraclePlanner, RampBeyondTheSpeedLimitMissesOnlyWhatSpeedForces) {
+  // The surface climbs 20 mm at R = 10 mm/s from t = 5 s; the stage tops out at V = 5.66 mm/s.
+  // Best (by hand): reach the top of the DOF (e = z - surface = +2.5) at full speed as the ramp
+  // starts; e then falls at R - V and leaves the DOF after 2 dof / (R - V); the stage, still at V,
+  // re-enters the DOF of the top level when z = 20 - 2.5, (20 - 2 dof) / V after the ramp start.
+  // Speeding up (3.2 mm) and slowing down (1.6 mm) fit inside the DOF band on either side.
+  const auto lines = lines_of(
+      [](double t) { return t < 5 ? 0.0 : (t < 7 ? 10.0 * (t - 5) : 20.0); }, 14.0);
+  const OracleStage stage = z_stage(0.0);
+  const double v = stage.speed_mm_s.back();
+  const double out_s = (20.0 - 2 * kDofMm) / v - 2 * kDofMm / (10.0 - v);
+  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const Outcome o = score(plan, stage, lines);
+  EXPECT_EQ(o.out_lines, plan.out_of_dof_lines);
+  EXPECT_GE(o.out_lines, std::floor(out_s / kLineS) - 1);  // cannot beat the speed limit
+  EXPECT_LE(o.out_lines, std::ceil(out_s / kLineS) + 4);   // the knot grid costs a few lines
+}
+
+TEST(OraclePlanner, StepIsCrossedAtFullSpeedCentredOnTheEdge) {
+  // 9 mm up at t = 5 s. The focal plane must cross the 4 mm between the two DOF bands; at full
+  // speed that is (9 - 2 dof) / V out of focus. Which lines are lost does not change their
+  // number, the RMS does: it is least with the crossing centred on the edge, so the move starts
+  // before the edge by more than half the crossing.
+  const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 12.0);
+  const OracleStage stage = z_stage(0.0);
+  const double crossing_s = (9.0 - 2 * kDofMm) / stage.speed_mm_s.back();
+  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const Outcome o = score(plan, stage, lines);
+  EXPECT_GE(o.out_lines, std::floor(crossing_s / kLineS) - 1);
+  EXPECT_LE(o.out_lines, std::ceil(crossing_s / kLineS) + 3);
+  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.12);
+  bool started_early = false;
+  for (const auto& m : plan.moves) {
+    if (m.target_mm > 4.5) {
+      started_early = m.start_s < 5.0 - 0.5 * crossing_s;
+      break;
+    }
+  }
+  EXPECT_TRUE(started_early);
+}
+
+TEST(OraclePlanner, DropIsCrossedAtFullSpeedToo) {
+  // 18 mm down (the lego structure's end): (18 - 2 dof) / V out of focus, slowing down at 10.
+  const auto lines = lines_of([](double t) { return t < 5 ? 18.0 : 0.0; }, 12.0);
+  const OracleStage stage = z_stage(18.0);
+  const double crossing_s = (18.0 - 2 * kDofMm) / stage.speed_mm_s.back();
+  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const Outcome o = score(plan, stage, lines);
+  EXPECT_GE(o.out_lines, std::floor(crossing_s / kLineS) - 1);
+  EXPECT_LE(o.out_lines, std::ceil(crossing_s / kLineS) + 3);
+  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.15);
+}
+
+TEST(OraclePlanner, NoVibrationArtifactsKeepsLongMovesInMicrostepMode) {
+  const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 12.0);
+  const OracleStage stage = z_stage(0.0);
+  OracleParams quiet = params();
+  quiet.no_vibration_artifacts = true;
+  const OraclePlan plan = plan_oracle(lines, stage, quiet);
+  double z = stage.z0_mm;
+  for (const auto& m : plan.moves) {
+    if (std::abs(m.target_mm - z) > quiet.vibration_free_move_mm) {
+      EXPECT_LE(m.setting, quiet.vibration_above_setting) << m.start_s;
+    }
+    z = m.target_mm;
+  }
+  // Slower than full speed, but no worse than one crossing at setting 600.
+  const double v600 = stage.speed_mm_s[600 - 50];
+  const Outcome o = score(plan, stage, lines);
+  EXPECT_GT(o.out_lines, score(plan_oracle(lines, stage, params()), stage, lines).out_lines);
+  EXPECT_LE(o.out_lines, std::ceil((9.0 - 2 * kDofMm) / v600 / kLineS) + 3);
+}
+
+TEST(OraclePlanner, StaysInsideTheTravel) {
+  // The stage may not rise above 5 mm: the 9 mm level (in focus from 6.5) is out of reach, so
+  // every line from the edge on is lost, and nothing before it need be.
+  const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 8.0);
+  OracleStage stage = z_stage(0.0);
+  stage.z_max_mm = 5.0;
+  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const Outcome o = score(plan, stage, lines);
+  int after_edge = 0;
+  for (const auto& l : lines) after_edge += l.t_s >= 5.0;
+  EXPECT_EQ(o.out_lines, after_edge);
+  for (const auto& m : plan.moves) EXPECT_LE(m.target_mm, 5.0);
+}
+
+}  // namespace
+}  // namespace lf::sim
