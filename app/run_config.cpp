@@ -57,6 +57,12 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   k.push_back({"camera.dof_mm", &cam.dof_mm, 0, 100, true, "depth of field either side of focus"});
   k.push_back({"camera.sigma0_px", &cam.sigma0_px, 0, 100, true, "in-focus blur (Gaussian sigma)"});
   k.push_back({"camera.read_noise_dn", &cam.read_noise_dn, 0, 65535, false, "read noise"});
+  k.push_back({"camera.dark_offset_dn", &cam.dark_offset_dn, 0, 65535, false,
+               "dark current over one exposure (adds its shot noise)"});
+  k.push_back({"camera.signal_dn_at_white", &cam.signal_dn_at_white, 0, 65535, true,
+               "mean DN of a white target"});
+  k.push_back({"camera.focus_distance_mm", &cam.focus_distance_mm, 1, 1e5, false,
+               "camera to focal plane"});
   auto& rig = cfg.rig;
   k.push_back({"rig.laser.tilt_deg", &rig.laser.tilt_deg, 0, 60, false, "beam tilt from vertical"});
   k.push_back({"rig.laser.offset_mm", &rig.laser.offset_mm, 0, 200, false,

@@ -46,7 +46,10 @@ LineScene textured_scene(const CameraParams& params) {
 void render_line(benchmark::State& state, int bands) {
   CameraParams params;
   params.bands = bands;
+  params.dark_offset_dn = 500;  // every noise term on
   LineRenderer renderer(textured_scene(params), params);
+  // Every effect on: magnification change and motion smear over one line pitch.
+  renderer.set_line_geometry(1.01, params.line_pitch_mm);
   const auto pixels = static_cast<std::size_t>(params.pixels);
   // Defocus ramps from 0 at the first pixel to 10 mm at the last.
   std::vector<float> surface(pixels);

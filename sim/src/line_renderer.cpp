@@ -200,7 +200,13 @@ LineRenderer::LineRenderer(LineScene scene, const CameraParams& params)
 }
 
 double LineRenderer::pixel_y_mm(int pixel) const {
-  return scene_.track_y_mm + static_cast<double>(pixel - track_pixel()) * params_.gsd_mm;
+  return scene_.track_y_mm +
+         static_cast<double>(pixel - track_pixel()) * params_.gsd_mm * magnification_;
+}
+
+void LineRenderer::set_line_geometry(double magnification, double smear_mm) {
+  magnification_ = magnification;
+  smear_mm_ = smear_mm;
 }
 
 void LineRenderer::check_line_sizes(std::span<const float> per_pixel, std::size_t per_band_size,
@@ -258,7 +264,10 @@ void LineRenderer::sample_reflectance(double x_fov_mm, std::span<const float> dz
   for (int p = 0; p < params_.pixels; ++p) {
     const double y_mm = pixel_y_mm(p);
     // Along-track sigma in lines is along_track_factor * the across-track sigma in px.
-    const double sigma_along_mm = blur_sigma_px(dz_mm[p], params_) * mm_per_sigma_px;
+    // Motion during the exposure smears a box of smear_mm along the scan: variance w^2 / 12.
+    const double sigma_defocus_mm = blur_sigma_px(dz_mm[p], params_) * mm_per_sigma_px;
+    const double sigma_along_mm =
+        std::sqrt(sigma_defocus_mm * sigma_defocus_mm + smear_mm_ * smear_mm_ / 12.0);
     std::size_t terms = 0;
     auto add_term = [&](std::uint8_t material, double w) {
       if (material >= materials) {
@@ -303,8 +312,8 @@ void LineRenderer::expose(std::span<const float> dz_mm, std::span<const float> r
     sigma_px_[p] = static_cast<float>(blur_sigma_px(dz_mm[p], params_));
   }
 
-  // Mean DN = dark + white_dn * reflectance. Noise variance in DN^2 = read^2 + signal / gain (shot
-  // noise: Poisson in electrons, Gaussian at these counts).
+  // Mean DN = dark + white_dn * reflectance. Noise variance in DN^2 = read^2 + (signal + dark) /
+  // gain (shot noise: Poisson in electrons, Gaussian at these counts).
   const auto white_dn = static_cast<float>(params_.signal_dn_at_white);
   const auto dark_dn = static_cast<float>(params_.dark_offset_dn);
   const auto read_var = static_cast<float>(params_.read_noise_dn * params_.read_noise_dn);
@@ -341,7 +350,8 @@ void LineRenderer::expose(std::span<const float> dz_mm, std::span<const float> r
     for (std::size_t i = 0; i < n_padded; i += kLanes) {
 #pragma GCC unroll 8
       for (std::size_t k = 0; k < kLanes; ++k) {
-        sigma[i + k] = sqrt_non_negative(read_var + signal[i + k] * inv_gain);
+        // Shot noise of the photo-electrons and of the dark current (thesis equation 10).
+        sigma[i + k] = sqrt_non_negative(read_var + (signal[i + k] + dark_dn) * inv_gain);
       }
     }
     for (std::size_t i = 0; i < n_padded; i += kLanes) {

@@ -147,6 +147,12 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
         // The camera looks where its line of sight points: shifted along the scan by vibration.
         const double x_world = x_fov_mm() + vibration.offset_mm();
         const double z_focal = z_focal_mm();
+        // The camera sits focus_distance above its focal plane: an object nearer than that is
+        // seen with a smaller footprint; the X motion during the exposure smears the line.
+        const double track_height = scene_.height_mm(x_world, scene_.track_y_mm);
+        renderer.set_line_geometry(
+            (rig_.camera.focus_distance_mm + z_focal - track_height) / rig_.camera.focus_distance_mm,
+            std::abs(x_stage.velocity_mm_s()) * rig_.camera.frame_period_s);
         renderer.surface_heights(x_world, surface);
         LineRecord rec;
         rec.line = next_frame++;

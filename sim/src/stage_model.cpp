@@ -102,12 +102,16 @@ void StageModel::advance(double dt_s) {
       break;
     case Mode::kMoving: {
       const double remaining = std::abs(target_counts_ - position_counts_);
-      // The fastest speed from which the stage can still stop at the target decelerating at d.
-      const double v_stop = std::sqrt(2.0 * d * remaining);
-      const double v_next =
-          std::min({cruise_counts_per_s_, speed_counts_per_s_ + a * dt_s, v_stop});
-      const double step = std::max(v_next, 0.0) * dt_s;
-      if (step >= remaining || remaining < 0.5) {
+      // The fastest end-of-step speed from which the stage still stops at the target decelerating
+      // at d: v_end^2 = 2 d (remaining - step) with step = (v + v_end) dt / 2, solved for v_end.
+      const double v = speed_counts_per_s_;
+      const double slack = std::max(remaining - 0.5 * v * dt_s, 0.0);
+      const double v_stop = 0.5 * (-d * dt_s + std::sqrt(d * d * dt_s * dt_s + 8.0 * d * slack));
+      const double v_next = std::max(0.0, std::min({cruise_counts_per_s_, v + a * dt_s, v_stop}));
+      // Trapezoidal rule: the step covers the mean of the speeds at its two ends.
+      double step = 0.5 * (v + v_next) * dt_s;
+      if (v_next == 0.0 && step <= 0.0) step = remaining;  // creeping onto the last fraction
+      if (step >= remaining) {
         position_counts_ = target_counts_;
         speed_counts_per_s_ = 0.0;
         mode_ = Mode::kIdle;

@@ -73,12 +73,16 @@ sim::Scene scene_from(const std::string& height_yaml, double length_mm) {
   return sim::load_scene_from_string(yaml, "test.yaml");
 }
 
-// X at setting 150: 8.8 counts/s per setting unit over 631 counts/mm (rig_config.cpp).
-constexpr double kScanMmS = 150 * 8.8 / 631.0;
+// Speeds from the stage parameters: counts/s = gain * setting + offset, over counts per mm.
+double speed_mm_s(const sim::StageParams& p, double setting) {
+  return (p.speed_gain_counts_per_s * setting + p.speed_offset_counts_per_s) / p.counts_per_mm;
+}
+const double kScanMmS = speed_mm_s(sim::RigConfig::default_x_stage(), 150);  // normal speed
 
 TEST(Oracle, FollowsARampWithinTheZSpeedLimitEverywhere) {
-  // 10 mm rise per 21 mm of scan at 2.09 mm/s: Z must move 1.0 mm/s, well inside 0.39..5.66.
-  // The only error is the lag while Z speeds up from rest: at most v^2 / 2a = 0.1 mm.
+  // 10 mm rise per 21 mm of scan at ~2.1 mm/s: Z must move ~1.0 mm/s, well inside the 0.4..5.8
+  // mm/s of settings 50..1000. The only errors are the lag while Z speeds up from rest, at most
+  // v^2 / 2a (0.05 mm at 10 mm/s^2), and the planner's 0.05 mm height grid.
   const auto scene = scene_from(
       "{generator: plane, start_x_mm: 0, height_at_start_mm: 20, rise_mm: 10, run_mm: 21}", 40);
   const OracleRun run = run_oracle(scene);
@@ -90,13 +94,13 @@ TEST(Oracle, FollowsARampWithinTheZSpeedLimitEverywhere) {
 
 TEST(Oracle, CrossesAStepAtFullSpeedCentredOnIt) {
   // A 9 mm block from x = 20: the focal plane must cross the 4 mm between the two DOF bands, at
-  // best at the stage's top speed V (setting 1000, 5.66 mm/s): (9 - 2 * 2.5) / V of scan time,
-  // kScanMmS * 4 / V = 1.48 mm of scan, centred on the edge for the least RMS.
+  // best at the stage's top speed V (setting 1000, ~5.8 mm/s): (9 - 2 * 2.5) / V of scan time,
+  // kScanMmS * 4 / V ~ 1.4 mm of scan, centred on the edge for the least RMS.
   const auto scene = scene_from(
       "{generator: block, start_x_mm: 20, length_mm: 40, width_mm: 60, height_mm: 9}", 45);
   const OracleRun run = run_oracle(scene);
   ASSERT_EQ(run.result.final_state, ControllerState::kDone) << run.result.end_reason;
-  const double v_mm_s = (1000 + 22.1491) / 0.112218 / (1555 / std::cos(15 * M_PI / 180));
+  const double v_mm_s = speed_mm_s(sim::RigConfig::default_z_stage(), 1000);
   const double stretch_mm = kScanMmS * (9.0 - 5.0) / v_mm_s;
   const double pitch_mm = kScanMmS * 0.030;
   // The line on the edge itself sees a height between the two levels and may be in focus, so the
@@ -105,7 +109,8 @@ TEST(Oracle, CrossesAStepAtFullSpeedCentredOnIt) {
               run.first_out_mm, run.last_out_mm, static_cast<long long>(run.out_of_dof),
               stretch_mm);
   EXPECT_NEAR(run.last_out_mm - run.first_out_mm + pitch_mm, stretch_mm, 0.2);
-  EXPECT_NEAR(0.5 * (run.first_out_mm + run.last_out_mm), 20.0, 0.3);
+  // Centred to within a knot period (0.1 s) and a line of scan.
+  EXPECT_NEAR(0.5 * (run.first_out_mm + run.last_out_mm), 20.0, kScanMmS * 0.13);
   EXPECT_NEAR(static_cast<double>(run.out_of_dof), stretch_mm / pitch_mm, 4.0);
   // Its own replay of the commands through a copy of the Z stage agrees with the run.
   EXPECT_NEAR(static_cast<double>(run.replayed_out_of_dof), static_cast<double>(run.out_of_dof),

@@ -56,10 +56,7 @@ TEST(MoveProfile, FollowsTheStageModel) {
         }
       }
       EXPECT_LT(worst_mm, v_mm_s * dt * 1.01) << setting << " " << distance_mm;
-      // The model snaps onto the target within half a count, which the closed form spends
-      // sqrt(2 * 0.5 / decel) braking over.
-      const double snap_s = std::sqrt(1.0 / (z.decel_mm_s2 * z.counts_per_mm));
-      EXPECT_NEAR(t_end, m.duration_s() - snap_s, 2 * dt) << setting << " " << distance_mm;
+      EXPECT_NEAR(t_end, m.duration_s(), 2 * dt) << setting << " " << distance_mm;
     }
   }
 }

@@ -16,7 +16,7 @@ namespace {
 constexpr double kLineS = 0.03;  // normal-speed frame period
 constexpr double kDofMm = 2.5;
 
-// The twin's Z stage (5 mm/s^2 up, 10 down) with its true speed for settings 50..1000.
+// The twin's Z stage (its ramps and its true speed for settings 50..1000).
 OracleStage z_stage(double z0_mm) {
   const StageParams p = RigConfig::default_z_stage();
   const StageModel model(AxisId::kZ, p);
@@ -68,15 +68,15 @@ Outcome score(const OraclePlan& plan, const OracleStage& stage,
 }
 
 TEST(OraclePlanner, RampWithinTheSpeedLimitIsFollowedEverywhere) {
-  // 1 mm/s, inside 0.39..5.66 mm/s: one slow move tracks it; the only error is the lag while the
-  // stage speeds up from rest, at most v^2 / 2a = 1 / 10 mm.
+  // 1 mm/s, inside the 0.4..5.8 mm/s of settings 50..1000: slow moves track it; the only errors
+  // are the lag while the stage speeds up from rest, at most v^2 / 2a, and the 0.05 mm z grid.
   const auto lines = lines_of([](double t) { return 10.0 + 1.0 * t; }, 20.0);
   const OracleStage stage = z_stage(10.0);
   const OraclePlan plan = plan_oracle(lines, stage, params());
   const Outcome o = score(plan, stage, lines);
   EXPECT_EQ(plan.out_of_dof_lines, 0);
   EXPECT_EQ(o.out_lines, 0);
-  EXPECT_LT(o.rms_mm, 0.1);
+  EXPECT_LT(o.rms_mm, 1.0 / (2 * stage.accel_mm_s2) + 0.05);
   EXPECT_NEAR(std::sqrt(plan.sum_sq_defocus_mm2 / static_cast<double>(lines.size())), o.rms_mm,
               1e-9);
 }
@@ -111,7 +111,8 @@ TEST(OraclePlanner, StepIsCrossedAtFullSpeedCentredOnTheEdge) {
   const Outcome o = score(plan, stage, lines);
   EXPECT_GE(o.out_lines, std::floor(crossing_s / kLineS) - 1);
   EXPECT_LE(o.out_lines, std::ceil(crossing_s / kLineS) + 3);
-  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.12);
+  // Move starts lie on the 0.1 s knot grid: centred to within a knot period and a line.
+  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.1 + kLineS);
   bool started_early = false;
   for (const auto& m : plan.moves) {
     if (m.target_mm > 4.5) {
@@ -120,6 +121,21 @@ TEST(OraclePlanner, StepIsCrossedAtFullSpeedCentredOnTheEdge) {
     }
   }
   EXPECT_TRUE(started_early);
+}
+
+TEST(OraclePlanner, StepCentringSharpensWithAFinerKnotGrid) {
+  // The same step on a 0.02 s grid: the crossing is centred to within that and a line.
+  const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 8.0);
+  const OracleStage stage = z_stage(0.0);
+  OracleParams fine = params();
+  fine.knot_period_s = 0.02;
+  fine.max_move_s = 3.0;
+  const OraclePlan plan = plan_oracle(lines, stage, fine);
+  const Outcome o = score(plan, stage, lines);
+  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.02 + kLineS);
+  // A finer grid contains the coarse grid's plans (0.1 = 5 x 0.02), so it is never worse.
+  const OraclePlan coarse = plan_oracle(lines, stage, params());
+  EXPECT_LE(plan.out_of_dof_lines, coarse.out_of_dof_lines);
 }
 
 TEST(OraclePlanner, DropIsCrossedAtFullSpeedToo) {
@@ -131,7 +147,7 @@ TEST(OraclePlanner, DropIsCrossedAtFullSpeedToo) {
   const Outcome o = score(plan, stage, lines);
   EXPECT_GE(o.out_lines, std::floor(crossing_s / kLineS) - 1);
   EXPECT_LE(o.out_lines, std::ceil(crossing_s / kLineS) + 3);
-  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.15);
+  EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.1 + kLineS);
 }
 
 TEST(OraclePlanner, NoVibrationArtifactsKeepsLongMovesInMicrostepMode) {

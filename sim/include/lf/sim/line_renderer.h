@@ -41,8 +41,12 @@ class LineRenderer {
   const CameraParams& params() const { return params_; }
   /// The pixel that sits on the laser track (world y = track_y_mm).
   int track_pixel() const { return params_.pixels / 2; }
-  /// World y of pixel i: track_y_mm + (i - track_pixel()) * gsd_mm.
+  /// World y of pixel i: track_y_mm + (i - track_pixel()) * gsd_mm * magnification.
   double pixel_y_mm(int pixel) const;
+  /// For the next lines: the footprint scale (object distance / focus distance: the lens is not
+  /// telecentric, so a nearer object is seen smaller) and the along-scan motion during one
+  /// exposure in mm. Defaults 1 and 0.
+  void set_line_geometry(double magnification, double smear_mm);
 
   /// Ground-truth surface height under each pixel of the line at scan position x_fov_mm.
   /// out_mm.size() must be pixels.
@@ -72,6 +76,8 @@ class LineRenderer {
 
   CameraParams params_;
   LineScene scene_;
+  double magnification_ = 1.0;
+  double smear_mm_ = 0.0;
   std::vector<float> material_reflectance_;  // flat [material * bands + band]
   std::vector<float> normal_quantiles_;      // unit-variance Gaussian by inverse CDF, see .cpp
   // Along-track quadrature: offsets in units of the along-track sigma and their weights.

@@ -9,25 +9,29 @@
 // Method: dynamic programming over rest states. The Z stage (StageModel, the 8SMC1) can only run
 // rest-to-rest trapezoids: a command during a move stops the motor and pauses, and a speed change
 // needs a new command. A trajectory is therefore a chain of complete moves, each starting from rest
-// at the speed of one integer setting. The planner discretises the start of a move to knots every
-// knot_period_s and the rest heights to a z_step_mm grid, and searches, backwards from the end of
-// the scan, the best chain over:
+// at the speed of one integer setting. The planner puts move starts on knots every knot_period_s
+// and rest heights on a z_step_mm grid, and searches backwards from the end of the scan for the
+// best chain of:
 // - hold: stay at rest until the next knot;
-// - move: start at a knot, arrive at a later knot (1..max_move_s ahead) at the surface height there
-//   plus one of nine offsets (0, +-1/4, +-1/2, +-3/4, +-0.95 dof), at the slowest setting that
-//   arrives in time (the trapezoid closest to a straight line between the two rest states);
-//   and for each offset also the earliest knot the fastest allowed setting reaches.
+// - move: start at a knot and be at rest, at a later knot, on the surface height there plus one
+//   of nine offsets (0, +-1/4, +-1/2, +-3/4, +-0.95 dof), at the slowest setting that arrives in
+//   time (the trapezoid closest to a straight line between the two rest states). Durations tried:
+//   1-8 knots, then every 2nd knot to 16, every 4th to 32, every 8th to max_move_s, and for each
+//   target the earliest knot the fastest allowed setting reaches.
 // A hold followed by the fastest move places a step anywhere on the knot grid, which is what the
 // step problem needs: the out-of-focus stretch of an unavoidable miss is as short as the fastest
 // move allows and, through the RMS term, centred on the step.
 //
-// How close to the true limit: the result is exactly optimal within that family (every chain of
-// complete moves whose starts lie on the knot grid, whose rest heights lie on the z grid and whose
-// targets are surface + offset), scored on the real camera line times. It leaves out: interrupting
-// a running move (in the stage model that stops instantly, an artefact a physical limit must not
-// exploit, and the restart pause makes it worse than a complete move in practice); move starts
-// between knots (costs at most one knot period of placement, ~0.2 mm of scan at normal speed);
-// and rest heights between grid points (0.05 mm at the default step, far inside the 2.5 mm DOF).
+// How close to the true limit: the result is exactly optimal within that family, scored on the
+// real camera line times with the closed-form moves (move_profile.h, tested against StageModel).
+// Outside it: interrupting a running move (in the stage model an instant stop, an artefact a
+// physical limit must not exploit); resting further than dof + 0.5 mm from every surface height
+// within 1 s (never useful for the in-DOF count); move starts between knots (a placement error up to about one knot period, 0.2 mm of scan at
+// normal speed, that shows only in the RMS); rest heights off the targets (at most half a z step
+// from the grid, far inside the 2.5 mm DOF); moves of untried durations between a long hold and
+// an arrival (a slightly straighter path, again only RMS). On the hand-solved cases (ramps within
+// and beyond the speed limit, steps up and down) it reaches the analytic in-DOF optimum to within
+// the line and knot quantisation (tests/unit/test_oracle_planner.cpp).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -1,0 +1,162 @@
+#!/usr/bin/python3
+"""Plots the output folder of `linefocus compare`.
+
+usage: scripts/plot_compare.py COMPARE_DIR
+
+Writes into the folder:
+  excerpts_<scene>.png  side-by-side band images of one scene, as the thesis's figures 30, 32
+                        and 34: normal speed, high speed and no focusing (with the thesis-compat
+                        controller, else thesis), plus the oracle at normal speed when it was run;
+                        one grey scale for all panels so their sharpness compares;
+  compare_bars.png      the compare table as bars: in-DOF fraction on the track (with the spread
+                        over seeds), RMS track defocus and the sharpness ratio per controller.
+
+Needs only Debian's python3-matplotlib and python3-numpy; imports plot_run.py from this folder.
+"""
+import csv
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_run  # noqa: E402
+from plot_run import plt, np  # noqa: E402
+
+COLOURS = {"none": "tab:gray", "thesis": "tab:blue", "thesis-compat": "tab:orange",
+           "oracle": "tab:green"}
+
+
+def read_table(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def ordered(values):
+    out = []
+    for v in values:
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def run_folder(folder, scene, controller, speed, seed=1):
+    path = os.path.join(folder, "runs", "%s-%s-%s-%d" % (scene, controller, speed, seed))
+    return path if os.path.exists(os.path.join(path, "lines.csv")) else None
+
+
+def plot_excerpts(folder, scene, controllers):
+    focusing = next((c for c in ("thesis-compat", "thesis") if c in controllers), None)
+    panels = []
+    if focusing:
+        panels += [(focusing, "normal", "normal speed (%s)" % focusing),
+                   (focusing, "high", "high speed (%s)" % focusing)]
+    panels.append(("none", "normal", "no focusing"))
+    if "oracle" in controllers:
+        panels.append(("oracle", "normal", "oracle (physical limit), normal"))
+    shown = []
+    for controller, speed, label in panels:
+        path = run_folder(folder, scene, controller, speed)
+        if not path:
+            continue
+        image, _ = plot_run.band_image(path)
+        if image is None:
+            continue
+        shown.append((label, path, image, plot_run.read_lines_csv(os.path.join(path, "lines.csv"))))
+    if not shown:
+        return None
+    crops = [plot_run.centre_half(s[2])[0] for s in shown]
+    lo, hi = np.percentile(np.concatenate([c.ravel() for c in crops]), [1, 99])
+    config = plot_run.yaml_scalars(os.path.join(shown[0][1], "config.yaml"))
+    gsd = plot_run.number(config, "camera.gsd_mm", 0.055)
+    fig, axes = plt.subplots(1, len(shown), figsize=(3.6 * len(shown) + 1.2, 9),
+                             constrained_layout=True, squeeze=False)
+    for ax, (label, path, image, lines) in zip(axes[0], shown):
+        im = plot_run.show_excerpt(ax, image, lines, gsd, lo, hi)
+        ax.set_title("%s\n%.1f %% in focus on the track" % (label, 100 * np.mean(lines["in_dof"])),
+                     fontsize=9)
+    for ax in axes[0][1:]:
+        ax.set_ylabel("")
+    fig.colorbar(im, ax=axes[0].tolist(), fraction=0.03, shrink=0.6,
+                 label="signal at %.0f nm (DN, one 1-99 %% stretch for all)" % plot_run.BAND_NM)
+    fig.suptitle("%s: excerpts, centre half of the camera line, scan downwards; red bar: track "
+                 "out of focus" % scene, fontsize=10)
+    out = os.path.join(folder, "excerpts_%s.png" % scene)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plot_bars(folder, rows):
+    scenes = ordered(r["scene"] for r in rows)
+    speeds = ordered(r["speed"] for r in rows)
+    controllers = ordered(r["controller"] for r in rows)
+    groups = [(s, v) for s in scenes for v in speeds]
+    by_key = {(r["scene"], r["speed"], r["controller"]): r for r in rows}
+
+    def values(metric, scale=1.0):
+        out = {}
+        for c in controllers:
+            mean, sd = [], []
+            for g in groups:
+                r = by_key.get((g[0], g[1], c))
+                ok = r is not None and r[metric + "_mean"] != ""
+                mean.append(scale * float(r[metric + "_mean"]) if ok else np.nan)
+                sd.append(scale * float(r[metric + "_sd"]) if ok else 0.0)
+            out[c] = (np.array(mean), np.array(sd))
+        return out
+
+    panels = [("in_dof_track", 100.0, "track lines in DOF (%)", False),
+              ("rms_defocus_mm", 1.0, "RMS track defocus (mm)", True),
+              ("sharpness_ratio", 1.0, "sharpness vs all-in-focus", False)]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(max(8, 1.6 * len(groups) + 3), 10),
+                             sharex=True)
+    width = 0.8 / len(controllers)
+    centres = np.arange(len(groups))
+    for ax, (metric, scale, label, log) in zip(axes, panels):
+        vals = values(metric, scale)
+        for k, c in enumerate(controllers):
+            mean, sd = vals[c]
+            ax.bar(centres + (k - (len(controllers) - 1) / 2) * width, mean, width, yerr=sd,
+                   capsize=2, color=COLOURS.get(c, None), label=c)
+        ax.set_ylabel(label)
+        if log:
+            ax.set_yscale("log")
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_ylim(0, 105)
+    axes[0].legend(loc="lower left", fontsize=8, ncol=len(controllers), title="controller",
+                   title_fontsize=8)
+    axes[-1].set_xticks(centres)
+    axes[-1].set_xticklabels(["%s\n%s speed" % g for g in groups])
+    axes[-1].set_xlabel("scene and scan speed")
+    fig.suptitle("linefocus compare: focus quality per controller (error bars: spread over seeds)",
+                 fontsize=11)
+    fig.tight_layout()
+    out = os.path.join(folder, "compare_bars.png")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0 if len(argv) == 2 else 2
+    folder = argv[1]
+    table = os.path.join(folder, "compare.csv")
+    if not os.path.exists(table):
+        print("plot_compare.py: %s: no compare.csv (not a compare folder?)" % folder,
+              file=sys.stderr)
+        return 2
+    rows = read_table(table)
+    written = [plot_bars(folder, rows)]
+    controllers = ordered(r["controller"] for r in rows)
+    for scene in ordered(r["scene"] for r in rows):
+        out = plot_excerpts(folder, scene, controllers)
+        if out:
+            written.append(out)
+    print("plot_compare.py: wrote " + ", ".join(os.path.basename(w) for w in written) +
+          " in " + folder)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
