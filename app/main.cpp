@@ -7,7 +7,10 @@
 #include "compare_command.h"
 #include "lf/core/input_error.h"
 #include "fidelity_command.h"
+#include "focus_command.h"
+#include "regress_command.h"
 #include "replay_command.h"
+#include "sweep_command.h"
 #include "scan_command.h"
 
 namespace {
@@ -24,8 +27,11 @@ commands:
                       'linefocus scan --help' for its options
   compare SCENE...    run controllers x speeds x seeds and tabulate them against the oracle
                       ('linefocus compare --help')
+  sweep SCENE...      tune: a grid of config values, best settings per scene ('sweep --help')
+  regress             regression runs against data/regression/baseline.yaml ('regress --help')
   fidelity            check the twin against the thesis's observations (F1-F10), one table
   replay PATH         replay a run folder or a thesis log, open loop ('linefocus replay --help')
+  focus [SCENE.yaml]  initial focusing: sweep Z, find the focus peak ('linefocus focus --help')
 
 options:
   -h, --help          this help
@@ -54,6 +60,9 @@ int main(int argc, char** argv) {
     if (command == "compare") return lf::app::run_compare_command(args);
     if (command == "replay") return lf::app::run_replay_command(args);
     if (command == "fidelity") return lf::app::run_fidelity_command(args);
+    if (command == "sweep") return lf::app::run_sweep_command(args);
+    if (command == "regress") return lf::app::run_regress_command(args);
+    if (command == "focus") return lf::app::run_focus_command(args);
     std::cerr << "linefocus: error: unknown command '" << command << "' (see 'linefocus --help')\n";
     return 2;
   } catch (const lf::InputError& e) {

@@ -28,6 +28,7 @@ int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }  // namespace
 
 bool run_plot_script(const std::string& script, const std::filesystem::path& folder) {
+  std::cout.flush();  // the script's output comes after ours
   const std::string probe = std::string(kPython) +
                             " -c 'import matplotlib, numpy' >/dev/null 2>&1";
   if (exit_code(std::system(probe.c_str())) != 0) {

@@ -50,6 +50,8 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   auto& cam = cfg.rig.camera;
   k.push_back({"camera.pixels", &cam.pixels, 1, 16384, false, "spatial pixels per line"});
   k.push_back({"camera.bands", &cam.bands, 1, 1024, false, "spectral bands"});
+  k.push_back({"camera.band_binning", &cam.band_binning, 1, 1024, false,
+               "adjacent bands averaged into one in the written cube"});
   k.push_back({"camera.wavelength_min_nm", &cam.wavelength_min_nm, 200, 3000, false, "first band"});
   k.push_back({"camera.wavelength_max_nm", &cam.wavelength_max_nm, 200, 3000, false, "last band"});
   k.push_back({"camera.gsd_mm", &cam.gsd_mm, 0, 10, true, "pixel footprint across the line"});

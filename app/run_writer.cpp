@@ -1,10 +1,12 @@
 #include "run_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 
 #include "lf/log/event_format.h"
+#include "lf/sim/band_binning.h"
 
 namespace lf::app {
 namespace {
@@ -34,10 +36,15 @@ RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, b
              "sharpness,sharpness_in_focus,laser_mm,laser_true_mm,z_stage_mm\n",
              lines_csv_);
   if (cube) {
-    const auto wavelengths = sim::band_wavelengths_nm(camera);
+    pixels_ = camera.pixels;
+    bands_ = camera.bands;
+    binning_ = std::max(camera.band_binning, 1);
+    const int out_bands = sim::binned_band_count(camera.bands, binning_);
+    const auto wavelengths = sim::binned_wavelengths_nm(sim::band_wavelengths_nm(camera), binning_);
+    binned_.resize(static_cast<std::size_t>(camera.pixels) * static_cast<std::size_t>(out_bands));
     cube_ = std::make_unique<sim::EnviWriter>(folder.file("cube").string(), camera.pixels,
-                                              camera.bands, wavelengths, description);
-    quicklook_ = std::make_unique<sim::Quicklook>(camera.pixels, camera.bands, wavelengths);
+                                              out_bands, wavelengths, description);
+    quicklook_ = std::make_unique<sim::Quicklook>(camera.pixels, out_bands, wavelengths);
   }
 }
 
@@ -69,8 +76,13 @@ void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t>
     throw std::runtime_error(folder_.file("lines.csv").string() + ": write failed");
   }
   if (cube_ && !bil.empty()) {
-    cube_->append_line(bil);
-    quicklook_->add_line(bil);
+    std::span<const std::uint16_t> line = bil;
+    if (binning_ > 1) {
+      sim::bin_bands(bil, pixels_, bands_, binning_, binned_);
+      line = binned_;
+    }
+    cube_->append_line(line);
+    quicklook_->add_line(line);
   }
 }
 

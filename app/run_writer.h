@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lf/sim/envi_writer.h"
 #include "lf/sim/line_record.h"
@@ -28,6 +29,8 @@ class RunWriter final : public sim::LineSink {
   std::FILE* lines_csv_ = nullptr;
   std::unique_ptr<sim::EnviWriter> cube_;
   std::unique_ptr<sim::Quicklook> quicklook_;
+  int pixels_ = 0, bands_ = 0, binning_ = 1;
+  std::vector<std::uint16_t> binned_;  ///< one binned line, reused
   sim::MetricsAccumulator metrics_;
 };
 

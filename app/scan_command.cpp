@@ -260,6 +260,17 @@ int run_scan_command(const std::vector<std::string>& args) {
             << fmt("%.2f", m.max_z_speed_mm_s) << " mm/s\n";
   std::cout << "  time         " << fmt("%.1f", result.sim_time_s) << " s simulated in "
             << fmt("%.2f", wall_s) << " s\n";
+  if (oracle_driver) {
+    const auto& r = oracle_driver->replayed();
+    std::cout << "  oracle       " << oracle_driver->plan().moves.size() << " moves planned for "
+              << oracle_driver->planned_lines() << " lines: " << oracle_driver->plan().out_of_dof_lines
+              << " out of DOF planned, " << r.out_of_dof_lines << " replayed; " << r.jitter_lines
+              << " jitter lines replayed"
+              << (oracle_driver->vibration_replans() > 0
+                      ? " after " + std::to_string(oracle_driver->vibration_replans()) + " re-plans"
+                      : std::string())
+              << "\n";
+  }
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
   if (opt.plots) return run_plot_script("plot_run.py", folder.final_path()) ? 0 : 1;
   return 0;

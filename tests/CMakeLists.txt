@@ -23,3 +23,7 @@ add_test(NAME envi_cube_opens_in_spectral
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_envi_spectral.py
           $<TARGET_FILE:linefocus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-work/spectral)
 set_tests_properties(envi_cube_opens_in_spectral PROPERTIES SKIP_RETURN_CODE 77 LABELS integration)
+
+# Regression runs against the checked-in baseline (ctest -L regression).
+add_test(NAME regression COMMAND $<TARGET_FILE:linefocus> regress)
+set_tests_properties(regression PROPERTIES LABELS regression)

@@ -24,6 +24,7 @@ std::string_view to_string(ControllerState state) {
     case ControllerState::kScanning: return "scanning";
     case ControllerState::kDone: return "done";
     case ControllerState::kFault: return "fault";
+    case ControllerState::kCalibrating: return "calibrating";
   }
   return "fault";
 }

@@ -6,6 +6,9 @@
 #include <limits>
 #include <utility>
 
+#include "lf/sim/line_defocus.h"
+#include "lf/sim/vibration_model.h"
+
 namespace lf::sim {
 namespace {
 
@@ -14,6 +17,8 @@ namespace {
 constexpr double kPlanPastEndS = 0.5;
 // The planner keeps targets this far inside the Z travel.
 constexpr double kTravelMarginMm = 1.0;
+// Re-plans allowed to get rid of vibration artifacts (--no-vibration-artifacts).
+constexpr int kMaxVibrationReplans = 4;
 
 }  // namespace
 
@@ -84,10 +89,47 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   params.z_step_mm = options_.z_step_mm;
   params.first_move_s = static_cast<double>(latency_steps_) * sim_.dt_s;
   params.no_vibration_artifacts = options_.no_vibration_artifacts;
-  plan_ = plan_oracle(lines_, stage, params);
+  // Without vibration artifacts: the thesis's rule first (no long move in full-step mode), then,
+  // while the replay through the twin's vibration model still shows a line off by more than the
+  // visible threshold, no full-step move at all, then moves further apart (the rocking mode is
+  // so lightly damped that many small moves ring it up too).
+  for (replans_ = 0;; ++replans_) {
+    plan_ = plan_oracle(lines_, stage, params);
+    make_commands(n0, counts0, z_focal_mm);
+    replayed_ = replay(z_now, z_focal_mm);
+    if (!options_.no_vibration_artifacts || replayed_.jitter_lines == 0 ||
+        replans_ == kMaxVibrationReplans) {
+      break;
+    }
+    if (params.vibration_free_move_mm > 0.0) {
+      params.vibration_free_move_mm = 0.0;
+    } else {
+      params.knot_period_s *= 2.0;
+    }
+  }
 
+  plan_diagnostic_ = Diagnostic{};
+  plan_diagnostic_.name = "oracle_plan";
+  plan_diagnostic_.values = {
+      {"t_s", t_s},
+      {"lines", static_cast<double>(lines_.size())},
+      {"moves", static_cast<double>(plan_.moves.size())},
+      {"planned_out_of_dof_lines", static_cast<double>(plan_.out_of_dof_lines)},
+      {"replayed_out_of_dof_lines", static_cast<double>(replayed_.out_of_dof_lines)},
+      {"replayed_jitter_lines", static_cast<double>(replayed_.jitter_lines)},
+      {"replayed_max_jitter_px", replayed_.max_jitter_px},
+      {"vibration_replans", static_cast<double>(replans_)},
+      {"planned_rms_defocus_mm",
+       lines_.empty() ? 0.0
+                      : std::sqrt(plan_.sum_sq_defocus_mm2 / static_cast<double>(lines_.size()))}};
+  plan_diagnostic_.text = "oracle: Z trajectory planned from the exact surface";
+  plan_reported_ = false;
+}
+
+void OracleDriver::make_commands(std::int64_t n0, double counts0, double z_focal_mm) {
   // A command applied at step m moves the stage in that step's advance, so a move meant to start
   // at start_s is applied one step after it and issued the latency before that.
+  const double cpm = rig_.z.counts_per_mm;
   commands_.clear();
   next_ = 0;
   double previous_mm = z_focal_mm;
@@ -100,29 +142,17 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
     previous_mm = m.target_mm;
     commands_.push_back(c);
   }
-  replayed_out_of_dof_ = replay(z_now, z_focal_mm);
-
-  plan_diagnostic_ = Diagnostic{};
-  plan_diagnostic_.name = "oracle_plan";
-  plan_diagnostic_.values = {
-      {"t_s", t_s},
-      {"lines", static_cast<double>(lines_.size())},
-      {"moves", static_cast<double>(plan_.moves.size())},
-      {"planned_out_of_dof_lines", static_cast<double>(plan_.out_of_dof_lines)},
-      {"replayed_out_of_dof_lines", static_cast<double>(replayed_out_of_dof_)},
-      {"planned_rms_defocus_mm",
-       lines_.empty() ? 0.0
-                      : std::sqrt(plan_.sum_sq_defocus_mm2 / static_cast<double>(lines_.size()))}};
-  plan_diagnostic_.text = "oracle: Z trajectory planned from the exact surface";
-  plan_reported_ = false;
 }
 
-std::int64_t OracleDriver::replay(StageModel z, double z_focal_mm) const {
-  if (line_steps_.empty()) return 0;
+OracleDriver::Replay OracleDriver::replay(StageModel z, double z_focal_mm) const {
+  Replay out;
+  if (line_steps_.empty()) return out;
+  // The camera's rocking as the harness drives it; it starts at rest (what the pre-run left is
+  // not known here, and has decayed to well under the threshold by the time the scan starts).
+  VibrationModel vibration(rig_.vibration);
   const double travel0_mm = z.travel_mm();
   std::deque<std::pair<std::int64_t, AxisCommand>> pending;
   std::size_t next = 0, line = 0;
-  std::int64_t misses = 0;
   for (std::int64_t n = start_step_; line < line_steps_.size(); ++n) {
     const Time now = time_from_seconds(static_cast<double>(n) * sim_.dt_s);
     while (!pending.empty() && pending.front().first <= n) {
@@ -136,13 +166,19 @@ std::int64_t OracleDriver::replay(StageModel z, double z_focal_mm) const {
       ++next;
     }
     z.advance(sim_.dt_s);
+    vibration.advance(sim_.dt_s, z.acceleration_mm_s2(), z.velocity_mm_s(),
+                      z.moving() && z.full_step_mode());
     while (line < line_steps_.size() && line_steps_[line] == n) {
       const double focal_mm = z_focal_mm - (z.travel_mm() - travel0_mm);
-      misses += std::abs(focal_mm - lines_[line].surface_mm) > rig_.camera.dof_mm ? 1 : 0;
+      out.out_of_dof_lines +=
+          std::abs(focal_mm - lines_[line].surface_mm) > rig_.camera.dof_mm ? 1 : 0;
+      const double jitter_px = std::abs(vibration.offset_mm()) / rig_.camera.gsd_mm;
+      out.jitter_lines += jitter_px > kVisibleJitterPx ? 1 : 0;
+      out.max_jitter_px = std::max(out.max_jitter_px, jitter_px);
       ++line;
     }
   }
-  return misses;
+  return out;
 }
 
 void OracleDriver::step(double t_s, Output& out) {

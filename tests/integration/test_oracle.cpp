@@ -26,10 +26,12 @@ struct OracleRun {
   double first_out_mm = -1.0, last_out_mm = -1.0;  ///< scan positions of the out-of-DOF lines
 };
 
-OracleRun run_oracle(const sim::Scene& scene) {
+OracleRun run_oracle(const sim::Scene& scene, const sim::OracleOptions& options = {},
+                     std::int64_t scan_speed_setting = 150) {
   ControllerConfig controller;
   controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
   controller.scan_length_mm = scene.scan_length_mm;
+  controller.scan_speed_setting = scan_speed_setting;
   const sim::RigConfig rig;
   sim::SimParams params;
   params.render_cube = false;
@@ -48,7 +50,7 @@ OracleRun run_oracle(const sim::Scene& scene) {
     }
   } sink;
   sim::LineQualityProbe probe(scene, rig.camera, false, params.seed, &sink);
-  sim::OracleDriver oracle(scene, rig, params, controller.scan_length_mm, sim::OracleOptions{});
+  sim::OracleDriver oracle(scene, rig, params, controller.scan_length_mm, options);
   sim::SimHarness harness(scene, rig, params);
   harness.set_z_driver(&oracle);
   OracleRun run;
@@ -56,7 +58,7 @@ OracleRun run_oracle(const sim::Scene& scene) {
   std::int64_t adjustments = 0;
   for (const auto& d : run.result.diagnostics) adjustments += d.name == "refocus";
   run.metrics = sink.acc.result(adjustments, run.result.max_z_speed_mm_s);
-  run.replayed_out_of_dof = oracle.replayed_out_of_dof_lines();
+  run.replayed_out_of_dof = oracle.replayed().out_of_dof_lines;
   run.out_of_dof = sink.out;
   run.first_out_mm = sink.first_mm;
   run.last_out_mm = sink.last_mm;
@@ -115,6 +117,23 @@ TEST(Oracle, CrossesAStepAtFullSpeedCentredOnIt) {
   // Its own replay of the commands through a copy of the Z stage agrees with the run.
   EXPECT_NEAR(static_cast<double>(run.replayed_out_of_dof), static_cast<double>(run.out_of_dof),
               2.0);
+}
+
+TEST(Oracle, NoVibrationArtifactsKeepsTheCameraStill) {
+  // Lego at normal speed: crossing the steps at full speed (setting ~1000, full-step mode) shakes
+  // the camera; with the constraint the harness's own vibration model (not the oracle's replay)
+  // sees no line off by more than half a pixel.
+  const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
+  const OracleRun fast = run_oracle(scene);
+  sim::OracleOptions quiet;
+  quiet.no_vibration_artifacts = true;
+  const OracleRun still = run_oracle(scene, quiet);
+  ASSERT_EQ(still.result.final_state, ControllerState::kDone) << still.result.end_reason;
+  EXPECT_GT(fast.metrics.artifact_lines, 0);
+  EXPECT_EQ(still.metrics.artifact_lines, 0);
+  EXPECT_LE(still.metrics.max_jitter_px, 0.5);
+  // Slower crossings cost focus: never better than without the constraint.
+  EXPECT_LE(still.metrics.in_dof_track, fast.metrics.in_dof_track);
 }
 
 TEST(Oracle, IsAtLeastAsGoodAsTheThesisControllerOnLego) {

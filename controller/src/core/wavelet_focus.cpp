@@ -161,8 +161,13 @@ double wavelet_ratio(const Dwt2& level1, double image_energy) {
 }
 
 double wavelet_ratio(const GrayWindow& window) {
+  // Row by row, as the streaming form adds its per-line energies.
   double energy = 0.0;
-  for (double v : window.samples) energy += v * v;
+  for (int r = 0; r < window.rows; ++r) {
+    double e = 0.0;
+    for (double v : window.row(r)) e += v * v;
+    energy += e;
+  }
   return wavelet_ratio(dwt2(window), energy);
 }
 

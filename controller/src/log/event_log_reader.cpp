@@ -214,7 +214,7 @@ Diagnostic parse_diagnostic(const Value& v, const std::string& path) {
 Output parse_output(const Value& v) {
   Fields f(v, "out");
   Output out;
-  out.state = f.choice<ControllerState>("state", enum_names<ControllerState, 5>());
+  out.state = f.choice<ControllerState>("state", enum_names<ControllerState, 6>());
   if (f.maybe("wake_at")) out.wake_at = f.time("wake_at");
   if (const Value* list = f.maybe("commands")) {
     if (!list->is(Kind::kArray)) fail("out.commands", "expected a list");

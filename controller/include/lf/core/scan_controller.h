@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "lf/core/controller.h"
 #include "lf/core/controller_config.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/scan_observation.h"
@@ -16,16 +17,16 @@
 
 namespace lf {
 
-class ScanController {
+class ScanController final : public Controller {
  public:
   explicit ScanController(const ControllerConfig& config);
-  ~ScanController();
+  ~ScanController() override;
   ScanController(const ScanController&) = delete;
   ScanController& operator=(const ScanController&) = delete;
 
-  Output handle(const Input& input);
+  Output handle(const Input& input) override;
 
-  ControllerState state() const;
+  ControllerState state() const override;
   /// Valid once the pre-run is over.
   const PreRunResult& prerun() const { return prerun_; }
   const ControllerConfig& config() const { return config_; }

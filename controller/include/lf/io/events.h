@@ -17,7 +17,15 @@ using Input = std::variant<AxisState, DisplacementSample, LineStats, TimerTick, 
 /// Time an input carries (t_arrival for laser samples: that is when the controller can know it).
 Time time_of(const Input& input);
 
-enum class ControllerState : std::uint8_t { kIdle = 0, kPreRun = 1, kScanning = 2, kDone = 3, kFault = 4 };
+/// kCalibrating: a calibration procedure is running (lf/core/*_calibration.h).
+enum class ControllerState : std::uint8_t {
+  kIdle = 0,
+  kPreRun = 1,
+  kScanning = 2,
+  kDone = 3,
+  kFault = 4,
+  kCalibrating = 5,
+};
 
 std::string_view to_string(ControllerState state);
 

@@ -1,7 +1,10 @@
 #pragma once
-// The one place the controller is called. Every harness (sim, hw, replay) dispatches inputs
-// through a Session, which records each input and the output it produced.
-#include "lf/core/scan_controller.h"
+// The one place a controller (the scan controller or a calibration procedure) is called. Every
+// harness (sim, hw, replay) dispatches inputs through a Session, which records each input and
+// the output it produced.
+#include <cstddef>
+
+#include "lf/core/controller.h"
 #include "lf/io/events.h"
 
 namespace lf {
@@ -16,7 +19,7 @@ class EventSink {
 class Session {
  public:
   /// sink may be null (nothing recorded).
-  Session(ScanController& controller, EventSink* sink) : controller_(controller), sink_(sink) {}
+  Session(Controller& controller, EventSink* sink) : controller_(controller), sink_(sink) {}
   Output dispatch(const Input& input) {
     Output out = controller_.handle(input);
     if (sink_) sink_->record(input, out);
@@ -24,10 +27,10 @@ class Session {
     return out;
   }
   std::size_t dispatched() const { return dispatched_; }
-  ScanController& controller() { return controller_; }
+  Controller& controller() { return controller_; }
 
  private:
-  ScanController& controller_;
+  Controller& controller_;
   EventSink* sink_;
   std::size_t dispatched_ = 0;
 };

@@ -33,6 +33,8 @@ struct CameraParams {
   /// main cost of a line on a textured scene, so 3 or 1 trade fidelity for speed.
   int along_track_samples = 5;
   double frame_period_s = 0.030;
+  /// Spectral binning of the written cube: this many adjacent bands averaged into one (1: none).
+  int band_binning = 1;
 
   double full_scale_dn = 65535.0;
   /// Mean DN of a white (reflectance 1) target above the dark offset, set by lamps and exposure.

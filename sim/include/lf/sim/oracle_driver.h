@@ -24,7 +24,9 @@ struct OracleOptions {
   /// The speed settings the stage may be given: the controller's range (ControllerConfig).
   std::int64_t setting_min = 50;
   std::int64_t setting_max = 1000;
-  bool no_vibration_artifacts = false;  ///< see OracleParams
+  /// No line of sight off by more than kVisibleJitterPx: the plan is replayed through the twin's
+  /// vibration model and re-planned with stricter rules until it is (see OracleParams).
+  bool no_vibration_artifacts = false;
   double knot_period_s = 0.1;
   double z_step_mm = 0.05;
 };
@@ -40,10 +42,17 @@ class OracleDriver final : public ZDriver {
   void step(double t_s, Output& out) override;
 
   const OraclePlan& plan() const { return plan_; }
-  /// Lines planned for, and how many of them the plan leaves out of the DOF when its commands are
-  /// replayed through a copy of the Z stage (the planner's closed form checked against the model).
+  /// The plan's commands replayed through a copy of the Z stage and the twin's vibration model,
+  /// on the lines planned for: the planner's closed form checked against the models.
+  struct Replay {
+    std::int64_t out_of_dof_lines = 0;
+    std::int64_t jitter_lines = 0;  ///< line of sight off by more than kVisibleJitterPx
+    double max_jitter_px = 0.0;
+  };
+  const Replay& replayed() const { return replayed_; }
   std::int64_t planned_lines() const { return static_cast<std::int64_t>(lines_.size()); }
-  std::int64_t replayed_out_of_dof_lines() const { return replayed_out_of_dof_; }
+  /// Re-plans made to get rid of vibration artifacts (0 without no_vibration_artifacts).
+  int vibration_replans() const { return replans_; }
 
  private:
   struct StepCommand {
@@ -54,7 +63,8 @@ class OracleDriver final : public ZDriver {
   };
   std::int64_t step_of(double t_s) const;
   double scan_x_at(std::int64_t step) const;
-  std::int64_t replay(StageModel z, double z_focal_mm) const;
+  void make_commands(std::int64_t n0, double counts0, double z_focal_mm);
+  Replay replay(StageModel z, double z_focal_mm) const;
 
   const Scene& scene_;
   RigConfig rig_;
@@ -69,7 +79,8 @@ class OracleDriver final : public ZDriver {
   OraclePlan plan_;
   std::vector<StepCommand> commands_;
   std::size_t next_ = 0;
-  std::int64_t replayed_out_of_dof_ = 0;
+  Replay replayed_;
+  int replans_ = 0;
   Diagnostic plan_diagnostic_;
   bool plan_reported_ = false;
 };

@@ -1,0 +1,221 @@
+#include "focus_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "embedded_scene.h"
+#include "focus_options.h"
+#include "lf/core/input_error.h"
+#include "lf/sim/scene.h"
+
+namespace lf::app {
+namespace {
+
+struct FocusOptions {
+  std::optional<std::string> scene_path;
+  sim::FocusSweepRunConfig run = default_focus_sweep();
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> settings;
+  std::string out = "focus_curve.csv";
+  bool help = false;
+};
+
+FocusOptions parse(const std::vector<std::string>& args) {
+  FocusOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (parse_focus_image_option(args, i, o.run.image)) {
+    } else if (a == "--measure") {
+      o.run.measure = parse_focus_measure(value());
+    } else if (a == "--range-mm") {
+      const auto [lo, hi] = parse_range_mm(a, value());
+      o.run.sweep.range_low_mm = lo;
+      o.run.sweep.range_high_mm = hi;
+    } else if (a == "--pick") {
+      o.run.pick_z_mm = parse_number(a, value());
+    } else if (a == "--lines") {
+      const std::string& v = value();
+      const double n = parse_number(a, v);
+      if (n < 3 || n > 1000 || n != static_cast<int>(n)) {
+        throw InputError("--lines " + v + ": a whole number from 3 to 1000");
+      }
+      o.run.lines_per_step = static_cast<int>(n);
+    } else if (a == "--seed") {
+      const std::string& v = value();
+      const double s = parse_number(a, v);
+      if (s < 0 || s != static_cast<double>(static_cast<std::uint64_t>(s))) {
+        throw InputError("--seed " + v + ": not a non-negative whole number");
+      }
+      o.seed = static_cast<std::uint64_t>(s);
+    } else if (a == "--set") {
+      o.settings.push_back(value());
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("unknown option " + a + " (see 'linefocus focus --help')");
+    } else if (!o.scene_path) {
+      o.scene_path = a;
+    } else {
+      throw InputError("unexpected argument " + a + ": focus takes one scene file");
+    }
+  }
+  return o;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+const char* phase_name(SweepPhase p) {
+  return p == SweepPhase::kCoarse ? "coarse" : p == SweepPhase::kFine ? "fine" : "done";
+}
+
+void write_curve(const std::string& path, const sim::FocusSweepRunResult& r) {
+  std::ofstream f(path);
+  f << "phase,z_mm,value,z_focal_mm,defocus_mm\n";
+  for (std::size_t i = 0; i < r.curve.size(); ++i) {
+    const double zf = r.curve_z_focal_mm[i];
+    f << phase_name(r.curve[i].phase) << "," << fmt("%.17g", r.curve[i].z_mm) << ","
+      << fmt("%.17g", r.curve[i].value) << "," << fmt("%.17g", zf) << ","
+      << fmt("%.17g", zf - r.true_focus_mm) << "\n";
+  }
+  if (!f) throw std::runtime_error(path + ": write failed");
+}
+
+void print_summary(const sim::FocusSweepRunResult& r, const FocusOptions& o, double wall_s) {
+  const auto& c = r.curve;
+  auto count = [&](SweepPhase p, double& lo, double& hi) {
+    int n = 0;
+    for (const auto& q : c) {
+      if (q.phase != p) continue;
+      lo = n == 0 ? q.z_mm : std::min(lo, q.z_mm);
+      hi = n == 0 ? q.z_mm : std::max(hi, q.z_mm);
+      ++n;
+    }
+    return n;
+  };
+  double clo = 0, chi = 0, flo = 0, fhi = 0, vmin = c.front().value, vmax = vmin;
+  const int nc = count(SweepPhase::kCoarse, clo, chi);
+  const int nf = count(SweepPhase::kFine, flo, fhi);
+  for (const auto& q : c) {
+    vmin = std::min(vmin, q.value);
+    vmax = std::max(vmax, q.value);
+  }
+  std::cout << "  coarse       " << nc << " points " << fmt("%.3f", clo) << ".." << fmt("%.3f", chi)
+            << " mm\n";
+  std::cout << "  fine         " << nf << " points " << fmt("%.3f", flo) << ".." << fmt("%.3f", fhi)
+            << " mm\n";
+  std::cout << "  curve        value " << fmt("%.6g", vmin) << ".." << fmt("%.6g", vmax)
+            << " (peak/floor " << fmt("%.3f", vmin > 0 ? vmax / vmin : 0.0) << ")\n";
+  std::cout << "  peak         z = " << fmt("%+.3f", r.peak.z_mm) << " mm ("
+            << (r.peak.interpolated ? "parabola fit" : "best sample, no fit") << "; best sample "
+            << fmt("%+.3f", r.peak.best_sample_z_mm) << " mm)"
+            << (r.peak.at_range_edge ? "  WARNING: at the edge of the range, widen --range-mm"
+                                     : "")
+            << "\n";
+  std::cout << "  chosen       z = " << fmt("%+.3f", r.chosen_z_mm) << " mm"
+            << (o.run.pick_z_mm ? " (--pick)" : " (peak)") << "\n";
+  std::cout << "  focal plane  " << fmt("%+.3f", r.z_focal_start_mm - r.true_focus_mm)
+            << " mm from true focus at the start, " << fmt("%+.3f", r.error_mm())
+            << " mm at the end (truth, sim only)\n";
+  std::cout << "  time         " << fmt("%.1f", r.sim_time_s) << " s simulated in "
+            << fmt("%.2f", wall_s) << " s\n";
+  std::cout << "  curve file   " << o.out << "\n";
+}
+
+}  // namespace
+
+sim::FocusSweepRunConfig default_focus_sweep() {
+  sim::FocusSweepRunConfig c;
+  return c;
+}
+
+void print_focus_help() {
+  std::cout << R"(usage: linefocus focus [SCENE.yaml] [options]
+
+The initial focusing before a scan (thesis appendix 7.1, step 7) on the digital twin: the camera
+looks at the scan's start line; the Z stage sweeps a height range in coarse steps, then in fine
+steps around the best one; at each height a window of lines is captured and a focus measure
+computed; a parabola fitted to the fine points gives the peak between steps; the stage moves
+there. Prints the curve's summary and the chosen height, writes the curve to a CSV. Without a
+scene it uses the built-in scenes/lego.yaml.
+
+options:
+  --measure NAME      gradient | laplacian | dwt | tenengrad | brenner | laplacian-variance |
+                      normalized-variance                             (default tenengrad)
+  --range-mm A:B      heights to sweep, camera up positive, relative to where it starts
+                                                                       (default -8:8)
+  --pick Z            move to height Z (mm, on the curve's axis) instead of the found peak, as
+                      the thesis's operator could click the curve
+  --lines N           lines captured per height (the measure's window)    (default 20)
+)" << focus_image_options_help()
+            << R"(  --seed N            random seed of the twin's camera noise              (default 1)
+  --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=5 starts the focal
+                      plane 5 mm above the surface ('linefocus scan --help-keys')
+  --out FILE          the curve CSV                                   (default focus_curve.csv)
+  -h, --help          this help
+
+focus_curve.csv: phase,z_mm,value,z_focal_mm,defocus_mm, one row per height measured, in order;
+z_focal_mm and defocus_mm (focal plane minus the surface under the window's centre) are the
+twin's ground truth, which the sweep never sees.
+
+exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
+)";
+}
+
+int run_focus_command(const std::vector<std::string>& args) {
+  const FocusOptions opt = parse(args);
+  if (opt.help) {
+    print_focus_help();
+    return 0;
+  }
+  RunConfig cfg;
+  sim::Scene scene;
+  if (opt.scene_path) {
+    scene = sim::load_scene(*opt.scene_path);
+  } else {
+    scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+    scene.name = "lego";
+  }
+  if (opt.seed) cfg.sim.seed = *opt.seed;
+  for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  if (opt.run.image.window.end_px > cfg.rig.camera.pixels) {
+    throw InputError("--window ends at " + std::to_string(opt.run.image.window.end_px) +
+                     ", the camera has " + std::to_string(cfg.rig.camera.pixels) + " pixels");
+  }
+  std::cout << "linefocus focus: " << scene.name << " (" << to_string(opt.run.measure) << ", "
+            << describe(opt.run.image) << ", " << opt.run.lines_per_step
+            << " lines per height, seed " << cfg.sim.seed << ")\n";
+  const auto wall_start = std::chrono::steady_clock::now();
+  const sim::FocusSweepRunResult r = sim::run_focus_sweep(scene, cfg.rig, cfg.sim, opt.run);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  write_curve(opt.out, r);
+  print_summary(r, opt, wall_s);
+  return 0;
+}
+
+double initial_focus_offset_mm(const sim::Scene& scene, const RunConfig& cfg) {
+  const sim::FocusSweepRunResult r =
+      sim::run_focus_sweep(scene, cfg.rig, cfg.sim, default_focus_sweep());
+  const double offset_mm =
+      r.z_focal_final_mm - scene.height_mm(scene.scan_start_x_mm, scene.track_y_mm);
+  std::cout << "linefocus scan: initial focus (" << to_string(default_focus_sweep().measure)
+            << "): peak at " << fmt("%+.3f", r.chosen_z_mm) << " mm, focal plane "
+            << fmt("%+.3f", offset_mm) << " mm from the surface (was "
+            << fmt("%+.3f", cfg.rig.focus_offset_mm) << ")\n";
+  return offset_mm;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,204 @@
+#include "regress_command.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "compare_table.h"
+#include "lf/core/input_error.h"
+#include "lf/log/event_format.h"
+#include "lf/sim/scan_run.h"
+#include "metric_direction.h"
+#include "parallel_jobs.h"
+#include "progress_bar.h"
+#include "run_config.h"
+
+namespace lf::app {
+namespace {
+
+// The regression set: the thesis's three objects at both speeds with the three real controllers.
+const char* const kScenes[] = {"arm", "lego", "stone"};
+const char* const kSpeeds[] = {"normal", "high"};
+const char* const kControllers[] = {"none", "thesis", "thesis-compat"};
+
+// How much worse a metric may get before it counts as a regression (absolute, in its unit).
+// Runs are deterministic, so these only absorb deliberate small model changes.
+const std::map<std::string, double> kTolerance = {
+    {"in_dof_track", 0.01},           {"in_dof_line", 0.01},
+    {"rms_defocus_mm", 0.05},         {"max_defocus_mm", 0.3},
+    {"rms_defocus_line_mm", 0.05},    {"max_defocus_line_mm", 0.3},
+    {"longest_out_of_focus_mm", 1.0}, {"artifact_lines", 5},
+    {"max_jitter_px", 0.1},           {"rms_distortion_px", 0.1},
+    {"max_distortion_px", 0.3},
+};
+
+struct Key {
+  std::string scene, speed, controller;
+  bool operator<(const Key& o) const {
+    return std::tie(scene, speed, controller) < std::tie(o.scene, o.speed, o.controller);
+  }
+};
+
+void print_help() {
+  std::cout << R"(usage: linefocus regress [--update] [--baseline FILE] [--set KEY=VALUE ...] [--jobs N]
+
+Runs the regression set (arm, lego, stone x normal, high x none, thesis, thesis-compat; seed 1,
+no cube) and compares every focus metric with the checked-in baseline: prints baseline, now and
+difference, marks the metrics that got worse than their tolerance, and exits 1 if any did.
+--update rewrites the baseline with the current results (do it on purpose, after a change that
+is meant to move the numbers). --set changes the twin or the controller for every run, e.g.
+--set rig.laser.noise_mm=0.9 to see what ten times the laser noise does.
+
+  --baseline FILE   default: data/regression/baseline.yaml in the source tree
+)";
+}
+
+}  // namespace
+
+int run_regress_command(const std::vector<std::string>& args) {
+  std::string baseline_path = std::string(LF_SOURCE_DIR) + "/data/regression/baseline.yaml";
+  bool update = false;
+  int jobs_requested = 0;
+  std::vector<std::string> settings;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      print_help();
+      return 0;
+    } else if (a == "--update") {
+      update = true;
+    } else if (a == "--baseline") {
+      baseline_path = value();
+    } else if (a == "--set") {
+      settings.push_back(value());
+    } else if (a == "--jobs") {
+      jobs_requested = std::atoi(value().c_str());
+    } else {
+      throw InputError("regress: unknown argument " + a + " (see 'linefocus regress --help')");
+    }
+  }
+  {
+    RunConfig check;
+    for (const auto& s : settings) apply_setting(check, s, "--set");
+  }
+  std::map<Key, std::map<std::string, double>> baseline;
+  if (!update) {
+    if (!std::filesystem::exists(baseline_path)) {
+      throw InputError(baseline_path + ": no baseline (create it with 'linefocus regress --update')");
+    }
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(baseline_path);
+    } catch (const YAML::Exception& e) {
+      throw InputError(baseline_path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
+    for (const auto& run : root["runs"]) {
+      Key k{run["scene"].as<std::string>(), run["speed"].as<std::string>(),
+            run["controller"].as<std::string>()};
+      for (const auto& kv : run["metrics"]) {
+        baseline[k][kv.first.as<std::string>()] = kv.second.as<double>();
+      }
+    }
+  }
+
+  std::vector<Key> keys;
+  for (const char* s : kScenes)
+    for (const char* sp : kSpeeds)
+      for (const char* c : kControllers) keys.push_back({s, sp, c});
+  std::map<std::string, sim::Scene> scenes;
+  for (const char* s : kScenes) {
+    scenes[s] = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/" + s + ".yaml");
+  }
+  std::vector<sim::RunMetrics> results(keys.size());
+  std::vector<std::string> errors(keys.size());
+  ProgressBar bar("regress " + std::to_string(keys.size()) + " runs");
+  run_parallel(keys.size(), job_threads(keys.size(), jobs_requested), [&](std::size_t i, int) {
+    try {
+      RunConfig cfg;
+      cfg.controller.policy = parse_focus_policy(keys[i].controller);
+      apply_speed_preset(cfg, keys[i].speed);
+      cfg.controller.scan_length_mm = scenes.at(keys[i].scene).scan_length_mm;
+      for (const auto& s : settings) apply_setting(cfg, s, "--set");
+      const auto run = sim::run_scan(scenes.at(keys[i].scene), cfg.controller, cfg.rig, cfg.sim, false);
+      if (run.result.final_state != ControllerState::kDone) errors[i] = run.result.end_reason;
+      results[i] = run.metrics;
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+    }
+  });
+  bar.update("done", 1.0);
+  bar.finish();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (!errors[i].empty()) {
+      std::cerr << "linefocus: regress: " << keys[i].scene << " " << keys[i].speed << " "
+                << keys[i].controller << " failed: " << errors[i] << "\n";
+      return 1;
+    }
+  }
+
+  const auto& metrics = compare_metrics();
+  if (update) {
+    std::ostringstream y;
+    y << "# Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
+         "# (seed 1, no cube). Tolerances are in app/regress_command.cpp. Rewrite on purpose with\n"
+         "# `linefocus regress --update`.\n";
+    y << "runs:\n";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      y << "  - scene: " << keys[i].scene << "\n    speed: " << keys[i].speed
+        << "\n    controller: " << keys[i].controller << "\n    metrics:\n";
+      for (const auto& m : metrics) {
+        y << "      " << m.name << ": " << format_number(m.get(results[i])) << "\n";
+      }
+    }
+    std::filesystem::create_directories(std::filesystem::path(baseline_path).parent_path());
+    std::ofstream out(baseline_path);
+    out << y.str();
+    if (!out) throw std::runtime_error(baseline_path + ": write failed");
+    std::cout << "regress: baseline rewritten: " << baseline_path << " (" << keys.size() << " runs)\n";
+    return 0;
+  }
+
+  int regressions = 0;
+  std::printf("%-6s %-6s %-13s %-24s %11s %11s %11s\n", "scene", "speed", "controller", "metric",
+              "baseline", "now", "diff");
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const auto it = baseline.find(keys[i]);
+    if (it == baseline.end()) {
+      std::printf("%-6s %-6s %-13s missing from the baseline\n", keys[i].scene.c_str(),
+                  keys[i].speed.c_str(), keys[i].controller.c_str());
+      ++regressions;
+      continue;
+    }
+    for (const auto& m : metrics) {
+      const auto tol = kTolerance.find(m.name);
+      if (tol == kTolerance.end()) continue;  // not a quality metric: counts, speeds
+      const auto b = it->second.find(m.name);
+      if (b == it->second.end()) continue;
+      const double now = m.get(results[i]);
+      const double diff = now - b->second;
+      const bool worse = metric_direction(m.name) * diff < -tol->second;
+      regressions += worse;
+      std::printf("%-6s %-6s %-13s %-24s %11.4f %11.4f %+11.4f%s\n", keys[i].scene.c_str(),
+                  keys[i].speed.c_str(), keys[i].controller.c_str(), m.name, b->second, now, diff,
+                  worse ? "  REGRESSED" : "");
+    }
+  }
+  if (regressions) {
+    std::printf("regress: %d metric(s) regressed beyond tolerance\n", regressions);
+    return 1;
+  }
+  std::printf("regress: no regression (%zu runs)\n", keys.size());
+  return 0;
+}
+
+}  // namespace lf::app

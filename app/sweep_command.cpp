@@ -1,0 +1,257 @@
+#include "sweep_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "compare_table.h"
+#include "lf/core/input_error.h"
+#include "lf/log/event_format.h"
+#include "lf/sim/scan_run.h"
+#include "metric_direction.h"
+#include "parallel_jobs.h"
+#include "progress_bar.h"
+#include "sweep_grid.h"
+
+namespace lf::app {
+namespace {
+
+struct SweepOptions {
+  std::vector<std::string> scenes;
+  std::string controller = "thesis";
+  std::vector<std::string> varies;
+  std::vector<std::string> speeds{"normal"};
+  int seeds = 1;
+  std::string metric = "in_dof_track";
+  std::string out = "sweep";
+  std::vector<std::string> settings;
+  int jobs = 0;
+};
+
+void print_help() {
+  std::cout << R"(usage: linefocus sweep SCENE... --vary KEY=SPEC [--vary KEY=SPEC ...] [options]
+
+Runs the controller over a grid of config values on each scene and speed (metrics only, no cube,
+no run folders), on every core, and reports the best settings per scene and speed with their
+margin over the defaults. SPEC is a:b:step (inclusive) or a comma list, e.g.
+  --vary controller.refocus_period_mm=1:6:0.5 --vary controller.deadband_mm=0.1,0.25,0.5
+Any config key works ('linefocus scan --help-keys'). The same command gives the same files.
+
+options:
+  --controller NAME   none | thesis | thesis-compat                         (default thesis)
+  --speeds LIST       normal,high                                           (default normal)
+  --seeds N           seeds 1..N per point: mean and spread                 (default 1)
+  --metric NAME       metric the best settings are chosen by                (default in_dof_track)
+  --set KEY=VALUE     a base override for every run (repeatable)
+  --out DIR           where sweep.csv goes                                  (default sweep)
+  --jobs N            threads (default: every core)
+
+Writes DIR/sweep.csv: scene, speed, the varied keys, is_default, seeds, failed, then
+<metric>_mean and <metric>_sd for every metric. scripts/plot_sweep.py DIR draws it.
+)";
+}
+
+SweepOptions parse(const std::vector<std::string>& args) {
+  SweepOptions o;
+  auto value = [&](std::size_t& i) -> std::string {
+    if (i + 1 >= args.size()) throw InputError(args[i] + ": missing value");
+    return args[++i];
+  };
+  auto list = [](const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    for (std::string p; std::getline(ss, p, ',');) out.push_back(p);
+    return out;
+  };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--controller") {
+      o.controller = value(i);
+    } else if (a == "--vary") {
+      o.varies.push_back(value(i));
+    } else if (a == "--speeds") {
+      o.speeds = list(value(i));
+    } else if (a == "--seeds") {
+      const std::string v = value(i);
+      o.seeds = std::atoi(v.c_str());
+      if (o.seeds < 1 || std::to_string(o.seeds) != v) throw InputError("--seeds " + v + ": must be >= 1");
+    } else if (a == "--metric") {
+      o.metric = value(i);
+    } else if (a == "--set") {
+      o.settings.push_back(value(i));
+    } else if (a == "--out") {
+      o.out = value(i);
+    } else if (a == "--jobs") {
+      o.jobs = std::atoi(value(i).c_str());
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("sweep: unknown option " + a + " (see 'linefocus sweep --help')");
+    } else {
+      o.scenes.push_back(a);
+    }
+  }
+  if (o.scenes.empty()) throw InputError("sweep: give at least one scene file");
+  if (o.varies.empty()) throw InputError("sweep: give at least one --vary KEY=SPEC");
+  return o;
+}
+
+std::string n(double v) { return format_number(v); }
+
+struct Job {
+  std::size_t scene, speed, point;
+  std::uint64_t seed;
+};
+
+}  // namespace
+
+int run_sweep_command(const std::vector<std::string>& args) {
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      print_help();
+      return 0;
+    }
+  }
+  const SweepOptions opt = parse(args);
+  RunConfig base;
+  base.controller.policy = parse_focus_policy(opt.controller);
+  for (const auto& s : opt.settings) apply_setting(base, s, "--set");
+  for (const auto& sp : opt.speeds) apply_speed_preset(base, sp);  // validates the names
+  const auto& metrics = compare_metrics();
+  std::size_t metric_index = metrics.size();
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    if (opt.metric == metrics[i].name) metric_index = i;
+  }
+  if (metric_index == metrics.size()) throw InputError("--metric " + opt.metric + ": unknown metric");
+  const int direction = metric_direction(opt.metric) == 0 ? 1 : metric_direction(opt.metric);
+
+  std::vector<VariedKey> keys;
+  for (const auto& v : opt.varies) keys.push_back(parse_vary(v, base));
+  auto points = grid_points(keys);
+  // The defaults are a point of their own unless the grid already holds them.
+  std::vector<double> defaults;
+  for (const auto& k : keys) defaults.push_back(config_value(base, k.key));
+  std::size_t default_point = points.size();
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (points[p] == defaults) default_point = p;
+  }
+  if (default_point == points.size()) points.push_back(defaults);
+
+  std::vector<sim::Scene> scenes;
+  for (const auto& path : opt.scenes) scenes.push_back(sim::load_scene(path));
+
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    for (std::size_t sp = 0; sp < opt.speeds.size(); ++sp) {
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        for (int seed = 1; seed <= opt.seeds; ++seed) {
+          jobs.push_back({s, sp, p, static_cast<std::uint64_t>(seed)});
+        }
+      }
+    }
+  }
+  std::vector<sim::RunMetrics> results(jobs.size());
+  std::vector<char> ok(jobs.size(), 0);
+  const int threads = job_threads(jobs.size(), opt.jobs);
+  ProgressBar bar("sweep " + std::to_string(jobs.size()) + " runs");
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  run_parallel(jobs.size(), threads, [&](std::size_t i, int) {
+    const Job& job = jobs[i];
+    try {
+      RunConfig cfg = base;
+      apply_speed_preset(cfg, opt.speeds[job.speed]);
+      cfg.controller.scan_length_mm = scenes[job.scene].scan_length_mm;
+      for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        apply_setting(cfg, keys[k].key + "=" + n(points[job.point][k]), "--vary");
+      }
+      cfg.sim.seed = job.seed;
+      const auto run = sim::run_scan(scenes[job.scene], cfg.controller, cfg.rig, cfg.sim, false);
+      results[i] = run.metrics;
+      ok[i] = run.result.final_state == ControllerState::kDone;
+    } catch (const std::exception&) {
+      ok[i] = 0;
+    }
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
+    char phase[48];
+    std::snprintf(phase, sizeof phase, "%zu/%zu, %.0f s left", done, jobs.size(), eta);
+    bar.update(phase, static_cast<double>(done) / static_cast<double>(jobs.size()));
+  });
+  bar.finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // sweep.csv: one row per scene, speed and point; mean and sample spread over the seeds.
+  std::ostringstream csv;
+  csv << "scene,speed";
+  for (const auto& k : keys) csv << "," << k.key;
+  csv << ",is_default,seeds,failed";
+  for (const auto& m : metrics) csv << "," << m.name << "_mean," << m.name << "_sd";
+  csv << "\n";
+  std::cout << "sweep: " << jobs.size() << " runs in " << std::fixed;
+  std::cout.precision(1);
+  std::cout << wall_s << " s on " << threads << " threads (" << static_cast<double>(jobs.size()) / wall_s
+            << " runs/s)\n";
+  std::cout.unsetf(std::ios::fixed);
+  std::cout << "best " << opt.metric << " per scene and speed:\n";
+  std::size_t j = 0;
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    for (std::size_t sp = 0; sp < opt.speeds.size(); ++sp) {
+      std::vector<double> point_mean(points.size(), std::nan(""));
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        std::vector<std::vector<double>> per_metric(metrics.size());
+        int failed = 0;
+        for (int seed = 0; seed < opt.seeds; ++seed, ++j) {
+          if (!ok[j]) {
+            ++failed;
+            continue;
+          }
+          for (std::size_t m = 0; m < metrics.size(); ++m) per_metric[m].push_back(metrics[m].get(results[j]));
+        }
+        csv << scenes[s].name << "," << opt.speeds[sp];
+        for (double v : points[p]) csv << "," << n(v);
+        csv << "," << (p == default_point ? 1 : 0) << "," << opt.seeds << "," << failed;
+        for (std::size_t m = 0; m < metrics.size(); ++m) {
+          const auto& v = per_metric[m];
+          double mean = 0, sd = 0;
+          for (double x : v) mean += x;
+          mean = v.empty() ? std::nan("") : mean / static_cast<double>(v.size());
+          for (double x : v) sd += (x - mean) * (x - mean);
+          sd = v.size() > 1 ? std::sqrt(sd / static_cast<double>(v.size() - 1)) : 0.0;
+          csv << "," << (v.empty() ? "" : n(mean)) << "," << (v.empty() ? "" : n(sd));
+          if (m == metric_index) point_mean[p] = mean;
+        }
+        csv << "\n";
+      }
+      std::size_t best = default_point;
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        if (std::isnan(point_mean[p])) continue;
+        if (std::isnan(point_mean[best]) || direction * (point_mean[p] - point_mean[best]) > 0) best = p;
+      }
+      std::cout << "  " << scenes[s].name << " " << opt.speeds[sp] << ":";
+      for (std::size_t k = 0; k < keys.size(); ++k) std::cout << " " << keys[k].key << "=" << n(points[best][k]);
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "  %s %.4f (default %.4f, margin %+.4f)\n", opt.metric.c_str(),
+                    point_mean[best], point_mean[default_point],
+                    point_mean[best] - point_mean[default_point]);
+      std::cout << buf;
+    }
+  }
+  std::filesystem::create_directories(opt.out);
+  const std::filesystem::path path = std::filesystem::path(opt.out) / "sweep.csv";
+  std::ofstream out(path);
+  out << csv.str();
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+  std::cout << "wrote " << path.string() << "\n";
+  return 0;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,53 @@
+#pragma once
+// Edges of a flat block found in a laser sweep along X, each located to a fraction of the sample
+// spacing (not the first sample past a threshold, as the thesis did).
+//
+// The beam leans back towards the camera line as it goes down (RIG.md: tilted in the scan plane,
+// the spot ahead of the camera). So of a block's two end walls, the one facing the camera is in
+// the beam's shadow and the one facing away is lit:
+// - shadowed edge: the spot steps from the top straight to the table some height * tan(tilt)
+//   away; in between the reading is a mix of the two, half-way when half the spot is on the top.
+//   The edge is where the reading crosses half the step.
+// - lit edge: the beam runs down the wall, so the reading ramps over height * tan(tilt) of travel.
+//   The ramp's straight middle, extended back to the top's level, meets it at the edge (a blur
+//   that is symmetric does not move that intersection); the half-step point would be
+//   height * tan(tilt) / 2 off.
+// Either way the edge is reported as the X position at which the beam, at the height of the top,
+// passes the block's end, so lags of the sensor's averaging shift both kinds alike.
+//
+// Sweep positions are X counts; the scan runs towards lower counts (world +x), so the shadowed
+// wall is the block's end at higher counts.
+#include <optional>
+#include <vector>
+
+#include "lf/core/tagged_reading.h"
+
+namespace lf {
+
+/// The two heights a sweep over a block saw, as laser distances.
+struct SweepLevels {
+  double near_mm = 0.0;  ///< the block's top
+  double far_mm = 0.0;   ///< the table around it
+};
+
+/// Two-cluster split of the valid distances; nullopt when they differ by less than min_step_mm.
+std::optional<SweepLevels> sweep_levels(const Sweep& sweep, double min_step_mm);
+
+enum class EdgeKind { kShadowed, kLit };
+
+struct EdgeCrossing {
+  Estimate x_counts;      ///< where the beam at the top's height passes the edge
+  EdgeKind kind = EdgeKind::kShadowed;
+  double t_s = 0.0;       ///< when the sweep crossed it
+  double direction = 0.0;  ///< +1: the sweep ran towards higher counts, -1 lower
+  double near_mm = 0.0;   ///< the top's reading beside this edge
+  double far_mm = 0.0;    ///< the table's reading beside it
+  /// Lit edges: the ramp's slope in reading mm per X count (0 for shadowed edges).
+  double ramp_mm_per_count = 0.0;
+};
+
+/// Every block edge one sweep crossed, in time order. The sweep must run one way (one pass).
+/// Throws CalibrationError when the sweep saw no step of at least min_step_mm.
+std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm);
+
+}  // namespace lf

@@ -1,0 +1,59 @@
+#pragma once
+// X counts per mm with a flat block of user-measured length (thesis 5.4.1, CalibrationDialog
+// performXCalibration): sweep the laser over the whole block at constant speed and divide the
+// counts between its two edges by the length. Unlike the thesis, each edge is located to a
+// fraction of the sample spacing (lf/core/block_edges.h) and a sample is tagged with the X
+// position at its measurement time, so neither the polling rate nor the speed biases the result.
+#include <cstdint>
+#include <optional>
+
+#include "lf/core/block_edges.h"
+#include "lf/core/calibration_procedure.h"
+
+namespace lf {
+
+struct XCountsEstimate {
+  Estimate counts_per_mm;
+  EdgeCrossing shadowed, lit;  ///< the block's end facing the camera, and the one facing away
+};
+
+/// From one pass over the whole block. Throws CalibrationError unless the sweep crossed exactly
+/// one end of each kind.
+XCountsEstimate estimate_x_counts_per_mm(const Sweep& sweep, double block_length_mm,
+                                         double min_step_mm = 5.0);
+
+struct XCountsCalibrationConfig {
+  double block_length_mm = 50.0;  ///< measured by the user (calliper)
+  /// The procedure first backs the spot off by this much, so the sweep starts before the block
+  /// whether the spot started just in front of it (the thesis's instruction) or on it.
+  double back_off_mm = 15.0;
+  double margin_mm = 15.0;  ///< the sweep runs this far past the block's length
+  std::int64_t sweep_speed_setting = 300;   ///< 2661 counts/s on the thesis rig (4.2 mm/s)
+  std::int64_t travel_speed_setting = 700;  ///< the thesis's calibration speed
+  /// Only plans the travel; the result does not depend on it.
+  double planning_counts_per_mm = 631.0;
+  double min_step_mm = 5.0;  ///< the block must stand at least this far above the table
+  double tick_s = 0.02;
+  double laser_delay_s = 0.0;
+};
+
+class XCountsCalibration final : public CalibrationProcedure {
+ public:
+  explicit XCountsCalibration(const XCountsCalibrationConfig& config);
+  const std::optional<XCountsEstimate>& result() const { return result_; }
+  const Sweep& sweep() const { return sweep_; }
+
+ private:
+  enum class Phase { kBackOff, kSweep, kReturn };
+  void begin(Time t, Output& out) override;
+  void step(Time t, Output& out) override;
+  std::int64_t counts(double mm) const;
+
+  XCountsCalibrationConfig config_;
+  Phase phase_ = Phase::kBackOff;
+  std::int64_t x_start_counts_ = 0;
+  Sweep sweep_;
+  std::optional<XCountsEstimate> result_;
+};
+
+}  // namespace lf
