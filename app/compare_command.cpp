@@ -125,7 +125,8 @@ class CompareProgress {
   void draw() {
     double sum = static_cast<double>(done_);
     for (double f : current_) sum += f;
-    bar_.update(std::to_string(done_) + "/" + std::to_string(runs_), sum / static_cast<double>(runs_));
+    bar_.update(std::to_string(done_) + "/" + std::to_string(runs_),
+                sum / static_cast<double>(runs_));
   }
   std::mutex mutex_;
   ProgressBar bar_;
@@ -177,8 +178,8 @@ int run_compare_command(const std::vector<std::string>& args) {
   if (opt.scene_paths.empty()) {
     throw InputError("compare needs at least one scene file (see 'linefocus compare --help')");
   }
-  if (opt.no_vibration_artifacts &&
-      std::find(opt.controllers.begin(), opt.controllers.end(), "oracle") == opt.controllers.end()) {
+  if (opt.no_vibration_artifacts && std::find(opt.controllers.begin(), opt.controllers.end(),
+                                              "oracle") == opt.controllers.end()) {
     throw InputError("--no-vibration-artifacts applies to the oracle, which is not compared");
   }
   // Load and check everything before any run starts.

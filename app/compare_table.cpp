@@ -159,7 +159,8 @@ std::vector<CompareRow> summarise(const std::vector<CompareResult>& results,
 
 std::string compare_csv(const std::vector<CompareRow>& rows) {
   std::string out = "scene,speed,controller,runs,failed";
-  for (const auto& m : compare_metrics()) out += std::string(",") + m.name + "_mean," + m.name + "_sd";
+  for (const auto& m : compare_metrics())
+    out += std::string(",") + m.name + "_mean," + m.name + "_sd";
   out += ",in_dof_track_vs_oracle\n";
   for (const auto& r : rows) {
     out += r.scene + "," + r.speed + "," + r.controller + "," + std::to_string(r.runs) + "," +
@@ -179,10 +180,11 @@ std::string compare_csv(const std::vector<CompareRow>& rows) {
 
 std::string compare_markdown(const std::vector<CompareRow>& rows, const std::string& title) {
   std::string out = "# " + title + "\n\n";
-  out += "In DOF: fraction of camera lines whose laser-track pixel is within the depth of field "
-         "(track) and of all pixels (line). vs oracle: the track fraction over the oracle's, the "
-         "physical limit of the same scene and speed. Mean ± sample standard deviation over the "
-         "seeds where there are several.\n\n";
+  out +=
+      "In DOF: fraction of camera lines whose laser-track pixel is within the depth of field "
+      "(track) and of all pixels (line). vs oracle: the track fraction over the oracle's, the "
+      "physical limit of the same scene and speed. Mean ± sample standard deviation over the "
+      "seeds where there are several.\n\n";
   out += markdown(main_table(rows));
   out += "\n## Every metric\n\n";
   std::vector<std::vector<std::string>> t;

@@ -27,8 +27,8 @@ struct MeanSpread {
 
 struct CompareRow {
   std::string scene, speed, controller;
-  int runs = 0;    ///< finished runs the statistics are over
-  int failed = 0;  ///< runs that did not finish (left out)
+  int runs = 0;                    ///< finished runs the statistics are over
+  int failed = 0;                  ///< runs that did not finish (left out)
   std::vector<MeanSpread> values;  ///< by compare_metrics()
   /// Mean in_dof_track over the oracle's for the same scene and speed.
   std::optional<double> in_dof_vs_oracle;

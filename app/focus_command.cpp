@@ -138,6 +138,11 @@ void print_summary(const sim::FocusSweepRunResult& r, const FocusOptions& o, dou
 
 sim::FocusSweepRunConfig default_focus_sweep() {
   sim::FocusSweepRunConfig c;
+  // The middle half of the line and 30 frames per height: the bare table's texture is a few per
+  // cent, and with the thesis's 200 px x 20 lines the camera noise moves the peak by up to 1 mm
+  // (0.4 mm with 60 frames); 800 px x 30 frames keeps it within 0.1 mm (seeds 1-5, +-5 mm).
+  c.image.window = {400, 1200};
+  c.lines_per_step = 30;
   return c;
 }
 
@@ -158,8 +163,11 @@ options:
                                                                        (default -8:8)
   --pick Z            move to height Z (mm, on the curve's axis) instead of the found peak, as
                       the thesis's operator could click the curve
-  --lines N           lines captured per height (the measure's window)    (default 20)
+  --lines N           frames captured and averaged per height (the camera is still, so they
+                      see the same line)                                  (default 30)
 )" << focus_image_options_help()
+            << R"(                      (focus's own default window: 400:1200)
+
             << R"(  --seed N            random seed of the twin's camera noise              (default 1)
   --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=5 starts the focal
                       plane 5 mm above the surface ('linefocus scan --help-keys')

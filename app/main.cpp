@@ -8,6 +8,7 @@
 #include "lf/core/input_error.h"
 #include "fidelity_command.h"
 #include "focus_command.h"
+#include "passive_command.h"
 #include "regress_command.h"
 #include "replay_command.h"
 #include "sweep_command.h"
@@ -32,6 +33,7 @@ commands:
   fidelity            check the twin against the thesis's observations (F1-F10), one table
   replay PATH         replay a run folder or a thesis log, open loop ('linefocus replay --help')
   focus [SCENE.yaml]  initial focusing: sweep Z, find the focus peak ('linefocus focus --help')
+  passive SCENE.yaml  passive focus measures on a fixed-Z scan ('linefocus passive --help')
 
 options:
   -h, --help          this help
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
     if (command == "sweep") return lf::app::run_sweep_command(args);
     if (command == "regress") return lf::app::run_regress_command(args);
     if (command == "focus") return lf::app::run_focus_command(args);
+    if (command == "passive") return lf::app::run_passive_command(args);
     std::cerr << "linefocus: error: unknown command '" << command << "' (see 'linefocus --help')\n";
     return 2;
   } catch (const lf::InputError& e) {

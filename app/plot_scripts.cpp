@@ -29,8 +29,7 @@ int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 
 bool run_plot_script(const std::string& script, const std::filesystem::path& folder) {
   std::cout.flush();  // the script's output comes after ours
-  const std::string probe = std::string(kPython) +
-                            " -c 'import matplotlib, numpy' >/dev/null 2>&1";
+  const std::string probe = std::string(kPython) + " -c 'import matplotlib, numpy' >/dev/null 2>&1";
   if (exit_code(std::system(probe.c_str())) != 0) {
     std::cerr << "linefocus: no plots: " << kPython << " with matplotlib and numpy is needed "
               << "(Debian/Ubuntu: sudo apt-get install python3-matplotlib python3-numpy), then "

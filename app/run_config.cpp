@@ -138,6 +138,25 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   k.push_back({"calibration.z_velocity_a", &cal.z_velocity_a, -1e6, 1e6, false,
                "velocity law: setting = a + b * counts/s"});
   k.push_back({"calibration.z_velocity_b", &cal.z_velocity_b, 0, 1e6, true, ""});
+  k.push_back({"calibration.laser_tilt_deg", &cal.laser_tilt_deg, 0, 60, false,
+               "believed beam tilt (0: no tilt correction, the thesis)"});
+  k.push_back({"calibration.laser_delay_s", &cal.laser_delay_s, 0, 1, false,
+               "laser reading measured this long before its sample time (0: none)"});
+  for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
+    k.push_back({"calibration.z_speed.setting_" + std::to_string(kZSpeedSettings[i]) +
+                     "_counts_per_s",
+                 &cal.z_speed_counts_per_s[i], 0, 1e6, false,
+                 i == 0 ? "Z motion model: cruise speed per setting (all 0: the law above)" : ""});
+  }
+  k.push_back({"calibration.z_microstep_max_setting", &cal.z_microstep_max_setting, 0, 1e6, false,
+               "highest setting in 1/8-step mode"});
+  k.push_back({"calibration.z_accel_counts_per_s2", &cal.z_accel_counts_per_s2, 0, 1e9, false,
+               "Z acceleration (0: instantaneous)"});
+  k.push_back({"calibration.z_decel_counts_per_s2", &cal.z_decel_counts_per_s2, 0, 1e9, false,
+               "Z deceleration (0: instantaneous)"});
+  k.push_back({"calibration.z_latency_s", &cal.z_latency_s, 0, 1, false, "Z command to motion"});
+  k.push_back({"calibration.z_pause_s", &cal.z_pause_s, 0, 10, false,
+               "Z pause on a command during a move"});
   k.push_back({"sim.dt_s", &cfg.sim.dt_s, 1e-6, 0.01, false, "simulation time step"});
   k.push_back({"sim.seed", &cfg.sim.seed, 0, 1.8e19, false, "random seed"});
   k.push_back({"sim.max_time_s", &cfg.sim.max_time_s, 1, 1e6, false, "simulated-time limit"});
@@ -203,6 +222,10 @@ std::string resolved_config_yaml(RunConfig& cfg) {
   out << YAML::Key << "speed" << YAML::Value << cfg.speed;
   out << YAML::Key << "controller_policy" << YAML::Value
       << std::string(to_string(cfg.controller.policy));
+  if (!cfg.calibration_file.empty()) {
+    out << YAML::Key << "calibration_file" << YAML::Value << cfg.calibration_file;
+    out << YAML::Key << "calibration_status" << YAML::Value << cfg.calibration_status;
+  }
   std::vector<std::string> open;
   for (auto& k : config_keys(cfg)) {
     std::vector<std::string> parts;

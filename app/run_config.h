@@ -18,6 +18,10 @@ struct RunConfig {
   ControllerConfig controller;
   sim::RigConfig rig;
   sim::SimParams sim;
+  /// The calibration file the controller's beliefs came from and what became of it ("loaded",
+  /// "missing: thesis values", "stale: ..."); empty when none was looked for.
+  std::string calibration_file;
+  std::string calibration_status;
 };
 
 /// One configurable value: where it lives, its unit and the range it must lie in.

@@ -75,6 +75,10 @@ RunConfig load_run_config(const std::string& path) {
     if (leaf.key == "speed") continue;
     if (leaf.key == "scene") {
       cfg.scene_path = leaf.value;
+    } else if (leaf.key == "calibration_file") {
+      cfg.calibration_file = leaf.value;
+    } else if (leaf.key == "calibration_status") {
+      cfg.calibration_status = leaf.value;
     } else if (leaf.key == "controller_policy") {
       try {
         cfg.controller.policy = parse_focus_policy(leaf.value);

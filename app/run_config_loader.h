@@ -6,7 +6,8 @@
 namespace lf::app {
 
 /// Reads a run's config.yaml (the text resolved_config_yaml writes) back into a RunConfig. The
-/// top-level `scene`, `speed` (a preset, applied before the other keys) and `controller_policy`
+/// top-level `scene`, `speed` (a preset, applied before the other keys), `controller_policy`,
+/// `calibration_file` and `calibration_status` (a record: the values are the calibration.* keys)
 /// are special; every other leaf is a dotted key set through apply_setting, so ranges and types
 /// are checked exactly as for --set. Strict: an unknown or duplicate key, a list or a bad value
 /// throws lf::InputError "<file>:<line>: <key>: <problem>". Keys left out keep their defaults.

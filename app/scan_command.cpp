@@ -122,10 +122,13 @@ options:
   --set KEY=VALUE     override any config key, e.g. --set controller.refocus_period_mm=2;
                       repeatable; 'linefocus scan --help-keys' lists every key with its range
   --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>)
-  --no-cube           skip rendering the hyperspectral cube (metrics and logs only; fast)
+  --no-cube           skip rendering the hyperspectral cube (metrics and logs only, fast; no
+                      sharpness ratio, which needs rendered lines)
   --no-vibration-artifacts
-                      oracle only: no move over 5 mm at a setting above 600 (full-step mode),
-                      the thesis's threshold for visible vibration artifacts
+                      oracle only: no line of sight off by more than 0.5 px (the visible
+                      jitter threshold): the thesis's rule (no move over 5 mm above setting 600,
+                      full-step mode), checked against the twin's vibration model and tightened
+                      until the planned scan shows no jitter
   --plots             after the run, draw track.png, defocus.png and excerpt.png into the run
                       folder with scripts/plot_run.py (needs python3-matplotlib, python3-numpy)
   -h, --help          this help
@@ -133,7 +136,7 @@ options:
 The run folder holds config.yaml (fully resolved config), events.jsonl (every controller input
 and output, for replay), lines.csv (ground truth per camera line), refocus.csv (one row per Z
 adjustment), prerun.yaml, metrics.yaml, cube.hdr + cube.raw (ENVI BIL uint16), quicklook.png and
-focus_band.png (the 550 nm band the sharpness is measured on, 16-bit).
+focus_band.png (the 550 nm band the sharpness is measured on, 16-bit; not with --no-cube).
 It is written as <DIR>.partial and renamed when complete.
 
 exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
@@ -206,7 +209,9 @@ int run_scan_command(const std::vector<std::string>& args) {
   RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
                    "linefocus simulated scan of " + scene.name);
   sim::SimHarness harness(scene, cfg.rig, cfg.sim);
-  sim::LineQualityProbe probe(scene, cfg.rig.camera, true, cfg.sim.seed, &writer);
+  // Sharpness renders the focus band twice per line; with --no-cube the scan stays a fast
+  // metrics-only run (use `linefocus compare` for sharpness without a cube).
+  sim::LineQualityProbe probe(scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed, &writer);
   std::optional<sim::OracleDriver> oracle_driver;
   if (oracle) {
     oracle_driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
@@ -223,7 +228,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const sim::RunMetrics m = writer.finish(result);
-  if (probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
+  if (cfg.sim.render_cube && probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
   if (result.final_state != ControllerState::kDone) {
     std::cerr << "linefocus: scan failed: " << result.end_reason << " (partial run kept in "
               << folder.work_path().string() << ")\n";
@@ -252,8 +257,10 @@ int run_scan_command(const std::vector<std::string>& args) {
             << fmt("%.3f", m.max_defocus_mm) << " mm (track)\n";
   std::cout << "  out of focus longest " << fmt("%.2f", m.longest_out_of_focus_mm) << " mm (from x = "
             << fmt("%.2f", m.longest_out_of_focus_start_mm) << " mm)\n";
-  std::cout << "  image        sharpness " << fmt("%.3f", m.sharpness_ratio)
-            << " of all-in-focus, distortion RMS " << fmt("%.2f", m.rms_distortion_px)
+  std::cout << "  image        sharpness "
+            << (cfg.sim.render_cube ? fmt("%.3f", m.sharpness_ratio) + " of all-in-focus"
+                                    : std::string("n/a (--no-cube)"))
+            << ", distortion RMS " << fmt("%.2f", m.rms_distortion_px)
             << " px, max " << fmt("%.2f", m.max_distortion_px) << " px, " << m.artifact_lines
             << " jitter lines\n";
   std::cout << "  refocus      " << m.adjustments << " adjustments, Z up to "

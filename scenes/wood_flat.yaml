@@ -6,7 +6,12 @@ grid: {mm_per_px: 0.1, x_range_mm: [-20, 60], y_range_mm: [-45, 45]}
 height:
   generator: flat
   height_mm: 20
-materials: [wood]
+materials: [wood, table]
 surface:
   base: wood
   texture: {amplitude: 0.15, correlation_mm: 0.4, seed: 2}
+  # Grain: soft lighter streaks a few mm apart. The fine texture alone is statistically uniform,
+  # so every measure would vary only by sampling noise; real grain changes the contrast along
+  # the scan, which is what made the thesis's measures spread (RIG.md F11).
+  regions:
+    - {shape: veins, material: table, correlation_mm: 4, threshold: 0.06, seed: 5}

@@ -67,8 +67,13 @@ def plot_excerpts(folder, scene, controllers):
     lo, hi = np.percentile(np.concatenate([c.ravel() for c in crops]), [1, 99])
     config = plot_run.yaml_scalars(os.path.join(shown[0][1], "config.yaml"))
     gsd = plot_run.number(config, "camera.gsd_mm", 0.055)
-    fig, axes = plt.subplots(1, len(shown), figsize=(3.6 * len(shown) + 1.2, 9),
-                             constrained_layout=True, squeeze=False)
+    # Panels as tall as the scan is long at the width of the crop (equal mm scales).
+    width_mm = crops[0].shape[1] * gsd
+    length_mm = float(np.ptp(shown[0][3]["x_mm"]))
+    panel_in = 3.4
+    fig, axes = plt.subplots(1, len(shown), squeeze=False, constrained_layout=True,
+                             figsize=(panel_in * len(shown) + 1.4,
+                                      min(14.0, panel_in * length_mm / width_mm + 1.4)))
     for ax, (label, path, image, lines) in zip(axes[0], shown):
         im = plot_run.show_excerpt(ax, image, lines, gsd, lo, hi)
         ax.set_title("%s\n%.1f %% in focus on the track" % (label, 100 * np.mean(lines["in_dof"])),
@@ -122,14 +127,14 @@ def plot_bars(folder, rows):
             ax.set_yscale("log")
         ax.grid(axis="y", alpha=0.3)
     axes[0].set_ylim(0, 105)
-    axes[0].legend(loc="lower left", fontsize=8, ncol=len(controllers), title="controller",
-                   title_fontsize=8)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="upper center", ncol=len(controllers),
+               fontsize=9, title="controller", title_fontsize=9, bbox_to_anchor=(0.5, 0.965))
     axes[-1].set_xticks(centres)
     axes[-1].set_xticklabels(["%s\n%s speed" % g for g in groups])
     axes[-1].set_xlabel("scene and scan speed")
     fig.suptitle("linefocus compare: focus quality per controller (error bars: spread over seeds)",
                  fontsize=11)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
     out = os.path.join(folder, "compare_bars.png")
     fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -24,6 +24,12 @@ add_test(NAME envi_cube_opens_in_spectral
           $<TARGET_FILE:linefocus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-work/spectral)
 set_tests_properties(envi_cube_opens_in_spectral PROPERTIES SKIP_RETURN_CODE 77 LABELS integration)
 
+# scan --plots and compare --plots leave real PNGs (skipped where python3-matplotlib is missing).
+add_test(NAME plots_from_fresh_runs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_plots.py
+          $<TARGET_FILE:linefocus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-work/plots)
+set_tests_properties(plots_from_fresh_runs PROPERTIES SKIP_RETURN_CODE 77 LABELS integration)
+
 # Regression runs against the checked-in baseline (ctest -L regression).
 add_test(NAME regression COMMAND $<TARGET_FILE:linefocus> regress)
 set_tests_properties(regression PROPERTIES LABELS regression)

@@ -42,20 +42,14 @@ LineQualityProbe::LineQualityProbe(const Scene& scene, const CameraParams& camer
 }
 
 void LineQualityProbe::on_line(const LineRecord& record, std::span<const std::uint16_t> bil) {
+  // The harness fills the per-pixel defocus and distortion (line_defocus.h); this adds sharpness.
   LineRecord r = record;
-  const double x_world_mm = scene_.scan_start_x_mm + record.x_mm;
-  // The camera sees the ground its (vibrating) line of sight points at; the all-in-focus ideal
-  // is the nominal line.
-  const double seen_x_mm = x_world_mm + record.line_of_sight_offset_px * camera_.gsd_mm;
-  band_.surface_heights(seen_x_mm, surface_mm_);
-  const LineDefocus d =
-      measure_line_defocus(surface_mm_, record.z_focal_mm, camera_, record.line_of_sight_offset_px);
-  r.in_dof_line = d.in_dof_fraction;
-  r.max_defocus_line_mm = d.max_defocus_mm;
-  r.rms_defocus_line_mm = d.rms_defocus_mm;
-  r.rms_distortion_px = d.rms_distortion_px;
-  r.max_distortion_px = d.max_distortion_px;
   if (measure_sharpness_) {
+    const double x_world_mm = scene_.scan_start_x_mm + record.x_mm;
+    // The camera sees the ground its (vibrating) line of sight points at; the all-in-focus ideal
+    // is the nominal line.
+    const double seen_x_mm = x_world_mm + record.line_of_sight_offset_px * camera_.gsd_mm;
+    band_.surface_heights(seen_x_mm, surface_mm_);
     std::mt19937_64 same_noise = rng_;
     band_.render(seen_x_mm, record.z_focal_mm, surface_mm_, rng_, line_);
     band_.sample_reflectance(x_world_mm, zero_dz_mm_, reflectance_);

@@ -15,8 +15,8 @@ MoveProfile::MoveProfile(double distance_mm, double cruise_mm_s, double accel_mm
   accel_distance_mm_ = 0.5 * peak_mm_s_ * peak_mm_s_ / accel_;
   const double brake_distance_mm = 0.5 * peak_mm_s_ * peak_mm_s_ / decel_;
   t_cruise_s_ = peak_mm_s_ / accel_;
-  t_brake_s_ =
-      t_cruise_s_ + std::max(0.0, distance_mm_ - accel_distance_mm_ - brake_distance_mm) / peak_mm_s_;
+  t_brake_s_ = t_cruise_s_ +
+               std::max(0.0, distance_mm_ - accel_distance_mm_ - brake_distance_mm) / peak_mm_s_;
   t_stop_s_ = t_brake_s_ + peak_mm_s_ / decel_;
 }
 

@@ -37,7 +37,9 @@ double OracleDriver::scan_x_at(std::int64_t step) const {
 void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& z_now,
                          double z_focal_mm) {
   // The harness's clock: step n is at time_from_seconds(n * dt).
-  auto time_at = [&](std::int64_t n) { return time_from_seconds(static_cast<double>(n) * sim_.dt_s); };
+  auto time_at = [&](std::int64_t n) {
+    return time_from_seconds(static_cast<double>(n) * sim_.dt_s);
+  };
   const std::int64_t n0 = step_of(t_s);
   start_step_ = n0;
   const Duration latency = duration_from_seconds(rig_.timing.command_latency_s);
@@ -78,8 +80,8 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   }
   // Higher counts move the camera down: z_focal = z0 - (counts - counts0) / cpm.
   const double counts0 = z_now.position_counts();
-  stage.z_min_mm =
-      z_focal_mm - (static_cast<double>(rig_.z.limit_high_counts) - counts0) / cpm + kTravelMarginMm;
+  stage.z_min_mm = z_focal_mm - (static_cast<double>(rig_.z.limit_high_counts) - counts0) / cpm +
+                   kTravelMarginMm;
   stage.z_max_mm =
       z_focal_mm - (static_cast<double>(rig_.z.limit_low_counts) - counts0) / cpm - kTravelMarginMm;
 

@@ -91,9 +91,9 @@ class Planner {
   std::vector<int> lo_, hi_;
   std::vector<std::vector<Cost>> value_;
   std::vector<std::vector<Choice>> choice_;
-  int full_index_ = 0;       ///< fastest setting allowed
-  int vibration_index_ = 0;  ///< fastest setting allowed for long moves
-  int max_knots_ = 0;        ///< longest move, in knot periods
+  int full_index_ = 0;        ///< fastest setting allowed
+  int vibration_index_ = 0;   ///< fastest setting allowed for long moves
+  int max_knots_ = 0;         ///< longest move, in knot periods
   std::vector<int> slowest_;  ///< [steps][knots]: slowest_in_time for every move the search tries
   std::vector<int> arrived_scratch_;
 };
@@ -168,9 +168,11 @@ void Planner::tabulate_settings() {
     max_steps = std::max({max_steps, hi_[k] - lo_[k], std::abs(hi_[k]), std::abs(lo_[k])});
   }
   // Any two rest heights are at most the span of all windows apart.
-  const int span = *std::max_element(hi_.begin(), hi_.end()) - *std::min_element(lo_.begin(), lo_.end());
+  const int span =
+      *std::max_element(hi_.begin(), hi_.end()) - *std::min_element(lo_.begin(), lo_.end());
   max_steps = std::max(max_steps, span);
-  slowest_.assign(static_cast<std::size_t>(max_steps + 1) * static_cast<std::size_t>(max_knots_ + 1), -1);
+  slowest_.assign(
+      static_cast<std::size_t>(max_steps + 1) * static_cast<std::size_t>(max_knots_ + 1), -1);
   for (int d = 1; d <= max_steps; ++d) {
     const double distance = d * p_.z_step_mm;
     const int fastest = distance > p_.vibration_free_move_mm ? vibration_index_ : full_index_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lf/sim/laser_model.h"
+#include "lf/sim/line_defocus.h"
 #include "lf/sim/line_renderer.h"
 #include "lf/sim/stage_model.h"
 #include "lf/sim/vibration_model.h"
@@ -162,16 +163,14 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
         rec.surface_mm = surface[static_cast<std::size_t>(track)];
         rec.defocus_mm = std::abs(rec.surface_mm - z_focal);
         rec.in_dof = rec.defocus_mm <= dof_mm;
-        std::size_t in = 0;
-        double worst = 0;
-        for (float h : surface) {
-          const double dz = std::abs(static_cast<double>(h) - z_focal);
-          in += dz <= dof_mm;
-          worst = std::max(worst, dz);
-        }
-        rec.in_dof_line = static_cast<double>(in) / static_cast<double>(pixels);
-        rec.max_defocus_line_mm = worst;
         rec.line_of_sight_offset_px = vibration.offset_mm() / rig_.camera.gsd_mm;
+        const LineDefocus across = measure_line_defocus(surface, z_focal, rig_.camera,
+                                                        rec.line_of_sight_offset_px);
+        rec.in_dof_line = across.in_dof_fraction;
+        rec.max_defocus_line_mm = across.max_defocus_mm;
+        rec.rms_defocus_line_mm = across.rms_defocus_mm;
+        rec.rms_distortion_px = across.rms_distortion_px;
+        rec.max_distortion_px = across.max_distortion_px;
         const DisplacementSample laser_now = laser.latest();
         rec.laser_mm = laser_now.valid() ? laser_now.distance_mm : std::nan("");
         rec.laser_true_mm = laser.centre_distance_mm(x_fov_mm(), z_focal).value_or(std::nan(""));

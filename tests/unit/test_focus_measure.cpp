@@ -43,7 +43,7 @@ TEST(GradientEnergy, SinusoidAcrossTrackMatchesTheClosedForm) {
 TEST(GradientEnergy, AlongTrackTermIsTheLineToLineDifference) {
   GradientEnergy g;
   const std::vector<std::uint16_t> a(10, 100), b(10, 103);
-  EXPECT_EQ(g.add_line(a), 0.0);      // first line: no previous line
+  EXPECT_EQ(g.add_line(a), 0.0);       // first line: no previous line
   EXPECT_EQ(g.add_line(b), 10 * 9.0);  // 10 pixels, 3 DN each
   EXPECT_EQ(g.total(), 90.0);
 }

@@ -87,8 +87,8 @@ TEST(OraclePlanner, RampBeyondTheSpeedLimitMissesOnlyWhatSpeedForces) {
   // starts; e then falls at R - V and leaves the DOF after 2 dof / (R - V); the stage, still at V,
   // re-enters the DOF of the top level when z = 20 - 2.5, (20 - 2 dof) / V after the ramp start.
   // Speeding up (3.2 mm) and slowing down (1.6 mm) fit inside the DOF band on either side.
-  const auto lines = lines_of(
-      [](double t) { return t < 5 ? 0.0 : (t < 7 ? 10.0 * (t - 5) : 20.0); }, 14.0);
+  const auto lines =
+      lines_of([](double t) { return t < 5 ? 0.0 : (t < 7 ? 10.0 * (t - 5) : 20.0); }, 14.0);
   const OracleStage stage = z_stage(0.0);
   const double v = stage.speed_mm_s.back();
   const double out_s = (20.0 - 2 * kDofMm) / v - 2 * kDofMm / (10.0 - v);

@@ -16,21 +16,29 @@ constexpr double kReadingFloorMm = 0.0498 / 3.4641;
 constexpr double kPlateauFraction = 0.03;
 // Runs of fewer samples on one side of the half-step are noise, not a side of an edge.
 constexpr std::size_t kMinRunSamples = 3;
-// Samples per side used for the local plateau levels beside an edge.
-constexpr std::size_t kLevelSamples = 15;
+
+// A hidden wall's edge: where the reading first leaves the top by this fraction of the step.
+constexpr double kOnsetFraction = 0.025;
+// Readings this long either side of a crossing give the speed the stage crossed it at.
+constexpr double kSpeedWindowS = 0.3;
 
 struct Point {
   double x, d, t;
+  std::size_t index;  ///< into the sweep
 };
 struct Run {
   std::size_t begin, end;  ///< [begin, end) into the valid points
   bool near;
 };
 
-double median(std::vector<double> v) {
+// Mean of the middle 60 %: robust to a stray reading, and finer than the output's quantum since
+// the noise dithers it.
+double trimmed_mean(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  const std::size_t cut = v.size() / 5;
+  double sum = 0;
+  for (std::size_t i = cut; i < v.size() - cut; ++i) sum += v[i];
+  return sum / static_cast<double>(v.size() - 2 * cut);
 }
 
 std::vector<Run> runs_of(const std::vector<Point>& p, double mid_mm) {
@@ -67,7 +75,7 @@ std::vector<Run> runs_of(const std::vector<Point>& p, double mid_mm) {
   return runs;
 }
 
-// The plateau level of a run beside an edge: the median of its samples between half and two and
+// The plateau level of a run beside an edge: the trimmed mean of its samples between half and two and
 // a half transition widths away from the transition, clear of the blurred corner.
 double local_level(const std::vector<Point>& p, const Run& run, double edge_side_x,
                    double width_counts, double global_mm) {
@@ -76,7 +84,42 @@ double local_level(const std::vector<Point>& p, const Run& run, double edge_side
     const double gap = std::abs(p[i].x - edge_side_x);
     if (gap >= 0.5 * width_counts && gap <= 2.5 * width_counts) d.push_back(p[i].d);
   }
-  return d.size() < kMinRunSamples ? global_mm : median(d);
+  return d.size() < kMinRunSamples ? global_mm : trimmed_mean(d);
+}
+
+// A lit wall the receiver cannot see (tilt below the triangulation angle): the reading drifts off
+// the top as the spot passes the corner, then the return fails. The edge is taken half-way
+// between where the reading leaves the top (kOnsetFraction of the step) and where the readings
+// fail, both on the top's side; the two lie about a spot radius either side of the corner.
+std::optional<Estimate> hidden_wall_edge(const Sweep& sweep, const std::vector<Point>& p,
+                                         const Run& a, const Run& b, EdgeCrossing& e) {
+  const Run& top = a.near ? a : b;
+  const auto f = [&](std::size_t i) { return (p[i].d - e.near_mm) / (e.far_mm - e.near_mm); };
+  // Walk from the top's plateau towards the gap, in whichever order the sweep met them.
+  const bool forward = a.near;
+  std::optional<double> onset;
+  const std::size_t n = top.end - top.begin;
+  std::size_t prev = forward ? top.begin : top.end - 1;
+  for (std::size_t k = 1; k < n; ++k) {
+    const std::size_t i = forward ? top.begin + k : top.end - 1 - k;
+    if (f(prev) < kOnsetFraction && f(i) >= kOnsetFraction) {
+      const double w = (kOnsetFraction - f(prev)) / (f(i) - f(prev));
+      if (!onset) onset = p[prev].x + w * (p[i].x - p[prev].x);
+    }
+    prev = i;
+  }
+  const std::size_t edge_valid = prev;  // the top's last valid reading before the gap
+  std::optional<double> gap;
+  const std::size_t j = p[edge_valid].index;
+  if (forward) {
+    if (j + 1 < sweep.size() && !sweep[j + 1].valid) gap = 0.5 * (p[edge_valid].x + sweep[j + 1].x_counts);
+  } else if (j > 0 && !sweep[j - 1].valid) {
+    gap = 0.5 * (p[edge_valid].x + sweep[j - 1].x_counts);
+  }
+  if (!onset || !gap) return std::nullopt;
+  e.onset_counts = *onset;
+  e.gap_counts = *gap;
+  return Estimate{0.5 * (*onset + *gap), 0.25 * std::abs(*gap - *onset)};
 }
 
 }  // namespace
@@ -118,8 +161,9 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
                            " mm: is the block in the laser's path and within range?");
   }
   std::vector<Point> p;
-  for (const auto& r : sweep) {
-    if (r.valid) p.push_back({r.x_counts, r.distance_mm, r.t_s});
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    const TaggedReading& r = sweep[i];
+    if (r.valid) p.push_back({r.x_counts, r.distance_mm, r.t_s, i});
   }
   const double step_mm = levels->far_mm - levels->near_mm;
   const std::vector<Run> runs = runs_of(p, 0.5 * (levels->near_mm + levels->far_mm));
@@ -181,6 +225,18 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
       }
       level_mm = 0.5 * (e.near_mm + e.far_mm);
     } else {
+      bool hidden = false;
+      for (std::size_t i = p[first].index; i <= p[last].index && !hidden; ++i) {
+        hidden = !sweep[i].valid;
+      }
+      if (hidden) {
+        if (const auto x = hidden_wall_edge(sweep, p, a, b, e)) {
+          e.wall_hidden = true;
+          e.x_counts = *x;
+          edges.push_back(e);
+        }
+        continue;
+      }
       line = fit_between(0.3, 0.7);
       if (!line || line->n < 3) line = fit_between(0.1, 0.9);
       level_mm = e.near_mm;
@@ -192,6 +248,37 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
     edges.push_back(e);
   }
   return edges;
+}
+
+double sweep_speed_counts_per_s(const Sweep& sweep, double t_s) {
+  std::vector<double> ts, xs;
+  for (const auto& r : sweep) {
+    if (std::abs(r.t_s - t_s) <= kSpeedWindowS) {
+      ts.push_back(r.t_s);
+      xs.push_back(r.x_counts);
+    }
+  }
+  const auto line = fit_line(ts, xs);
+  if (!line) throw CalibrationError("too few readings around an edge to measure the X speed");
+  return line->slope;
+}
+
+DelayFreeEdge delay_free_edge(const EdgeCrossing& a, double speed_a_counts_per_s,
+                              const EdgeCrossing& b, double speed_b_counts_per_s) {
+  const double ua = speed_a_counts_per_s, ub = speed_b_counts_per_s;
+  if (!(ua * ub < 0)) {
+    throw CalibrationError("the stage did not cross the edge in opposite directions");
+  }
+  // x = edge + u * delay for each crossing's signed speed u.
+  const double wa = -ub / (ua - ub), wb = ua / (ua - ub);
+  DelayFreeEdge out;
+  out.x_counts.value = wa * a.x_counts.value + wb * b.x_counts.value;
+  out.x_counts.uncertainty =
+      std::hypot(wa * a.x_counts.uncertainty, wb * b.x_counts.uncertainty);
+  out.delay_s.value = (a.x_counts.value - b.x_counts.value) / (ua - ub);
+  out.delay_s.uncertainty =
+      std::hypot(a.x_counts.uncertainty, b.x_counts.uncertainty) / std::abs(ua - ub);
+  return out;
 }
 
 }  // namespace lf

@@ -18,6 +18,15 @@ std::vector<double> grid(double low_mm, double high_mm, double step_mm) {
   return out;
 }
 
+std::vector<FocusCurvePoint> points_near(const std::vector<FocusCurvePoint>& points, double z_mm,
+                                        double half_span_mm) {
+  std::vector<FocusCurvePoint> out;
+  for (const auto& p : points) {
+    if (std::abs(p.z_mm - z_mm) <= half_span_mm + 1e-9) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace
 
 FocusSweep::FocusSweep(const FocusSweepConfig& config) : config_(config) {
@@ -67,7 +76,11 @@ void FocusSweep::start_fine() {
     if (curve_[i].value > curve_[best].value) best = i;
   }
   peak_.at_range_edge = best == 0 || best + 1 == curve_.size();
-  const double centre = curve_[best].z_mm;
+  // Centre the fine sweep on the parabola through the coarse points near the best one: a sweep
+  // centred on the peak makes the final fit unbiased for a symmetric curve, whatever its shape.
+  const double best_z = curve_[best].z_mm;
+  const double centre =
+      parabola_peak_z(points_near(curve_, best_z, config_.fine_half_span_mm)).value_or(best_z);
   const double low = std::max(config_.range_low_mm, centre - config_.fine_half_span_mm);
   const double high = std::min(config_.range_high_mm, centre + config_.fine_half_span_mm);
   plan_ = grid(low, high, config_.fine_step_mm);

@@ -97,6 +97,7 @@ Output ScanController::handle(const Input& input) {
 }
 
 void ScanController::on_axis(const AxisState& s) {
+  (s.axis == AxisId::kX ? x_track_ : z_track_).add(s.t_sample, s.position_counts);
   if (s.axis == AxisId::kX) {
     x_state_ = s;
     if (phase_ == Phase::kXForward && s.moving) {
@@ -116,6 +117,13 @@ ScanObservation ScanController::observe(Time t) const {
   obs.z_moving = z_state_->moving;
   obs.z_at_limit = z_state_->limit_low || z_state_->limit_high;
   obs.laser = laser_;
+  obs.laser_x_counts = static_cast<double>(obs.x_counts);
+  obs.laser_z_counts = static_cast<double>(obs.z_counts);
+  if (config_.calibration.laser_delay_s > 0 && laser_.valid()) {
+    const Time measured = laser_.t_sample - duration_from_seconds(config_.calibration.laser_delay_s);
+    obs.laser_x_counts = x_track_.at(measured).value_or(obs.laser_x_counts);
+    obs.laser_z_counts = z_track_.at(measured).value_or(obs.laser_z_counts);
+  }
   return obs;
 }
 
@@ -167,7 +175,7 @@ void ScanController::on_tick(Time t, Output& out) {
         if (compat()) {
           compat_pairs_.add(obs.laser.valid() ? obs.laser.distance_mm : 0.0, obs.z_counts);
         } else if (obs.laser.valid()) {
-          pairs_.push_back({obs.laser.distance_mm, obs.z_counts});
+          pairs_.push_back({obs.laser.distance_mm, std::llround(obs.laser_z_counts)});
         }
       } else {
         out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
@@ -179,7 +187,9 @@ void ScanController::on_tick(Time t, Output& out) {
       if (obs.z_moving) {
         // Correct arithmetic uses the way back too: the sensor's averaging lag biases the two
         // directions in opposite ways, so together they cancel.
-        if (!compat() && obs.laser.valid()) pairs_.push_back({obs.laser.distance_mm, obs.z_counts});
+        if (!compat() && obs.laser.valid()) {
+          pairs_.push_back({obs.laser.distance_mm, std::llround(obs.laser_z_counts)});
+        }
       } else {
         finish_z_calibration(t, out);
       }
@@ -191,7 +201,14 @@ void ScanController::on_tick(Time t, Output& out) {
       phase_ = Phase::kXBackWait;
       break;
     case Phase::kXBackWait:
-      if (obs.x_moving) break;
+      if (obs.x_moving) {
+        if (!compat() && obs.laser.valid() && config_.calibration.laser_tilt_deg > 0) {
+          const double scan_mm = (static_cast<double>(prerun_.x_initial_counts) -
+                                  obs.laser_x_counts) / config_.calibration.x_counts_per_mm;
+          back_move_.push_back({scan_mm, obs.laser.distance_mm});
+        }
+        break;
+      }
       if (!compat() && !obs.laser.valid()) {
         if (++reference_wait_ticks_ > kReferenceWaitTicks) {
           stop(out, Phase::kFault, "no valid laser distance at the camera line for the reference");
@@ -200,6 +217,7 @@ void ScanController::on_tick(Time t, Output& out) {
       }
       // mInitialDisp = getDisplacement(): 0 when invalid in the thesis code.
       prerun_.reference_distance_mm = obs.laser.valid() ? obs.laser.distance_mm : 0.0;
+      correct_for_tilt(obs.t, out);
       x_last_refocus_counts_ = obs.x_counts;
       out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
       out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_initial_counts));
@@ -256,6 +274,30 @@ void ScanController::finish_z_calibration(Time t, Output& out) {
        {"z_steps_per_mm_stderr", prerun_.z_steps_per_mm_stderr},
        {"pairs", static_cast<double>(compat() ? compat_pairs_.pairs().size() : pairs_.size())}}));
   phase_ = Phase::kXBack;
+}
+
+void ScanController::correct_for_tilt(Time t, Output& out) {
+  if (compat() || !(config_.calibration.laser_tilt_deg > 0)) return;
+  const auto c = tilt_corrected_counts_per_mm(pairs_, back_move_, prerun_.reference_distance_mm,
+                                              config_.calibration.laser_offset_mm,
+                                              config_.calibration.laser_tilt_deg);
+  if (!c) {
+    out.diagnostics.push_back(make_diagnostic(
+        "warning", t, {},
+        "too few laser readings on the move back to correct Z counts/mm for the tilt"));
+    return;
+  }
+  const double raw = prerun_.z_steps_per_mm;
+  prerun_.z_steps_per_mm = c->counts_per_mm.value;
+  prerun_.z_steps_per_mm_stderr = c->counts_per_mm.uncertainty;
+  out.diagnostics.push_back(make_diagnostic(
+      "tilt_correction", t,
+      {{"surface_slope", c->surface_slope.value},
+       {"surface_slope_stderr", c->surface_slope.uncertainty},
+       {"spot_mm", c->spot_mm},
+       {"z_steps_per_mm_uncorrected", raw},
+       {"z_steps_per_mm", prerun_.z_steps_per_mm},
+       {"readings", static_cast<double>(c->surface_readings)}}));
 }
 
 void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {

@@ -1,26 +1,33 @@
 #include "lf/core/thesis_refocus.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace lf {
 
 ThesisRefocus::ThesisRefocus(const ControllerConfig& config, const PreRunResult& prerun)
     : config_(config),
       prerun_(prerun),
-      law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b} {}
+      law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b},
+      z_motion_(config.calibration.z_motion()),
+      sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)) {}
 
-double ThesisRefocus::scan_position_mm(std::int64_t x_counts) const {
+double ThesisRefocus::scan_position_mm(double x_counts) const {
   // The scan runs towards lower X counts (the thesis's startBackward).
-  return static_cast<double>(prerun_.x_initial_counts - x_counts) /
+  return (static_cast<double>(prerun_.x_initial_counts) - x_counts) /
          config_.calibration.x_counts_per_mm;
 }
 
 void ThesisRefocus::add_sample(const ScanObservation& obs) {
   if (!obs.laser.valid()) return;
   Target target;
-  target.laser_s_mm = scan_position_mm(obs.x_counts) + config_.calibration.laser_offset_mm;
-  target.z_counts = static_cast<double>(obs.z_counts) +
-                    (obs.laser.distance_mm - prerun_.reference_distance_mm) * prerun_.z_steps_per_mm;
+  // A reading longer than the reference saw the surface lower than the focal plane, where the
+  // tilted beam is nearer the camera line by (d - d_ref) * sin(tilt). The Z counts per laser mm
+  // are the flat-surface value (the pre-run corrects them), so the height needs no more.
+  const double beyond_mm = obs.laser.distance_mm - prerun_.reference_distance_mm;
+  target.laser_s_mm = scan_position_mm(obs.laser_x_counts) + config_.calibration.laser_offset_mm -
+                      beyond_mm * sin_tilt_;
+  target.z_counts = obs.laser_z_counts + beyond_mm * prerun_.z_steps_per_mm;
   targets_.push_back(target);
 }
 
@@ -33,7 +40,7 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
     d.text = "Z stage is at a travel end: focus cannot follow the surface further";
     out.diagnostics.push_back(std::move(d));
   }
-  const double s_mm = scan_position_mm(obs.x_counts);
+  const double s_mm = scan_position_mm(static_cast<double>(obs.x_counts));
   if (last_refocus_s_mm_ && s_mm - *last_refocus_s_mm_ < config_.refocus_period_mm) return;
   last_refocus_s_mm_ = s_mm;
 
@@ -55,8 +62,12 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
   }
   const double time_s =
       config_.refocus_period_mm * config_.calibration.x_counts_per_mm / prerun_.x_counts_per_s;
-  const std::int64_t setting = speed_setting_for_move(
-      move_counts, time_s, law_, config_.speed_setting_min, config_.speed_setting_max);
+  const std::int64_t setting =
+      z_motion_.empty()
+          ? speed_setting_for_move(move_counts, time_s, law_, config_.speed_setting_min,
+                                   config_.speed_setting_max)
+          : z_motion_.setting_for_move(move_counts, time_s, obs.z_moving,
+                                       config_.speed_setting_min, config_.speed_setting_max);
   out.commands.push_back(set_speed(AxisId::kZ, setting));
   out.commands.push_back(move_absolute(AxisId::kZ, target_counts));
   last_sent_counts_ = target_counts;

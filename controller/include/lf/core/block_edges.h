@@ -44,10 +44,28 @@ struct EdgeCrossing {
   double far_mm = 0.0;    ///< the table's reading beside it
   /// Lit edges: the ramp's slope in reading mm per X count (0 for shadowed edges).
   double ramp_mm_per_count = 0.0;
+  /// Lit edges whose wall the receiver could not see (readings failed on it; the beam's tilt is
+  /// below the sensor's triangulation angle): x_counts is then half-way between where the
+  /// reading left the top (onset_counts) and where it failed (gap_counts), a coarser estimate.
+  bool wall_hidden = false;
+  double onset_counts = 0.0;
+  double gap_counts = 0.0;
 };
 
 /// Every block edge one sweep crossed, in time order. The sweep must run one way (one pass).
 /// Throws CalibrationError when the sweep saw no step of at least min_step_mm.
 std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm);
+
+/// The stage's signed speed in a sweep around t_s (a fit over 0.3 s either side).
+double sweep_speed_counts_per_s(const Sweep& sweep, double t_s);
+
+/// One edge crossed in both directions: a reading measured `delay` before its tagged time puts
+/// each crossing delay * speed past the edge, so the two give the edge free of it, and the delay.
+struct DelayFreeEdge {
+  Estimate x_counts;
+  Estimate delay_s;
+};
+DelayFreeEdge delay_free_edge(const EdgeCrossing& a, double speed_a_counts_per_s,
+                              const EdgeCrossing& b, double speed_b_counts_per_s);
 
 }  // namespace lf

@@ -2,9 +2,11 @@
 // Plain configuration of the scan controller: what it is told (procedure parameters) and what it
 // believes about the rig (calibration results). The twin's true parameters live in sim/ and are
 // never visible here.
+#include <array>
 #include <cstdint>
 
 #include "lf/core/focus_policy.h"
+#include "lf/core/z_motion_model.h"
 
 namespace lf {
 
@@ -17,7 +19,32 @@ struct CalibrationBelief {
   /// thesis's logged runs (fitted to all 81 testable refocus rows).
   double z_velocity_a = -22.1491;
   double z_velocity_b = 0.112218;
+
+  // From the calibration procedures (lf/core/*_calibration.h). Each default is the thesis's
+  // belief, under which the controller behaves exactly as without them.
+  /// Beam tilt from vertical in the scan plane. 0: no correction of where a reading was taken
+  /// (the spot sits (d - d_ref) * sin(tilt) nearer the camera when the surface is lower) nor of
+  /// the pre-run's Z counts per mm on a sloped surface.
+  double laser_tilt_deg = 0.0;
+  /// How long before its t_sample a reading was measured (the sensor's moving average). 0: a
+  /// reading is tagged with the stage positions polled with it.
+  double laser_delay_s = 0.0;
+  /// Z cruise speed at the settings kZSpeedSettings; all 0: not calibrated, the velocity law
+  /// above picks the speed (no ramps).
+  std::array<double, 10> z_speed_counts_per_s{};
+  std::int64_t z_microstep_max_setting = 600;  ///< the 8SMC1 runs settings above in full steps
+  double z_accel_counts_per_s2 = 0.0;
+  double z_decel_counts_per_s2 = 0.0;
+  double z_latency_s = 0.0;  ///< command to motion
+  double z_pause_s = 0.0;    ///< extra for a command during a move
+
+  /// The Z motion model those give; empty while the speeds are 0.
+  ZMotionModel z_motion() const;
 };
+
+/// The settings the z-velocity calibration measures (the thesis's 100..1000 in steps of 100).
+inline constexpr std::array<std::int64_t, 10> kZSpeedSettings = {100, 200, 300, 400, 500,
+                                                                 600, 700, 800, 900, 1000};
 
 struct ControllerConfig {
   FocusPolicy policy = FocusPolicy::kThesis;

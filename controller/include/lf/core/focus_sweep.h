@@ -13,9 +13,11 @@ struct FocusSweepConfig {
   double range_low_mm = -8.0;
   double range_high_mm = 8.0;
   double coarse_step_mm = 0.5;
-  double fine_step_mm = 0.1;
-  /// The fine sweep covers the coarse peak +- this; the peak fit uses the fine points.
-  double fine_half_span_mm = 1.0;
+  double fine_step_mm = 0.2;
+  /// The fine sweep covers the coarse peak +- this, and the peak is the vertex of a parabola
+  /// fitted to all its points. Wide on purpose: near focus the curve is flat and its noise
+  /// decides the best sample; where it is located is in its flanks.
+  double fine_half_span_mm = 3.0;
 };
 
 enum class SweepPhase { kCoarse, kFine, kDone };

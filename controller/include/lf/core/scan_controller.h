@@ -10,6 +10,8 @@
 
 #include "lf/core/controller.h"
 #include "lf/core/controller_config.h"
+#include "lf/core/position_track.h"
+#include "lf/core/prerun_tilt.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/scan_observation.h"
 #include "lf/core/steps_per_mm.h"
@@ -41,6 +43,8 @@ class ScanController final : public Controller {
   ScanObservation observe(Time t) const;
   void finish_z_calibration(Time t, Output& out);
   void finish_x_speed(const ScanObservation& obs, Output& out);
+  /// Corrects the pre-run's Z counts per mm for the surface's slope under the tilted beam.
+  void correct_for_tilt(Time t, Output& out);
   bool compat() const { return config_.policy == FocusPolicy::kThesisCompat; }
   std::int64_t blind_area_counts() const;
 
@@ -60,6 +64,8 @@ class ScanController final : public Controller {
     std::int64_t counts;
   };
   std::vector<TimedPosition> x_forward_track_;
+  PositionTrack x_track_{64}, z_track_{64};   ///< recent reports, to tag laser readings
+  std::vector<BackMoveReading> back_move_;    ///< readings while X moves back (tilt correction)
   std::unique_ptr<RefocusPolicy> refocus_;
 };
 

@@ -14,6 +14,10 @@ struct ScanObservation {
   bool z_moving = false;
   bool z_at_limit = false;
   DisplacementSample laser;
+  /// The stages when the laser reading was measured: interpolated between their reports at the
+  /// reading's t_sample minus the calibrated sensor delay; x_counts / z_counts without one.
+  double laser_x_counts = 0.0;
+  double laser_z_counts = 0.0;
 };
 
 /// Where the scan started and what the pre-run measured: the frame every refocus works in.

@@ -4,6 +4,9 @@
 // the end of the coming period, skip moves inside the dead-band, do not interrupt a running move
 // for a target within the re-command threshold, and pick the speed that covers the move in the
 // period's time from the calibrated velocity law, within the stage's speed-setting limits.
+// With the calibrations (CalibrationBelief): a reading is placed where its spot was, tilt and
+// sensor delay included, and the speed is the lowest that arrives in time by the Z motion model,
+// ramps, latency and pause included.
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -11,6 +14,7 @@
 #include "lf/core/controller_config.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/velocity_law.h"
+#include "lf/core/z_motion_model.h"
 
 namespace lf {
 
@@ -25,11 +29,13 @@ class ThesisRefocus final : public RefocusPolicy {
     double laser_s_mm = 0.0;  ///< scan position of the spot when sampled
     double z_counts = 0.0;    ///< Z position that puts that point in focus
   };
-  double scan_position_mm(std::int64_t x_counts) const;
+  double scan_position_mm(double x_counts) const;
 
   ControllerConfig config_;
   const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   VelocityLaw law_;
+  ZMotionModel z_motion_;  ///< empty: the law above
+  double sin_tilt_;
   std::optional<double> last_refocus_s_mm_;
   std::optional<std::int64_t> last_sent_counts_;
   bool warned_limit_ = false;

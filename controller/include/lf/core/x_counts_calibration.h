@@ -1,9 +1,10 @@
 #pragma once
 // X counts per mm with a flat block of user-measured length (thesis 5.4.1, CalibrationDialog
-// performXCalibration): sweep the laser over the whole block at constant speed and divide the
-// counts between its two edges by the length. Unlike the thesis, each edge is located to a
-// fraction of the sample spacing (lf/core/block_edges.h) and a sample is tagged with the X
-// position at its measurement time, so neither the polling rate nor the speed biases the result.
+// performXCalibration): sweep the laser over the whole block at constant speed, there and back,
+// and divide the counts between its two ends by the length. Unlike the thesis, each end is
+// located to a fraction of the sample spacing (lf/core/block_edges.h), every reading is tagged
+// with the X position at its measurement time and each end is crossed both ways, so neither the
+// polling rate, the speed nor the sensor's averaging delay biases the result.
 #include <cstdint>
 #include <optional>
 
@@ -14,13 +15,18 @@ namespace lf {
 
 struct XCountsEstimate {
   Estimate counts_per_mm;
-  EdgeCrossing shadowed, lit;  ///< the block's end facing the camera, and the one facing away
+  /// The block's ends as X counts, free of the sensor's delay: the end facing the camera (in
+  /// the beam's shadow) and the one facing away (lit).
+  Estimate shadowed_counts, lit_counts;
+  Estimate delay_s;          ///< the sensor's delay the two passes show
+  bool lit_wall_hidden = false;  ///< the lit end came from the coarser hidden-wall estimate
 };
 
-/// From one pass over the whole block. Throws CalibrationError unless the sweep crossed exactly
-/// one end of each kind.
-XCountsEstimate estimate_x_counts_per_mm(const Sweep& sweep, double block_length_mm,
-                                         double min_step_mm = 5.0);
+/// From two passes over the whole block at one speed, one each way. Each end is crossed twice,
+/// so the sensor's delay cancels. Throws CalibrationError unless each pass crossed exactly one
+/// end of each kind.
+XCountsEstimate estimate_x_counts_per_mm(const Sweep& forward_pass, const Sweep& backward_pass,
+                                         double block_length_mm, double min_step_mm = 5.0);
 
 struct XCountsCalibrationConfig {
   double block_length_mm = 50.0;  ///< measured by the user (calliper)
@@ -41,10 +47,11 @@ class XCountsCalibration final : public CalibrationProcedure {
  public:
   explicit XCountsCalibration(const XCountsCalibrationConfig& config);
   const std::optional<XCountsEstimate>& result() const { return result_; }
-  const Sweep& sweep() const { return sweep_; }
+  const Sweep& forward_pass() const { return forward_; }
+  const Sweep& backward_pass() const { return backward_; }
 
  private:
-  enum class Phase { kBackOff, kSweep, kReturn };
+  enum class Phase { kBackOff, kForward, kBackward, kReturn };
   void begin(Time t, Output& out) override;
   void step(Time t, Output& out) override;
   std::int64_t counts(double mm) const;
@@ -52,7 +59,7 @@ class XCountsCalibration final : public CalibrationProcedure {
   XCountsCalibrationConfig config_;
   Phase phase_ = Phase::kBackOff;
   std::int64_t x_start_counts_ = 0;
-  Sweep sweep_;
+  Sweep forward_, backward_;
   std::optional<XCountsEstimate> result_;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
-// Completes each captured line's ground truth on its way from the harness to the run's sink: the
-// defocus and image distortion of every pixel of the line (line_defocus.h), and the line's
-// sharpness against the same line rendered all in focus (focus_measure.h).
+// Completes each captured line's ground truth on its way from the harness to the run's sink with
+// the line's sharpness against the same line rendered all in focus (focus_measure.h). The harness
+// itself fills the defocus and image distortion of every pixel (line_defocus.h).
 #include <cstdint>
 #include <random>
 #include <span>
@@ -16,7 +16,7 @@
 
 namespace lf::sim {
 
-/// A LineSink that fills LineRecord's per-pixel and sharpness fields, then passes the line on.
+/// A LineSink that fills LineRecord's sharpness fields, then passes the line on.
 ///
 /// Sharpness is measured on one band, re-rendered here with the camera's model twice per line:
 /// with the line's real focal plane (and line-of-sight offset), and with every pixel in focus. Both
@@ -28,8 +28,8 @@ class LineQualityProbe final : public LineSink {
   /// Mid-visible: where the scenes' materials and textures show contrast.
   static constexpr double kBandNm = 550.0;
 
-  /// The scene must outlive the probe; next may be null. Without measure_sharpness only the
-  /// per-pixel defocus and distortion are filled (no rendering).
+  /// The scene must outlive the probe; next may be null. Without measure_sharpness it only passes
+  /// lines on.
   LineQualityProbe(const Scene& scene, const CameraParams& camera, bool measure_sharpness,
                    std::uint64_t seed, LineSink* next);
 

@@ -26,12 +26,13 @@
 // real camera line times with the closed-form moves (move_profile.h, tested against StageModel).
 // Outside it: interrupting a running move (in the stage model an instant stop, an artefact a
 // physical limit must not exploit); resting further than dof + 0.5 mm from every surface height
-// within 1 s (never useful for the in-DOF count); move starts between knots (a placement error up to about one knot period, 0.2 mm of scan at
-// normal speed, that shows only in the RMS); rest heights off the targets (at most half a z step
-// from the grid, far inside the 2.5 mm DOF); moves of untried durations between a long hold and
-// an arrival (a slightly straighter path, again only RMS). On the hand-solved cases (ramps within
-// and beyond the speed limit, steps up and down) it reaches the analytic in-DOF optimum to within
-// the line and knot quantisation (tests/unit/test_oracle_planner.cpp).
+// within 1 s (time at rest there is time out of focus); move starts between knots (a placement
+// error up to about one knot period, 0.2 mm of scan at normal speed, that shows only in the RMS);
+// rest heights off the targets (at most half a z step from the grid, far inside the 2.5 mm DOF);
+// moves of untried durations between a long hold and an arrival (a slightly straighter path, again
+// only RMS). On the hand-solved cases (ramps within and beyond the speed limit, steps up and down)
+// it reaches the analytic in-DOF optimum to within the line and knot quantisation
+// (tests/unit/test_oracle_planner.cpp).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -1,6 +1,7 @@
 #pragma once
 // One simulated scan in process, metrics and ground truth kept in memory, no files: what tests,
-// benchmarks and the fidelity checks run.
+// benchmarks, sweeps, regression runs and the fidelity checks run. Every metric but the sharpness
+// ratio (which needs rendered lines) is the same as `linefocus scan --no-cube` reports.
 #include <vector>
 
 #include "lf/core/controller_config.h"

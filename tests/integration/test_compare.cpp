@@ -1,0 +1,84 @@
+// `linefocus compare` end to end: its tables do not depend on how many runs go at once, the
+// oracle row is the 100 % reference, and bad usage is refused before anything runs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "csv_table.h"
+#include "run_cli.h"
+
+namespace lf {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Compare : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(LF_BINARY_DIR) / "test-work" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  fs::path dir_;
+};
+
+TEST_F(Compare, TablesDoNotDependOnTheNumberOfThreads) {
+  const std::string scene = std::string(LF_SOURCE_DIR) + "/scenes/tilted_wood.yaml";
+  const std::string common =
+      "compare '" + scene + "' --controllers none,oracle --speeds high --seeds 2";
+  const auto one = test::run_linefocus(common + " --jobs 1 --out one", dir_.string());
+  ASSERT_EQ(one.exit_code, 0) << one.stderr_text;
+  const auto two = test::run_linefocus(common + " --jobs 2 --out two", dir_.string());
+  ASSERT_EQ(two.exit_code, 0) << two.stderr_text;
+  const std::string csv = slurp(dir_ / "one" / "compare.csv");
+  EXPECT_EQ(csv, slurp(dir_ / "two" / "compare.csv"));
+  EXPECT_EQ(slurp(dir_ / "one" / "compare.md"), slurp(dir_ / "two" / "compare.md"));
+
+  const auto table = test::read_csv((dir_ / "one" / "compare.csv").string());
+  ASSERT_EQ(table.rows.size(), 2u);
+  const auto& none = table.rows[0];
+  const auto& oracle = table.rows[1];
+  EXPECT_EQ(none.at("controller"), "none");
+  EXPECT_EQ(oracle.at("controller"), "oracle");
+  EXPECT_EQ(oracle.at("runs"), "2");
+  EXPECT_EQ(std::stod(oracle.at("in_dof_track_vs_oracle")), 1.0);
+  // The board climbs 6 mm over 34.65 mm: without focusing most of it is out of the DOF, while the
+  // stage can follow the slope easily.
+  EXPECT_EQ(std::stod(oracle.at("in_dof_track_mean")), 1.0);
+  EXPECT_LT(std::stod(none.at("in_dof_track_mean")), 0.5);
+  EXPECT_NEAR(std::stod(none.at("in_dof_track_vs_oracle")), std::stod(none.at("in_dof_track_mean")),
+              1e-12);
+  // Each run left a folder plot_run.py can read.
+  EXPECT_TRUE(fs::exists(dir_ / "one" / "runs" / "tilted_wood-oracle-high-2" / "lines.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "one" / "runs" / "tilted_wood-none-high-1" / "focus_band.png"));
+}
+
+TEST_F(Compare, RefusesBadUsageBeforeRunning) {
+  const std::string scene = std::string(LF_SOURCE_DIR) + "/scenes/flat.yaml";
+  struct Case {
+    std::string args, mention;
+  } cases[] = {
+      {"compare --out x", "at least one scene"},
+      {"compare '" + scene + "' --controllers none,pid --out x", "pid"},
+      {"compare '" + scene + "' --speeds fast --out x", "fast"},
+      {"compare '" + scene + "' --seeds 0 --out x", "--seeds"},
+      {"compare '" + scene + "' --controllers none --no-vibration-artifacts --out x", "oracle"}};
+  for (const auto& c : cases) {
+    const auto r = test::run_linefocus(c.args, dir_.string());
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(c.mention), std::string::npos) << r.stderr_text;
+    EXPECT_FALSE(fs::exists(dir_ / "x")) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace lf
