@@ -138,11 +138,12 @@ void print_summary(const sim::FocusSweepRunResult& r, const FocusOptions& o, dou
 
 sim::FocusSweepRunConfig default_focus_sweep() {
   sim::FocusSweepRunConfig c;
-  // The middle half of the line and 30 frames per height: the bare table's texture is a few per
+  // The middle half of the line and 40 frames per height: the bare table's texture is a few per
   // cent, and with the thesis's 200 px x 20 lines the camera noise moves the peak by up to 1 mm
-  // (0.4 mm with 60 frames); 800 px x 30 frames keeps it within 0.1 mm (seeds 1-5, +-5 mm).
+  // (0.4 mm with 60 frames); 800 px x 40 frames keeps it within 0.08 mm (flat.yaml, seeds 1-5,
+  // starting 5 mm above and below focus).
   c.image.window = {400, 1200};
-  c.lines_per_step = 30;
+  c.lines_per_step = 40;
   return c;
 }
 
@@ -164,15 +165,18 @@ options:
   --pick Z            move to height Z (mm, on the curve's axis) instead of the found peak, as
                       the thesis's operator could click the curve
   --lines N           frames captured and averaged per height (the camera is still, so they
-                      see the same line)                                  (default 30)
+                      see the same line)                                  (default 40)
 )" << focus_image_options_help()
-            << R"(                      (focus's own default window: 400:1200)
-
-            << R"(  --seed N            random seed of the twin's camera noise              (default 1)
+            << R"(                      (focus itself defaults to --window 400:1200: see below)
+  --seed N            random seed of the twin's camera noise              (default 1)
   --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=5 starts the focal
                       plane 5 mm above the surface ('linefocus scan --help-keys')
   --out FILE          the curve CSV                                   (default focus_curve.csv)
   -h, --help          this help
+
+The defaults (middle 800 px, 40 frames per height, Tenengrad) are what it takes on the bare
+table, whose texture is a few per cent: with the thesis's 200 px x 20 lines the camera noise moves
+the peak by up to 1 mm.
 
 focus_curve.csv: phase,z_mm,value,z_focal_mm,defocus_mm, one row per height measured, in order;
 z_focal_mm and defocus_mm (focal plane minus the surface under the window's centre) are the

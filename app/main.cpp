@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "calibrate_command.h"
 #include "compare_command.h"
 #include "lf/core/input_error.h"
 #include "fidelity_command.h"
@@ -31,6 +32,8 @@ commands:
   sweep SCENE...      tune: a grid of config values, best settings per scene ('sweep --help')
   regress             regression runs against data/regression/baseline.yaml ('regress --help')
   fidelity            check the twin against the thesis's observations (F1-F10), one table
+  calibrate WHAT      calibrate the rig (x-steps, laser-offset, tilt, z-velocity, all) into the
+                      calibration file scans load ('linefocus calibrate --help')
   replay PATH         replay a run folder or a thesis log, open loop ('linefocus replay --help')
   focus [SCENE.yaml]  initial focusing: sweep Z, find the focus peak ('linefocus focus --help')
   passive SCENE.yaml  passive focus measures on a fixed-Z scan ('linefocus passive --help')
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
     if (command == "compare") return lf::app::run_compare_command(args);
     if (command == "replay") return lf::app::run_replay_command(args);
     if (command == "fidelity") return lf::app::run_fidelity_command(args);
+    if (command == "calibrate") return lf::app::run_calibrate_command(args);
     if (command == "sweep") return lf::app::run_sweep_command(args);
     if (command == "regress") return lf::app::run_regress_command(args);
     if (command == "focus") return lf::app::run_focus_command(args);

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "embedded_scene.h"
+#include "focus_command.h"
 #include "lf/core/input_error.h"
 #include "lf/core/scan_controller.h"
 #include "lf/log/event_log_writer.h"
@@ -19,6 +20,8 @@
 #include "oracle_config.h"
 #include "plot_scripts.h"
 #include "progress_bar.h"
+#include "calibration_file.h"
+#include "run_calibration.h"
 #include "run_config.h"
 #include "run_folder.h"
 #include "run_writer.h"
@@ -36,10 +39,12 @@ struct ScanOptions {
   std::string speed = "normal";
   std::optional<std::uint64_t> seed;
   std::vector<std::string> settings;
+  std::optional<std::string> calibration;
   std::optional<std::string> out_dir;
   bool no_cube = false;
   bool plots = false;
   bool no_vibration_artifacts = false;
+  bool initial_focus = false;
   bool help = false;
   bool help_keys = false;
 };
@@ -73,6 +78,8 @@ ScanOptions parse(const std::vector<std::string>& args) {
       }
     } else if (a == "--set") {
       o.settings.push_back(need_value(args, i));
+    } else if (a == "--calibration") {
+      o.calibration = need_value(args, i);
     } else if (a == "--out") {
       o.out_dir = need_value(args, i);
     } else if (a == "--no-cube") {
@@ -81,6 +88,8 @@ ScanOptions parse(const std::vector<std::string>& args) {
       o.plots = true;
     } else if (a == "--no-vibration-artifacts") {
       o.no_vibration_artifacts = true;
+    } else if (a == "--initial-focus") {
+      o.initial_focus = true;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option " + a + " (see 'linefocus scan --help')");
     } else if (!o.scene_path) {
@@ -121,6 +130,14 @@ options:
   --seed N            random seed of the twin (laser noise, camera noise, timing)  (default 1)
   --set KEY=VALUE     override any config key, e.g. --set controller.refocus_period_mm=2;
                       repeatable; 'linefocus scan --help-keys' lists every key with its range
+  --calibration FILE  calibration file from 'linefocus calibrate' (default
+                      $XDG_CONFIG_HOME/linefocus/calibration.yaml, else
+                      ~/.config/linefocus/calibration.yaml); missing or stale: a warning and
+                      the thesis's values; thesis-compat always uses the thesis's values
+  --initial-focus     before the pre-run, focus the camera on the start line as 'linefocus
+                      focus' does (Z sweep, contrast peak) and start the scan from there instead
+                      of assuming it is in focus: rig.focus_offset_mm then only says where the
+                      camera starts the sweep, and config.yaml records the offset it ended at
   --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>)
   --no-cube           skip rendering the hyperspectral cube (metrics and logs only, fast; no
                       sharpness ratio, which needs rendered lines)
@@ -181,10 +198,18 @@ int run_scan_command(const std::vector<std::string>& args) {
   cfg.controller.scan_length_mm = scene.scan_length_mm;
   if (opt.seed) cfg.sim.seed = *opt.seed;
   for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  // The calibration's values replace the thesis's beliefs; --set still wins. thesis-compat is the
+  // thesis's code with the thesis's values.
+  std::vector<std::string> calibration_warnings;
+  if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
+    calibration_warnings = load_run_calibration(
+        cfg, opt.calibration ? *opt.calibration : default_calibration_path(), opt.settings);
+  }
   if (cfg.rig.camera.wavelength_max_nm <= cfg.rig.camera.wavelength_min_nm) {
     throw InputError("camera.wavelength_max_nm must be above camera.wavelength_min_nm");
   }
   cfg.sim.render_cube = !opt.no_cube;
+  if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(scene, cfg);
 
   const std::string controller_name =
       oracle ? "oracle" : std::string(to_string(cfg.controller.policy));
@@ -195,6 +220,8 @@ int run_scan_command(const std::vector<std::string>& args) {
     std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
               << "to stay small; --set camera.bands=160 gives the full cube\n";
   }
+
+  for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
 
   RunFolder folder(out);
   {

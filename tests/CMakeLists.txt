@@ -1,12 +1,18 @@
 include(GoogleTest)
 # One executable per area. Tests find scenes and data through LF_SOURCE_DIR.
+# Areas link the simulator; the hw area links the hardware library instead (no target but app/
+# links both).
 function(lf_add_test_area name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources} ${ARGN})
-  target_link_libraries(${name} PRIVATE lf_sim GTest::gtest_main)
+  if(name STREQUAL "hw")
+    target_link_libraries(${name} PRIVATE lf_hw GTest::gtest_main)
+  else()
+    target_link_libraries(${name} PRIVATE lf_sim GTest::gtest_main)
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LF_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -17,6 +23,9 @@ lf_add_test_area(unit unit ${LF_TEST_SUPPORT})
 lf_add_test_area(integration integration ${LF_TEST_SUPPORT})
 lf_add_test_area(fidelity fidelity ${LF_TEST_SUPPORT})
 lf_add_test_area(replay replay ${LF_TEST_SUPPORT})
+if(LF_BUILD_HW)
+  lf_add_test_area(hw hw)
+endif()
 
 # An independent ENVI reader opens a simulated cube (skipped where python3-spectral is missing).
 add_test(NAME envi_cube_opens_in_spectral

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "lf/core/focus_measures.h"
+
 namespace lf::sim {
 
 double GradientEnergy::add_line(std::span<const std::uint16_t> line) {
@@ -10,20 +12,12 @@ double GradientEnergy::add_line(std::span<const std::uint16_t> line) {
     throw std::invalid_argument("GradientEnergy: line of " + std::to_string(line.size()) +
                                 " pixels after lines of " + std::to_string(previous_.size()));
   }
-  double energy = 0.0;
-  for (std::size_t p = 0; p + 1 < line.size(); ++p) {
-    const double d = static_cast<double>(line[p + 1]) - static_cast<double>(line[p]);
-    energy += d * d;
-  }
-  if (first) {
-    previous_.resize(line.size());
-  } else {
-    for (std::size_t p = 0; p < line.size(); ++p) {
-      const double d = static_cast<double>(line[p]) - previous_[p];
-      energy += d * d;
-    }
-  }
-  for (std::size_t p = 0; p < line.size(); ++p) previous_[p] = line[p];
+  // The arithmetic is the controller's focus measures' (lf/core/focus_measures.h), the one
+  // implementation: equation 4 across track plus the line-to-line term along track.
+  current_.assign(line.begin(), line.end());
+  double energy = gradient_energy_line(current_);
+  if (!first) energy += line_difference_energy(previous_, current_);
+  previous_.swap(current_);
   total_ += energy;
   return energy;
 }

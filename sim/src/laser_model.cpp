@@ -6,16 +6,6 @@
 
 namespace lf::sim {
 
-namespace ild1302 {
-double distance_from_raw(int raw) {
-  return (static_cast<double>(raw) * (1.02 / 4096) - 0.01) * 200.0 + 60.0;
-}
-int raw_from_distance(double distance_mm) {
-  // Inverse of the line above: raw = (d - 58) / (204 / 4096).
-  return static_cast<int>(std::lround((distance_mm - 58.0) / (204.0 / 4096.0)));
-}
-}  // namespace ild1302
-
 namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Sub-ray offsets in units of the spot's 1/e^2 radius: 9 along the scan plane (the direction

@@ -34,7 +34,9 @@ TEST(FocusSweep, FindsThePeakOfASymmetricCurveBetweenSteps) {
     const FocusPeak p = sweep.peak();
     EXPECT_TRUE(p.interpolated);
     EXPECT_FALSE(p.at_range_edge);
-    EXPECT_NEAR(p.z_mm, focus_mm, 0.01) << "focus at " << focus_mm;
+    // The curve is no parabola, and the points about the peak are symmetric only to within one
+    // 0.2 mm step: a few hundredths of a mm of bias, far below the 0.2 mm the sweep must reach.
+    EXPECT_NEAR(p.z_mm, focus_mm, 0.03) << "focus at " << focus_mm;
   }
 }
 

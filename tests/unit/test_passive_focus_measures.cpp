@@ -39,6 +39,11 @@ TEST(GradientEnergy, IsTheSquaredDifferencesAlongEachLineAveragedOverLines) {
   EXPECT_NE(gradient_energy_line(im.window().row(0)), 36.0);
 }
 
+TEST(GradientEnergy, LineToLineTermIsTheSquaredDifferenceAlongTrack) {
+  const std::vector<double> a = {1, 2}, b = {4, 0};
+  EXPECT_DOUBLE_EQ(line_difference_energy(a, b), 9.0 + 4.0);
+}
+
 TEST(Brenner, IsTheMeanSquaredTwoPixelDifference) {
   // Line 1: (4 - 1)^2 + (7 - 2)^2 = 34; line 2: 9 + 9 = 18; 4 terms in all: 52 / 4.
   const Image im(2, 4, {1, 2, 4, 7, 0, 0, 3, 3});
@@ -113,7 +118,7 @@ TEST(ThesisCompat, WaveletUsesNormsAndCountsOneApproximationCoefficient) {
   // MATLAB index wrongly includes, 1 * (sqrt 2)^4 = 4; image norm 8: 4 / (8 - 4) = 1.
   const Image ones(8, 8, std::vector<double>(64, 1.0));
   EXPECT_NEAR(thesis_compat_wavelet(ones.window()), 1.0, 1e-12);
-  EXPECT_EQ(wavelet_ratio(ones.window()), 0.0);
+  EXPECT_NEAR(wavelet_ratio(ones.window()), 0.0, 1e-20);  // rounding leaves ~1e-31
 }
 
 // Separable Gaussian blur with clamped borders, sigma in px: the test's own defocus.

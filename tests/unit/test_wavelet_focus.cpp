@@ -87,7 +87,7 @@ std::vector<double> numbers(std::istream& in, std::size_t n) {
 }
 
 TEST(Dwt2, MatchesPyWaveletsWavedec2) {
-  for (const auto [rows, cols] : {std::pair{20, 40}, std::pair{7, 13}, std::pair{21, 201}}) {
+  for (const auto& [rows, cols] : {std::pair{20, 40}, std::pair{7, 13}, std::pair{21, 201}}) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(rows * 1000 + cols));
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<double> v(static_cast<std::size_t>(rows * cols));

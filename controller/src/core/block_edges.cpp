@@ -17,8 +17,10 @@ constexpr double kPlateauFraction = 0.03;
 // Runs of fewer samples on one side of the half-step are noise, not a side of an edge.
 constexpr std::size_t kMinRunSamples = 3;
 
-// A hidden wall's edge: where the reading first leaves the top by this fraction of the step.
+// A hidden wall's edge: where the reading first leaves the top by this fraction of the step, and
+// the uncertainty of the edge placed from it, as a fraction of its distance to the failure.
 constexpr double kOnsetFraction = 0.025;
+constexpr double kHiddenWallUncertainty = 0.1;
 // Readings this long either side of a crossing give the speed the stage crossed it at.
 constexpr double kSpeedWindowS = 0.3;
 
@@ -65,8 +67,8 @@ std::vector<Run> runs_of(const std::vector<Point>& p, double mid_mm) {
         runs.pop_back();
       } else {
         runs[k - 1].end = runs[k + 1].end;
-        runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(k), runs.begin() +
-                                                                      static_cast<std::ptrdiff_t>(k + 2));
+        runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(k),
+                   runs.begin() + static_cast<std::ptrdiff_t>(k + 2));
       }
       merged = true;
       break;
@@ -75,8 +77,8 @@ std::vector<Run> runs_of(const std::vector<Point>& p, double mid_mm) {
   return runs;
 }
 
-// The plateau level of a run beside an edge: the trimmed mean of its samples between half and two and
-// a half transition widths away from the transition, clear of the blurred corner.
+// The plateau level of a run beside an edge: the trimmed mean of its samples between half and two
+// and a half transition widths away from the transition, clear of the blurred corner.
 double local_level(const std::vector<Point>& p, const Run& run, double edge_side_x,
                    double width_counts, double global_mm) {
   std::vector<double> d;
@@ -112,14 +114,17 @@ std::optional<Estimate> hidden_wall_edge(const Sweep& sweep, const std::vector<P
   std::optional<double> gap;
   const std::size_t j = p[edge_valid].index;
   if (forward) {
-    if (j + 1 < sweep.size() && !sweep[j + 1].valid) gap = 0.5 * (p[edge_valid].x + sweep[j + 1].x_counts);
+    if (j + 1 < sweep.size() && !sweep[j + 1].valid)
+      gap = 0.5 * (p[edge_valid].x + sweep[j + 1].x_counts);
   } else if (j > 0 && !sweep[j - 1].valid) {
     gap = 0.5 * (p[edge_valid].x + sweep[j - 1].x_counts);
   }
   if (!onset || !gap) return std::nullopt;
   e.onset_counts = *onset;
   e.gap_counts = *gap;
-  return Estimate{0.5 * (*onset + *gap), 0.25 * std::abs(*gap - *onset)};
+  // Good to about a tenth of their distance (the spot's profile and the receiver's view of the
+  // corner decide where exactly the corner lies between them): a systematic uncertainty.
+  return Estimate{0.5 * (*onset + *gap), kHiddenWallUncertainty * std::abs(*gap - *onset)};
 }
 
 }  // namespace
@@ -165,7 +170,6 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
     const TaggedReading& r = sweep[i];
     if (r.valid) p.push_back({r.x_counts, r.distance_mm, r.t_s, i});
   }
-  const double step_mm = levels->far_mm - levels->near_mm;
   const std::vector<Run> runs = runs_of(p, 0.5 * (levels->near_mm + levels->far_mm));
 
   std::vector<EdgeCrossing> edges;
@@ -192,8 +196,8 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
       while (last + 1 < b.end && in_transition(last + 1)) ++last;
     };
     find_transition();
-    const double width_counts = std::max(std::abs(p[last].x - p[first].x),
-                                         std::abs(p[b.begin].x - p[a.end - 1].x));
+    const double width_counts =
+        std::max(std::abs(p[last].x - p[first].x), std::abs(p[b.begin].x - p[a.end - 1].x));
     const double near_side_x = a.near ? p[first].x : p[last].x;
     const double far_side_x = a.near ? p[last].x : p[first].x;
     e.near_mm = local_level(p, near_run, near_side_x, width_counts, levels->near_mm);
@@ -273,8 +277,7 @@ DelayFreeEdge delay_free_edge(const EdgeCrossing& a, double speed_a_counts_per_s
   const double wa = -ub / (ua - ub), wb = ua / (ua - ub);
   DelayFreeEdge out;
   out.x_counts.value = wa * a.x_counts.value + wb * b.x_counts.value;
-  out.x_counts.uncertainty =
-      std::hypot(wa * a.x_counts.uncertainty, wb * b.x_counts.uncertainty);
+  out.x_counts.uncertainty = std::hypot(wa * a.x_counts.uncertainty, wb * b.x_counts.uncertainty);
   out.delay_s.value = (a.x_counts.value - b.x_counts.value) / (ua - ub);
   out.delay_s.uncertainty =
       std::hypot(a.x_counts.uncertainty, b.x_counts.uncertainty) / std::abs(ua - ub);

@@ -10,10 +10,14 @@ CalibrationProcedure::CalibrationProcedure(double tick_s, double laser_delay_s)
 
 ControllerState CalibrationProcedure::state() const {
   switch (phase_) {
-    case Phase::kIdle: return ControllerState::kIdle;
-    case Phase::kDone: return ControllerState::kDone;
-    case Phase::kFault: return ControllerState::kFault;
-    default: return ControllerState::kCalibrating;
+    case Phase::kIdle:
+      return ControllerState::kIdle;
+    case Phase::kDone:
+      return ControllerState::kDone;
+    case Phase::kFault:
+      return ControllerState::kFault;
+    default:
+      return ControllerState::kCalibrating;
   }
 }
 

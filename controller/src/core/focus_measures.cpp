@@ -132,6 +132,15 @@ double brenner_line(std::span<const double> line) {
   return sum_responses(0, line.size() - 2, [x](std::size_t c) { return x[c + 2] - x[c]; }).sum_sq;
 }
 
+double line_difference_energy(std::span<const double> a, std::span<const double> b) {
+  if (a.size() != b.size()) {
+    throw std::invalid_argument("line_difference_energy: lines of " + std::to_string(a.size()) +
+                                " and " + std::to_string(b.size()) + " samples");
+  }
+  const double *pa = a.data(), *pb = b.data();
+  return sum_responses(0, a.size(), [pa, pb](std::size_t c) { return pb[c] - pa[c]; }).sum_sq;
+}
+
 StencilRowSums laplacian_energy_row(std::span<const double> above, std::span<const double> mid,
                                     std::span<const double> below) {
   check_row(above, mid, below);

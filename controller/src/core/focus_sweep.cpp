@@ -64,8 +64,22 @@ void FocusSweep::record(double value) {
                                      [](const auto& a, const auto& b) { return a.value < b.value; });
   peak_.value = best->value;
   peak_.best_sample_z_mm = best->z_mm;
-  const std::optional<double> vertex = parabola_peak_z(fine);
+  std::optional<double> vertex = parabola_peak_z(fine);
   peak_.interpolated = vertex.has_value();
+  if (vertex) {
+    // A parabola is not the curve's shape, so the vertex is unbiased only for points placed
+    // symmetrically about the peak: refit on the points within the largest span symmetric about
+    // the last vertex (the fine sweep is off centre by the coarse fit's error, or clipped by the
+    // range).
+    const double z_lo = fine.front().z_mm, z_hi = fine.back().z_mm;
+    for (int i = 0; i < 4 && vertex; ++i) {
+      const double half = std::min({config_.fine_half_span_mm, *vertex - z_lo, z_hi - *vertex});
+      if (half < 2.0 * config_.fine_step_mm) break;
+      const std::optional<double> refit = parabola_peak_z(points_near(fine, *vertex, half));
+      if (!refit) break;
+      vertex = refit;
+    }
+  }
   peak_.z_mm = vertex.value_or(best->z_mm);
   phase_ = SweepPhase::kDone;
 }

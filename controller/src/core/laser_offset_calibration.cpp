@@ -25,8 +25,7 @@ EdgeCrossing single_edge(const Sweep& pass, double min_step_mm, const char* whic
 
 LaserOffsetEstimate estimate_laser_offset(const Sweep& back_pass, const Sweep& forth_pass,
                                           double start_counts, double x_counts_per_mm,
-                                          double x_counts_per_mm_uncertainty,
-                                          double min_step_mm) {
+                                          double x_counts_per_mm_uncertainty, double min_step_mm) {
   LaserOffsetEstimate out;
   out.back = single_edge(back_pass, min_step_mm, "outward");
   out.forth = single_edge(forth_pass, min_step_mm, "return");
@@ -108,10 +107,9 @@ void LaserOffsetCalibration::step(Time t, Output& out) {
       if (!move_done(AxisId::kX)) break;
       const Sweep forth_pass = take_recording();
       try {
-        result_ = estimate_laser_offset(back_pass_, forth_pass,
-                                        static_cast<double>(x_start_counts_),
-                                        config_.x_counts_per_mm,
-                                        config_.x_counts_per_mm_uncertainty, config_.min_step_mm);
+        result_ = estimate_laser_offset(
+            back_pass_, forth_pass, static_cast<double>(x_start_counts_), config_.x_counts_per_mm,
+            config_.x_counts_per_mm_uncertainty, config_.min_step_mm);
       } catch (const CalibrationError& e) {
         fail(out, std::string("laser-to-FOV calibration: ") + e.what());
         return;

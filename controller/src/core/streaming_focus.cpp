@@ -110,17 +110,16 @@ double StreamingFocusMeasure::value() const {
       return normalized_variance(m);
     }
     case FocusMeasure::kWavelet: {
-      std::vector<std::span<const double>> lo, hi;
-      lo.reserve(static_cast<std::size_t>(lines_));
-      hi.reserve(static_cast<std::size_t>(lines_));
+      low_rows_.clear();
+      high_rows_.clear();
       double energy = 0.0;
       const auto w = static_cast<std::size_t>(dwt_width_);
       for (std::int64_t i = oldest; i < pushed_; ++i) {
-        lo.emplace_back(low_.data() + slot(i) * w, w);
-        hi.emplace_back(high_.data() + slot(i) * w, w);
+        low_rows_.emplace_back(low_.data() + slot(i) * w, w);
+        high_rows_.emplace_back(high_.data() + slot(i) * w, w);
         energy += energy_[slot(i)];
       }
-      return wavelet_ratio(dwt2_from_row_transforms(lo, hi), energy);
+      return wavelet_.ratio_from_row_transforms(low_rows_, high_rows_, energy);
     }
   }
   return 0.0;

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lf/io/ild1302.h"
+
 namespace lf {
 
 double thesis_sensor_distance_mm(int raw_count) {
-  // Left to right as the thesis writes it: raw * 1.02 first, then / 4096.
-  return (static_cast<double>(raw_count) * 1.02 / 4096 - 0.01) * 200 + 60;
+  return ild1302::distance_from_raw(raw_count);
 }
 
 std::int64_t adjustment_steps(double adjust_mm, int z_steps_per_mm) {

@@ -65,9 +65,8 @@ TiltEstimate estimate_tilt(const Sweep& low_pass, const Sweep& high_pass,
   const double raise_mm = out.reading_change_mm * std::cos(tilt_rad);
   out.z_counts_per_mm.value = static_cast<double>(raise_z_counts) / raise_mm;
   out.z_counts_per_mm.uncertainty =
-      out.z_counts_per_mm.value *
-      std::hypot(change_stderr_mm / out.reading_change_mm, std::tan(tilt_rad) * s_stderr /
-                                                               std::cos(tilt_rad));
+      out.z_counts_per_mm.value * std::hypot(change_stderr_mm / out.reading_change_mm,
+                                             std::tan(tilt_rad) * s_stderr / std::cos(tilt_rad));
   return out;
 }
 
@@ -81,8 +80,8 @@ std::int64_t TiltCalibration::counts(double mm) const {
 void TiltCalibration::begin(Time, Output& out) {
   x_start_counts_ = axis_state(AxisId::kX).position_counts;
   z_start_counts_ = axis_state(AxisId::kZ).position_counts;
-  move_axis(AxisId::kX, x_start_counts_ + counts(config_.back_off_mm),
-            config_.travel_speed_setting, out);
+  move_axis(AxisId::kX, x_start_counts_ + counts(config_.back_off_mm), config_.travel_speed_setting,
+            out);
   phase_ = Phase::kBackOff;
 }
 
@@ -102,8 +101,7 @@ void TiltCalibration::step(Time t, Output& out) {
       phase_ = Phase::kReturnLow;
       break;
     case Phase::kReturnLow:
-      move_axis(AxisId::kZ, z_start_counts_ - config_.raise_z_counts, config_.z_speed_setting,
-                out);
+      move_axis(AxisId::kZ, z_start_counts_ - config_.raise_z_counts, config_.z_speed_setting, out);
       phase_ = Phase::kRaise;
       break;
     case Phase::kRaise:
@@ -119,9 +117,9 @@ void TiltCalibration::step(Time t, Output& out) {
       break;
     case Phase::kRestore: {
       try {
-        result_ = estimate_tilt(low_pass_, high_pass_, config_.raise_z_counts,
-                                config_.x_counts_per_mm, config_.x_counts_per_mm_uncertainty,
-                                config_.min_step_mm);
+        result_ =
+            estimate_tilt(low_pass_, high_pass_, config_.raise_z_counts, config_.x_counts_per_mm,
+                          config_.x_counts_per_mm_uncertainty, config_.min_step_mm);
       } catch (const CalibrationError& e) {
         fail(out, std::string("tilt calibration: ") + e.what());
         return;

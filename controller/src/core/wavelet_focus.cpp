@@ -52,14 +52,55 @@ void column_pass(const std::vector<std::span<const double>>& in, int cols, std::
   }
 }
 
-std::vector<std::span<const double>> rows_of(const std::vector<double>& v, int rows, int cols) {
-  std::vector<std::span<const double>> out;
-  out.reserve(static_cast<std::size_t>(rows));
+void rows_of(const std::vector<double>& v, int rows, int cols,
+             std::vector<std::span<const double>>& out) {
+  out.clear();
   for (int r = 0; r < rows; ++r) {
     out.emplace_back(v.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(cols),
                      static_cast<std::size_t>(cols));
   }
-  return out;
+}
+
+// Axis-1 transform of every row into low/high (rows x dwt_length(cols)), with row views.
+void row_pass(const GrayWindow& window, std::vector<double>& low, std::vector<double>& high,
+              std::vector<std::span<const double>>& low_rows,
+              std::vector<std::span<const double>>& high_rows) {
+  if (window.rows == 0 || window.cols == 0) throw std::invalid_argument("dwt2: empty window");
+  const int m = dwt_length(window.cols);
+  const auto width = static_cast<std::size_t>(m);
+  low.resize(static_cast<std::size_t>(window.rows) * width);
+  high.resize(low.size());
+  for (int r = 0; r < window.rows; ++r) {
+    const std::size_t at = static_cast<std::size_t>(r) * width;
+    dwt_1d(window.row(r), std::span<double>(low.data() + at, width),
+           std::span<double>(high.data() + at, width));
+  }
+  rows_of(low, window.rows, m, low_rows);
+  rows_of(high, window.rows, m, high_rows);
+}
+
+void column_passes(const std::vector<std::span<const double>>& low_rows,
+                   const std::vector<std::span<const double>>& high_rows, Dwt2& out) {
+  if (low_rows.empty() || low_rows.size() != high_rows.size()) {
+    throw std::invalid_argument("dwt2: need the same number (> 0) of low and high rows");
+  }
+  const std::size_t cols = low_rows.front().size();
+  for (std::size_t r = 0; r < low_rows.size(); ++r) {
+    if (low_rows[r].size() != cols || high_rows[r].size() != cols) {
+      throw std::invalid_argument("dwt2: row transforms of different lengths");
+    }
+  }
+  out.rows = dwt_length(static_cast<int>(low_rows.size()));
+  out.cols = static_cast<int>(cols);
+  // Axis 1 low then axis 0 low/high: approx and horizontal; axis 1 high: vertical and diagonal.
+  column_pass(low_rows, out.cols, out.approx, out.horizontal);
+  column_pass(high_rows, out.cols, out.vertical, out.diagonal);
+}
+
+double ratio_of(double details, double image_energy) {
+  const double rest = image_energy - details;
+  if (details == 0.0) return 0.0;
+  return rest > 0.0 ? details / rest : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -120,47 +161,24 @@ double Dwt2::detail_energy() const {
 
 Dwt2 dwt2_from_row_transforms(const std::vector<std::span<const double>>& low_rows,
                               const std::vector<std::span<const double>>& high_rows) {
-  if (low_rows.empty() || low_rows.size() != high_rows.size()) {
-    throw std::invalid_argument("dwt2: need the same number (> 0) of low and high rows");
-  }
-  const std::size_t cols = low_rows.front().size();
-  for (std::size_t r = 0; r < low_rows.size(); ++r) {
-    if (low_rows[r].size() != cols || high_rows[r].size() != cols) {
-      throw std::invalid_argument("dwt2: row transforms of different lengths");
-    }
-  }
   Dwt2 out;
-  out.rows = dwt_length(static_cast<int>(low_rows.size()));
-  out.cols = static_cast<int>(cols);
-  // Axis 1 low then axis 0 low/high: approx and horizontal; axis 1 high: vertical and diagonal.
-  column_pass(low_rows, out.cols, out.approx, out.horizontal);
-  column_pass(high_rows, out.cols, out.vertical, out.diagonal);
+  column_passes(low_rows, high_rows, out);
   return out;
 }
 
 Dwt2 dwt2(const GrayWindow& window) {
-  if (window.rows == 0 || window.cols == 0) throw std::invalid_argument("dwt2: empty window");
-  const int m = dwt_length(window.cols);
-  const auto width = static_cast<std::size_t>(m);
-  std::vector<double> low(static_cast<std::size_t>(window.rows) * width);
-  std::vector<double> high(low.size());
-  for (int r = 0; r < window.rows; ++r) {
-    const std::size_t at = static_cast<std::size_t>(r) * width;
-    dwt_1d(window.row(r), std::span<double>(low.data() + at, width),
-           std::span<double>(high.data() + at, width));
-  }
-  return dwt2_from_row_transforms(rows_of(low, window.rows, m), rows_of(high, window.rows, m));
-}
-
-double wavelet_ratio(const Dwt2& level1, double image_energy) {
-  const Dwt2 level2 = dwt2(GrayWindow(level1.approx, level1.rows, level1.cols));
-  const double details = level1.detail_energy() + level2.detail_energy();
-  const double rest = image_energy - details;
-  if (details == 0.0) return 0.0;
-  return rest > 0.0 ? details / rest : std::numeric_limits<double>::infinity();
+  std::vector<double> low, high;
+  std::vector<std::span<const double>> low_rows, high_rows;
+  row_pass(window, low, high, low_rows, high_rows);
+  return dwt2_from_row_transforms(low_rows, high_rows);
 }
 
 double wavelet_ratio(const GrayWindow& window) {
+  WaveletRatioWorkspace w;
+  return w.ratio(window);
+}
+
+double WaveletRatioWorkspace::ratio(const GrayWindow& window) {
   // Row by row, as the streaming form adds its per-line energies.
   double energy = 0.0;
   for (int r = 0; r < window.rows; ++r) {
@@ -168,7 +186,20 @@ double wavelet_ratio(const GrayWindow& window) {
     for (double v : window.row(r)) e += v * v;
     energy += e;
   }
-  return wavelet_ratio(dwt2(window), energy);
+  row_pass(window, low_, high_, low_rows_, high_rows_);
+  column_passes(low_rows_, high_rows_, level1_);
+  return ratio_from_row_transforms({}, {}, energy);
+}
+
+double WaveletRatioWorkspace::ratio_from_row_transforms(
+    const std::vector<std::span<const double>>& low_rows,
+    const std::vector<std::span<const double>>& high_rows, double image_energy) {
+  // Empty rows: level1_ is already there (from ratio()).
+  if (!low_rows.empty() || !high_rows.empty()) column_passes(low_rows, high_rows, level1_);
+  row_pass(GrayWindow(level1_.approx, level1_.rows, level1_.cols), low_, high_, low_rows_,
+           high_rows_);
+  column_passes(low_rows_, high_rows_, level2_);
+  return ratio_of(level1_.detail_energy() + level2_.detail_energy(), image_energy);
 }
 
 }  // namespace lf

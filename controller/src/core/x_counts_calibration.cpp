@@ -8,9 +8,6 @@ namespace lf {
 
 namespace {
 
-// A hidden lit wall's estimate is good to about this, beyond its statistics (lf/core/block_edges.h).
-constexpr double kHiddenWallSystematicFraction = 0.06;
-
 struct PassEdges {
   EdgeCrossing shadowed, lit;
 };
@@ -44,16 +41,15 @@ XCountsEstimate estimate_x_counts_per_mm(const Sweep& forward_pass, const Sweep&
   const auto speed = [](const Sweep& s, const EdgeCrossing& e) {
     return sweep_speed_counts_per_s(s, e.t_s);
   };
-  const DelayFreeEdge shadowed =
-      delay_free_edge(f.shadowed, speed(forward_pass, f.shadowed), b.shadowed,
-                      speed(backward_pass, b.shadowed));
+  const DelayFreeEdge shadowed = delay_free_edge(f.shadowed, speed(forward_pass, f.shadowed),
+                                                 b.shadowed, speed(backward_pass, b.shadowed));
   XCountsEstimate out;
   out.shadowed_counts = shadowed.x_counts;
   out.delay_s = shadowed.delay_s;
   if (!f.lit.wall_hidden && !b.lit.wall_hidden) {
-    out.lit_counts = delay_free_edge(f.lit, speed(forward_pass, f.lit), b.lit,
-                                     speed(backward_pass, b.lit))
-                         .x_counts;
+    out.lit_counts =
+        delay_free_edge(f.lit, speed(forward_pass, f.lit), b.lit, speed(backward_pass, b.lit))
+            .x_counts;
   } else {
     // Only the pass that left the top over the hidden wall has both marks on the top's side:
     // the onset, delayed like any reading, and the failure, which is not (one bad raw sample
@@ -63,8 +59,7 @@ XCountsEstimate estimate_x_counts_per_mm(const Sweep& forward_pass, const Sweep&
     const Sweep& pass = forward_leaves ? forward_pass : backward_pass;
     const double onset = e.onset_counts - speed(pass, e) * shadowed.delay_s.value;
     out.lit_counts.value = 0.5 * (onset + e.gap_counts);
-    out.lit_counts.uncertainty = std::hypot(e.x_counts.uncertainty,
-                                            kHiddenWallSystematicFraction * (e.gap_counts - onset));
+    out.lit_counts.uncertainty = e.x_counts.uncertainty;
     out.lit_wall_hidden = true;
   }
   const double block_counts = std::abs(out.lit_counts.value - out.shadowed_counts.value);
@@ -84,8 +79,8 @@ std::int64_t XCountsCalibration::counts(double mm) const {
 void XCountsCalibration::begin(Time, Output& out) {
   x_start_counts_ = axis_state(AxisId::kX).position_counts;
   // Higher counts move the camera line (and the spot) back, against the scan direction.
-  move_axis(AxisId::kX, x_start_counts_ + counts(config_.back_off_mm),
-            config_.travel_speed_setting, out);
+  move_axis(AxisId::kX, x_start_counts_ + counts(config_.back_off_mm), config_.travel_speed_setting,
+            out);
   phase_ = Phase::kBackOff;
 }
 
@@ -95,8 +90,7 @@ void XCountsCalibration::step(Time t, Output& out) {
   switch (phase_) {
     case Phase::kBackOff:
       start_recording();
-      move_axis(AxisId::kX,
-                x_start_counts_ - counts(config_.block_length_mm + config_.margin_mm),
+      move_axis(AxisId::kX, x_start_counts_ - counts(config_.block_length_mm + config_.margin_mm),
                 config_.sweep_speed_setting, out);
       phase_ = Phase::kForward;
       break;

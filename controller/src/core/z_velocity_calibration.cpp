@@ -72,8 +72,7 @@ ZVelocityEstimate estimate_z_motion(const std::vector<ZTimedMove>& moves,
     if (m.reports.size() < 2 * kMinCruiseReports) {
       throw CalibrationError("too few Z reports at setting " + std::to_string(m.setting));
     }
-    const Cruise c = fit_cruise(m, m.command_s, m.stop_command_s,
-                                position_before(m, m.command_s));
+    const Cruise c = fit_cruise(m, m.command_s, m.stop_command_s, position_before(m, m.command_s));
     const double speed = std::abs(c.line.slope);
     out.speeds.push_back({m.setting, {speed, c.line.slope_stderr()}});
     // Past the stop command the stage runs on v * latency + v^2 / (2 d).
@@ -103,8 +102,8 @@ ZVelocityEstimate estimate_z_motion(const std::vector<ZTimedMove>& moves,
   out.accel_counts_per_s2 = rate(*up);
   out.decel_counts_per_s2 = rate(*down);
   const Estimate l_up = intercept(*up), l_down = intercept(*down);
-  out.latency_s = {0.5 * (l_up.value + l_down.value), 0.5 * std::hypot(l_up.uncertainty,
-                                                                          l_down.uncertainty)};
+  out.latency_s = {0.5 * (l_up.value + l_down.value),
+                   0.5 * std::hypot(l_up.uncertainty, l_down.uncertainty)};
 
   ZMotionModel& model = out.model;
   model.microstep_max_setting = microstep_max_setting;
@@ -121,17 +120,15 @@ ZVelocityEstimate estimate_z_motion(const std::vector<ZTimedMove>& moves,
   // after the second command.
   for (const auto& m : moves) {
     if (m.recommand_s < 0) continue;
-    const Cruise first = fit_cruise(m, m.command_s, m.recommand_s,
-                                    position_before(m, m.command_s));
+    const Cruise first = fit_cruise(m, m.command_s, m.recommand_s, position_before(m, m.command_s));
     const double frozen = first.line.at(m.recommand_s + model.latency_s);
     const Cruise second = fit_cruise(m, m.recommand_s, m.stop_command_s, frozen);
     const double speed = std::abs(second.line.slope);
-    out.pause_s.value = std::max(0.0, second.start_delay_s - model.latency_s -
-                                          speed / (2 * model.accel_counts_per_s2));
-    out.pause_s.uncertainty = std::hypot(out.latency_s.uncertainty,
-                                         speed * out.accel_counts_per_s2.uncertainty /
-                                             (2 * model.accel_counts_per_s2 *
-                                              model.accel_counts_per_s2));
+    out.pause_s.value = std::max(
+        0.0, second.start_delay_s - model.latency_s - speed / (2 * model.accel_counts_per_s2));
+    out.pause_s.uncertainty = std::hypot(
+        out.latency_s.uncertainty, speed * out.accel_counts_per_s2.uncertainty /
+                                       (2 * model.accel_counts_per_s2 * model.accel_counts_per_s2));
     model.pause_s = out.pause_s.value;
   }
   return out;
@@ -153,8 +150,8 @@ void ZVelocityCalibration::start_move(Time t, Output& out) {
   m.command_s = to_seconds(t);
   // Alternate directions so the stage stays near where it started.
   move_axis(AxisId::kZ,
-            z_start_counts_ + static_cast<std::int64_t>(direction_) * config_.far_counts,
-            m.setting, out);
+            z_start_counts_ + static_cast<std::int64_t>(direction_) * config_.far_counts, m.setting,
+            out);
   moves_.push_back(std::move(m));
   phase_ = Phase::kMoving;
 }
@@ -175,15 +172,17 @@ void ZVelocityCalibration::step(Time t, Output& out) {
       ZTimedMove& m = moves_.back();
       const bool pause_test = index_ == config_.settings.size();
       if (move_done(AxisId::kZ)) {
-        fail(out, "Z velocity calibration: the Z stage stopped before the stop command (at a "
-                  "travel end?): start with the stage near the middle of its travel");
+        fail(out,
+             "Z velocity calibration: the Z stage stopped before the stop command (at a "
+             "travel end?): start with the stage near the middle of its travel");
         return;
       }
       if (pause_test && m.recommand_s < 0 && t_s >= m.command_s + config_.run_s) {
         // A new target during the move, same direction: the stage stops, pauses, restarts.
-        move_axis(AxisId::kZ,
-                  z_start_counts_ + static_cast<std::int64_t>(direction_) * (config_.far_counts + 1),
-                  m.setting, out);
+        move_axis(
+            AxisId::kZ,
+            z_start_counts_ + static_cast<std::int64_t>(direction_) * (config_.far_counts + 1),
+            m.setting, out);
         m.recommand_s = t_s;
         break;
       }

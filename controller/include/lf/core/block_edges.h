@@ -36,12 +36,12 @@ std::optional<SweepLevels> sweep_levels(const Sweep& sweep, double min_step_mm);
 enum class EdgeKind { kShadowed, kLit };
 
 struct EdgeCrossing {
-  Estimate x_counts;      ///< where the beam at the top's height passes the edge
+  Estimate x_counts;  ///< where the beam at the top's height passes the edge
   EdgeKind kind = EdgeKind::kShadowed;
-  double t_s = 0.0;       ///< when the sweep crossed it
+  double t_s = 0.0;        ///< when the sweep crossed it
   double direction = 0.0;  ///< +1: the sweep ran towards higher counts, -1 lower
-  double near_mm = 0.0;   ///< the top's reading beside this edge
-  double far_mm = 0.0;    ///< the table's reading beside it
+  double near_mm = 0.0;    ///< the top's reading beside this edge
+  double far_mm = 0.0;     ///< the table's reading beside it
   /// Lit edges: the ramp's slope in reading mm per X count (0 for shadowed edges).
   double ramp_mm_per_count = 0.0;
   /// Lit edges whose wall the receiver could not see (readings failed on it; the beam's tilt is

@@ -33,8 +33,7 @@ class CalibrationProcedure : public Controller {
   virtual void step(Time t, Output& out) = 0;
 
   /// Sets the speed and sends a move; move_done() tells when it is over.
-  void move_axis(AxisId axis, std::int64_t target_counts, std::int64_t speed_setting,
-                 Output& out);
+  void move_axis(AxisId axis, std::int64_t target_counts, std::int64_t speed_setting, Output& out);
   void stop_axis_now(AxisId axis, Output& out);
   /// The last move or stop sent to that axis has ended (the stage reports it still).
   bool move_done(AxisId axis) const;

@@ -69,6 +69,9 @@ double normalized_variance(const GrayWindow& window);
 double gradient_energy_line(std::span<const double> line);
 /// Sum over c of (x[c+2] - x[c])^2 on one line.
 double brenner_line(std::span<const double> line);
+/// The along-track gradient energy between two lines of the same size: sum_c (b[c] - a[c])^2.
+/// Throws std::invalid_argument on different sizes.
+double line_difference_energy(std::span<const double> a, std::span<const double> b);
 
 /// Sums of a stencil response r over the interior pixels of one row.
 struct StencilRowSums {

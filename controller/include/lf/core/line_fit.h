@@ -12,8 +12,8 @@ struct CentredLine {
   double x_mean = 0.0;
   double intercept = 0.0;  ///< y at x_mean
   double slope = 0.0;
-  double sigma = 0.0;      ///< residual standard deviation (n - 2 degrees of freedom; 0 for n = 2)
-  double sxx = 0.0;        ///< sum of (x - x_mean)^2
+  double sigma = 0.0;  ///< residual standard deviation (n - 2 degrees of freedom; 0 for n = 2)
+  double sxx = 0.0;    ///< sum of (x - x_mean)^2
   std::size_t n = 0;
   /// sqrt((1 + r) / (1 - r)) for the lag-1 autocorrelation r >= 0 of the residuals in the order
   /// given: averaged sensor readings polled faster than their window are not independent, and

@@ -53,6 +53,9 @@ class StreamingFocusMeasure {
   std::vector<double> energy_;             ///< dwt: sum x^2 of the line
   std::vector<double> low_, high_;         ///< dwt: ring of axis-1 transforms
   int dwt_width_ = 0;
+  // dwt scratch, reused by value() (const: it only caches buffers).
+  mutable std::vector<std::span<const double>> low_rows_, high_rows_;
+  mutable WaveletRatioWorkspace wavelet_;
 };
 
 }  // namespace lf

@@ -46,9 +46,24 @@ Dwt2 dwt2_from_row_transforms(const std::vector<std::span<const double>>& low_ro
 
 /// Equation 9 with level 2: |h|^2 / (|f|^2 - |h|^2), h every detail coefficient of both levels.
 /// 0 for a constant window; +infinity when the details hold all the energy (never for an image
-/// with a mean brightness).
+/// with a mean brightness). Allocates its buffers on each call: a WaveletRatioWorkspace does not.
 double wavelet_ratio(const GrayWindow& window);
-/// The same from the first level and the window's energy sum x^2.
-double wavelet_ratio(const Dwt2& level1, double image_energy);
+
+/// Equation 9 with buffers kept between calls: after the first call for a window size nothing is
+/// allocated (fresh buffers of a 20 x 1600 window cost more than the transform: the allocator
+/// hands blocks this large back to the system and takes them again zero-filled).
+class WaveletRatioWorkspace {
+ public:
+  double ratio(const GrayWindow& window);
+  /// From every row's axis-1 transform (dwt2_from_row_transforms) and the window's sum x^2.
+  double ratio_from_row_transforms(const std::vector<std::span<const double>>& low_rows,
+                                   const std::vector<std::span<const double>>& high_rows,
+                                   double image_energy);
+
+ private:
+  std::vector<double> low_, high_;
+  std::vector<std::span<const double>> low_rows_, high_rows_;
+  Dwt2 level1_, level2_;
+};
 
 }  // namespace lf

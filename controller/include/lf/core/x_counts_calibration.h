@@ -18,7 +18,7 @@ struct XCountsEstimate {
   /// The block's ends as X counts, free of the sensor's delay: the end facing the camera (in
   /// the beam's shadow) and the one facing away (lit).
   Estimate shadowed_counts, lit_counts;
-  Estimate delay_s;          ///< the sensor's delay the two passes show
+  Estimate delay_s;              ///< the sensor's delay the two passes show
   bool lit_wall_hidden = false;  ///< the lit end came from the coarser hidden-wall estimate
 };
 
@@ -33,7 +33,7 @@ struct XCountsCalibrationConfig {
   /// The procedure first backs the spot off by this much, so the sweep starts before the block
   /// whether the spot started just in front of it (the thesis's instruction) or on it.
   double back_off_mm = 15.0;
-  double margin_mm = 15.0;  ///< the sweep runs this far past the block's length
+  double margin_mm = 15.0;                  ///< the sweep runs this far past the block's length
   std::int64_t sweep_speed_setting = 300;   ///< 2661 counts/s on the thesis rig (4.2 mm/s)
   std::int64_t travel_speed_setting = 700;  ///< the thesis's calibration speed
   /// Only plans the travel; the result does not depend on it.

@@ -48,7 +48,7 @@ ZVelocityEstimate estimate_z_motion(const std::vector<ZTimedMove>& moves,
 struct ZVelocityCalibrationConfig {
   /// The thesis's settings; 100-600 run in 1/8-step mode, 700-1000 in full steps.
   std::vector<std::int64_t> settings = {100, 200, 300, 400, 500, 600, 700, 800, 900, 1000};
-  double run_s = 2.5;              ///< each move runs this long before the stop
+  double run_s = 2.5;  ///< each move runs this long before the stop
   std::int64_t pause_test_setting = 500;
   std::int64_t far_counts = 60000;  ///< move targets lie this far away (never reached)
   std::int64_t return_speed_setting = 700;

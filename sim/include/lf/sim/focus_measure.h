@@ -18,7 +18,7 @@ class GradientEnergy {
   double total() const { return total_; }
 
  private:
-  std::vector<double> previous_;
+  std::vector<double> previous_, current_;
   double total_ = 0.0;
 };
 

@@ -23,6 +23,7 @@
 #include <random>
 #include <vector>
 
+#include "lf/io/ild1302.h"
 #include "lf/io/samples.h"
 #include "lf/sim/scene.h"
 
@@ -56,14 +57,12 @@ struct LaserParams {
   double latency_s = 0.002;   ///< from the sensor to the application
 };
 
-/// 12-bit output of the ILD1302 as the thesis reads it (DisplacementSensor::getDisplacement):
-/// distance_mm = (raw * 1.02 / 4096 - 0.01) * 200 + 60, valid only for raw 40..4055.
+/// 12-bit output of the ILD1302 as the thesis reads it: the device fact lives in the contract.
 namespace ild1302 {
-inline constexpr int kRawMin = 40;
-inline constexpr int kRawMax = 4055;
-double distance_from_raw(int raw);
-/// Nearest raw count for a distance (may fall outside the valid range).
-int raw_from_distance(double distance_mm);
+using lf::ild1302::distance_from_raw;
+using lf::ild1302::kRawMax;
+using lf::ild1302::kRawMin;
+using lf::ild1302::raw_from_distance;
 }  // namespace ild1302
 
 /// What the spot sees at one instant, before noise and averaging.

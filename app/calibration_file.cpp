@@ -1,0 +1,289 @@
+#include "calibration_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "lf/core/input_error.h"
+#include "lf/log/event_format.h"
+
+namespace lf::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const YAML::Node& at, const std::string& key,
+                       const std::string& problem) {
+  const int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
+  throw InputError(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                   (key.empty() ? std::string() : key + ": ") + problem);
+}
+
+class EntryReader {
+ public:
+  EntryReader(const std::string& path, const YAML::Node& node, std::string key,
+              std::set<std::string> allowed)
+      : path_(path), node_(node), key_(std::move(key)) {
+    if (!node.IsMap()) fail(path_, node, key_, "expected a mapping");
+    for (const auto& kv : node) {
+      const std::string name = kv.first.Scalar();
+      if (!allowed.count(name)) fail(path_, kv.first, key_ + "." + name, "unknown key");
+    }
+  }
+  double number(const std::string& name, bool required = true, double fallback = 0.0) const {
+    const YAML::Node v = node_[name];
+    if (!v) {
+      if (required) fail(path_, node_, key_ + "." + name, "missing");
+      return fallback;
+    }
+    try {
+      if (!v.IsScalar()) throw YAML::Exception(v.Mark(), "not a scalar");
+      return v.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(path_, v, key_ + "." + name, "not a number");
+    }
+  }
+  std::string text(const std::string& name) const {
+    const YAML::Node v = node_[name];
+    if (!v) return {};
+    if (!v.IsScalar()) fail(path_, v, key_ + "." + name, "expected text");
+    return v.Scalar();
+  }
+  Estimate estimate(const std::string& name) const {
+    const YAML::Node v = node_[name];
+    if (!v) fail(path_, node_, key_ + "." + name, "missing");
+    const EntryReader r(path_, v, key_ + "." + name, {"value", "uncertainty"});
+    Estimate e{r.number("value"), r.number("uncertainty", false)};
+    if (e.uncertainty < 0) fail(path_, v, key_ + "." + name, "uncertainty must be >= 0");
+    return e;
+  }
+  CalibrationProvenance provenance() const { return {text("method"), text("date"), text("rig")}; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  const std::string& path_;
+  YAML::Node node_;
+  std::string key_;
+};
+
+CalibrationEntry read_entry(const std::string& path, const YAML::Node& n, const std::string& key) {
+  const EntryReader r(path, n, key, {"value", "uncertainty", "method", "date", "rig"});
+  CalibrationEntry e;
+  e.estimate = {r.number("value"), r.number("uncertainty", false)};
+  if (e.estimate.uncertainty < 0) fail(path, n, key, "uncertainty must be >= 0");
+  e.provenance = r.provenance();
+  return e;
+}
+
+ZVelocityEntry read_z_velocity(const std::string& path, const YAML::Node& n) {
+  const EntryReader r(path, n, "z_velocity",
+                      {"method", "date", "rig", "microstep_max_setting", "speed_counts_per_s",
+                       "accel_counts_per_s2", "decel_counts_per_s2", "latency_s", "pause_s"});
+  ZVelocityEntry z;
+  z.provenance = r.provenance();
+  z.microstep_max_setting =
+      static_cast<std::int64_t>(r.number("microstep_max_setting", false, 600));
+  const YAML::Node speeds = n["speed_counts_per_s"];
+  if (!speeds || !speeds.IsMap()) fail(path, n, "z_velocity.speed_counts_per_s", "missing");
+  std::set<std::string> names;
+  for (auto s : kZSpeedSettings) names.insert(std::to_string(s));
+  const EntryReader sr(path, speeds, "z_velocity.speed_counts_per_s", names);
+  for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
+    const std::string name = std::to_string(kZSpeedSettings[i]);
+    if (speeds[name]) z.speed_counts_per_s[i] = sr.estimate(name);
+  }
+  z.accel_counts_per_s2 = r.estimate("accel_counts_per_s2");
+  z.decel_counts_per_s2 = r.estimate("decel_counts_per_s2");
+  z.latency_s = r.estimate("latency_s");
+  z.pause_s = r.estimate("pause_s");
+  return z;
+}
+
+void emit_estimate(YAML::Emitter& out, const Estimate& e) {
+  out << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "value" << YAML::Value << format_number(e.value);
+  out << YAML::Key << "uncertainty" << YAML::Value << format_number(e.uncertainty);
+  out << YAML::EndMap;
+}
+
+void emit_provenance(YAML::Emitter& out, const CalibrationProvenance& p) {
+  out << YAML::Key << "method" << YAML::Value << YAML::DoubleQuoted << p.method;
+  out << YAML::Key << "date" << YAML::Value << YAML::DoubleQuoted << p.date;
+  out << YAML::Key << "rig" << YAML::Value << YAML::DoubleQuoted << p.rig;
+}
+
+void emit_entry(YAML::Emitter& out, const char* key, const std::optional<CalibrationEntry>& e) {
+  if (!e) return;
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "value" << YAML::Value << format_number(e->estimate.value);
+  out << YAML::Key << "uncertainty" << YAML::Value << format_number(e->estimate.uncertainty);
+  emit_provenance(out, e->provenance);
+  out << YAML::EndMap;
+}
+
+std::optional<std::time_t> parse_utc(const std::string& date) {
+  std::tm tm{};
+  char z = 0;
+  if (std::sscanf(date.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &tm.tm_year, &tm.tm_mon, &tm.tm_mday,
+                  &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &z) != 7 ||
+      z != 'Z') {
+    return std::nullopt;
+  }
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  return timegm(&tm);
+}
+
+}  // namespace
+
+std::string default_calibration_path() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  if (xdg && *xdg) return (fs::path(xdg) / "linefocus" / "calibration.yaml").string();
+  const char* home = std::getenv("HOME");
+  return (fs::path(home && *home ? home : ".") / ".config" / "linefocus" / "calibration.yaml")
+      .string();
+}
+
+CalibrationFile read_calibration_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the calibration file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  CalibrationFile f;
+  if (root.IsNull()) return f;
+  if (!root.IsMap()) fail(path, root, "", "expected a mapping of calibrations");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    if (key == "x_counts_per_mm") {
+      f.x_counts_per_mm = read_entry(path, kv.second, key);
+    } else if (key == "laser_offset_mm") {
+      f.laser_offset_mm = read_entry(path, kv.second, key);
+    } else if (key == "laser_delay_s") {
+      f.laser_delay_s = read_entry(path, kv.second, key);
+    } else if (key == "laser_tilt_deg") {
+      f.laser_tilt_deg = read_entry(path, kv.second, key);
+    } else if (key == "z_velocity") {
+      f.z_velocity = read_z_velocity(path, kv.second);
+    } else {
+      fail(path, kv.first, key,
+           "unknown key (expected x_counts_per_mm, laser_offset_mm, laser_delay_s, "
+           "laser_tilt_deg, z_velocity)");
+    }
+  }
+  return f;
+}
+
+void write_calibration_file(const std::string& path, const CalibrationFile& f) {
+  YAML::Emitter out;
+  out << YAML::Comment(
+      "linefocus calibration: written by 'linefocus calibrate', read by "
+      "'linefocus scan'");
+  out << YAML::BeginMap;
+  emit_entry(out, "x_counts_per_mm", f.x_counts_per_mm);
+  emit_entry(out, "laser_offset_mm", f.laser_offset_mm);
+  emit_entry(out, "laser_delay_s", f.laser_delay_s);
+  emit_entry(out, "laser_tilt_deg", f.laser_tilt_deg);
+  if (f.z_velocity) {
+    const ZVelocityEntry& z = *f.z_velocity;
+    out << YAML::Key << "z_velocity" << YAML::Value << YAML::BeginMap;
+    emit_provenance(out, z.provenance);
+    out << YAML::Key << "microstep_max_setting" << YAML::Value << z.microstep_max_setting;
+    out << YAML::Key << "speed_counts_per_s" << YAML::Value << YAML::BeginMap;
+    for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
+      if (!(z.speed_counts_per_s[i].value > 0)) continue;
+      out << YAML::Key << kZSpeedSettings[i] << YAML::Value;
+      emit_estimate(out, z.speed_counts_per_s[i]);
+    }
+    out << YAML::EndMap;
+    const std::pair<const char*, const Estimate*> ramps[] = {
+        {"accel_counts_per_s2", &z.accel_counts_per_s2},
+        {"decel_counts_per_s2", &z.decel_counts_per_s2},
+        {"latency_s", &z.latency_s},
+        {"pause_s", &z.pause_s}};
+    for (const auto& [name, e] : ramps) {
+      out << YAML::Key << name << YAML::Value;
+      emit_estimate(out, *e);
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const fs::path tmp = target.string() + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o << out.c_str() << "\n";
+    if (!o) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  fs::rename(tmp, target);
+}
+
+void apply_calibration(const CalibrationFile& f, CalibrationBelief& b) {
+  if (f.x_counts_per_mm) b.x_counts_per_mm = f.x_counts_per_mm->estimate.value;
+  if (f.laser_offset_mm) b.laser_offset_mm = f.laser_offset_mm->estimate.value;
+  if (f.laser_delay_s) b.laser_delay_s = f.laser_delay_s->estimate.value;
+  if (f.laser_tilt_deg) b.laser_tilt_deg = f.laser_tilt_deg->estimate.value;
+  if (f.z_velocity) {
+    const ZVelocityEntry& z = *f.z_velocity;
+    for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
+      b.z_speed_counts_per_s[i] = z.speed_counts_per_s[i].value;
+    }
+    b.z_microstep_max_setting = z.microstep_max_setting;
+    b.z_accel_counts_per_s2 = z.accel_counts_per_s2.value;
+    b.z_decel_counts_per_s2 = z.decel_counts_per_s2.value;
+    b.z_latency_s = z.latency_s.value;
+    b.z_pause_s = z.pause_s.value;
+  }
+}
+
+std::vector<std::string> stale_entries(const CalibrationFile& f, const std::string& rig,
+                                       std::chrono::system_clock::time_point now,
+                                       int max_age_days) {
+  std::vector<std::string> out;
+  auto check = [&](const char* name, const CalibrationProvenance& p) {
+    if (p.rig != rig) {
+      out.push_back(std::string(name) + " was measured on rig '" + p.rig + "', this is '" + rig +
+                    "'");
+      return;
+    }
+    const auto t = parse_utc(p.date);
+    if (!t) {
+      out.push_back(std::string(name) + " has no valid date");
+      return;
+    }
+    const double age_days = std::difftime(std::chrono::system_clock::to_time_t(now), *t) / 86400;
+    if (age_days > max_age_days) {
+      out.push_back(std::string(name) + " is " + std::to_string(static_cast<int>(age_days)) +
+                    " days old");
+    }
+  };
+  if (f.x_counts_per_mm) check("x_counts_per_mm", f.x_counts_per_mm->provenance);
+  if (f.laser_offset_mm) check("laser_offset_mm", f.laser_offset_mm->provenance);
+  if (f.laser_delay_s) check("laser_delay_s", f.laser_delay_s->provenance);
+  if (f.laser_tilt_deg) check("laser_tilt_deg", f.laser_tilt_deg->provenance);
+  if (f.z_velocity) check("z_velocity", f.z_velocity->provenance);
+  return out;
+}
+
+std::string utc_date(std::chrono::system_clock::time_point t) {
+  const std::time_t tt = std::chrono::system_clock::to_time_t(t);
+  std::tm tm{};
+  gmtime_r(&tt, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,64 @@
+#include "run_calibration.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "calibration_file.h"
+#include "lf/log/event_format.h"
+
+namespace lf::app {
+
+std::string sim_rig_identity(RunConfig& cfg) {
+  // FNV-1a over "key=value;" for every rig key, in table order.
+  std::uint64_t h = 1469598103934665603ull;
+  for (auto& k : config_keys(cfg)) {
+    if (k.key.rfind("rig.", 0) != 0) continue;
+    std::string text = k.key + "=";
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, double>) {
+            text += format_number(*p);
+          } else {
+            text += std::to_string(*p);
+          }
+        },
+        k.target);
+    text += ";";
+    for (unsigned char c : text) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("sim twin ") + buf;
+}
+
+std::vector<std::string> load_run_calibration(RunConfig& cfg, const std::string& path,
+                                              const std::vector<std::string>& settings) {
+  std::vector<std::string> warnings;
+  cfg.calibration_file = path;
+  if (!std::filesystem::exists(path)) {
+    cfg.calibration_status = "missing: the thesis's values";
+    warnings.push_back("no calibration file " + path +
+                       ": using the thesis's values (run 'linefocus calibrate all')");
+    return warnings;
+  }
+  const CalibrationFile file = read_calibration_file(path);
+  apply_calibration(file, cfg.controller.calibration);
+  for (const auto& s : settings) apply_setting(cfg, s, "--set");
+  const auto stale = stale_entries(file, sim_rig_identity(cfg), std::chrono::system_clock::now());
+  cfg.calibration_status = stale.empty() ? "loaded" : "stale";
+  for (const auto& s : stale) {
+    warnings.push_back("calibration " + path + ": " + s + ": it may be stale (recalibrate)");
+  }
+  if (file.empty()) {
+    cfg.calibration_status = "empty: the thesis's values";
+    warnings.push_back("calibration file " + path + " holds no values: using the thesis's");
+  }
+  return warnings;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,117 @@
+// `linefocus calibrate` and the calibration file end to end: the file written, a scan loading it
+// and recording it, replay of that scan, the warnings for a missing or stale file, bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run_cli.h"
+
+namespace lf {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path work_dir(const std::string& name) {
+  const fs::path d = fs::path(LF_BINARY_DIR) / "test-work" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+const std::string kLego = std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml";
+
+TEST(CalibrateCli, AllWritesTheFileAScanLoadsRecordsAndReplays) {
+  const fs::path dir = work_dir("calibrate-all");
+  const std::string file = (dir / "cal" / "calibration.yaml").string();
+  const auto cal = test::run_linefocus("calibrate all --calibration " + file, dir.string());
+  ASSERT_EQ(cal.exit_code, 0) << cal.stderr_text;
+  for (const char* line : {"X counts/mm", "laser-to-FOV", "laser tilt", "Z move time", "true"}) {
+    EXPECT_TRUE(has(cal.stdout_text, line)) << line << "\n" << cal.stdout_text;
+  }
+  const std::string text = slurp(file);
+  for (const char* key :
+       {"x_counts_per_mm:", "laser_offset_mm:", "laser_delay_s:", "laser_tilt_deg:", "z_velocity:",
+        "uncertainty:", "method:", "date:", "rig: \"sim twin "}) {
+    EXPECT_TRUE(has(text, key)) << key;
+  }
+
+  const auto scan = test::run_linefocus(
+      "scan " + kLego + " --no-cube --calibration " + file + " --out run", dir.string());
+  ASSERT_EQ(scan.exit_code, 0) << scan.stderr_text;
+  EXPECT_FALSE(has(scan.stderr_text, "warning")) << scan.stderr_text;
+  const std::string config = slurp(dir / "run" / "config.yaml");
+  EXPECT_TRUE(has(config, "calibration_file: " + file)) << config;
+  EXPECT_TRUE(has(config, "calibration_status: loaded"));
+  EXPECT_TRUE(has(config, "laser_tilt_deg: 15.")) << "the calibrated tilt is recorded";
+  EXPECT_TRUE(has(config, "setting_1000_counts_per_s: 9108."));
+
+  const auto replay = test::run_linefocus("replay run", dir.string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.stdout_text << replay.stderr_text;
+  EXPECT_TRUE(has(replay.stdout_text, "outputs identical")) << replay.stdout_text;
+}
+
+TEST(CalibrateCli, FollowsTheTruthAndFlagsAStaleFile) {
+  const fs::path dir = work_dir("calibrate-stale");
+  const std::string file = (dir / "calibration.yaml").string();
+  const auto cal = test::run_linefocus(
+      "calibrate x-steps --length-mm 50 --set rig.x.counts_per_mm=700 --calibration " + file,
+      dir.string());
+  ASSERT_EQ(cal.exit_code, 0) << cal.stderr_text;
+  EXPECT_TRUE(has(cal.stdout_text, "true 700.000")) << cal.stdout_text;
+  // Scanning the thesis rig with a file measured on the 700 counts/mm twin.
+  const auto scan = test::run_linefocus(
+      "scan " + kLego + " --no-cube --calibration " + file + " --out run", dir.string());
+  ASSERT_EQ(scan.exit_code, 0) << scan.stderr_text;
+  EXPECT_TRUE(has(scan.stderr_text, "warning: calibration " + file +
+                                        ": x_counts_per_mm was "
+                                        "measured on rig"))
+      << scan.stderr_text;
+  EXPECT_TRUE(has(slurp(dir / "run" / "config.yaml"), "calibration_status: stale"));
+}
+
+TEST(CalibrateCli, AMissingFileWarnsAndUsesTheThesisValues) {
+  const fs::path dir = work_dir("calibrate-missing");
+  const std::string file = (dir / "nowhere.yaml").string();
+  const auto scan = test::run_linefocus(
+      "scan " + kLego + " --no-cube --calibration " + file + " --out run", dir.string());
+  ASSERT_EQ(scan.exit_code, 0) << scan.stderr_text;
+  EXPECT_TRUE(
+      has(scan.stderr_text, "warning: no calibration file " + file + ": using the thesis's values"))
+      << scan.stderr_text;
+  const std::string config = slurp(dir / "run" / "config.yaml");
+  EXPECT_TRUE(has(config, "calibration_status: \"missing: the thesis's values\"")) << config;
+  EXPECT_TRUE(has(config, "x_counts_per_mm: 631\n"));
+}
+
+TEST(CalibrateCli, BadInputIsAUsageError) {
+  const fs::path dir = work_dir("calibrate-bad");
+  const std::string file = (dir / "bad.yaml").string();
+  { std::ofstream(file) << "x_counts_per_mm: {value: abc, uncertainty: 1}\n"; }
+  const auto scan =
+      test::run_linefocus("scan " + kLego + " --no-cube --calibration " + file, dir.string());
+  EXPECT_EQ(scan.exit_code, 2);
+  EXPECT_TRUE(has(scan.stderr_text, file + ":1: x_counts_per_mm.value: not a number"))
+      << scan.stderr_text;
+  for (const char* args : {"calibrate", "calibrate warp", "calibrate all scenes/flat.yaml",
+                           "calibrate x-steps --length-mm -3"}) {
+    const auto r = test::run_linefocus(args, dir.string());
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.stderr_text;
+    EXPECT_EQ(r.stderr_text.find('\n'), r.stderr_text.size() - 1) << r.stderr_text;
+  }
+}
+
+}  // namespace
+}  // namespace lf
