@@ -1,3 +1,4 @@
+#include "cli_args.h"
 #include "calibrate_command.h"
 
 #include <algorithm>
@@ -33,11 +34,6 @@ struct CalibrateOptions {
   bool help = false;
 };
 
-std::string need_value(const std::vector<std::string>& args, std::size_t& i) {
-  if (i + 1 >= args.size()) throw InputError(args[i] + ": missing value");
-  return args[++i];
-}
-
 CalibrateOptions parse(const std::vector<std::string>& args) {
   CalibrateOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -60,15 +56,7 @@ CalibrateOptions parse(const std::vector<std::string>& args) {
     } else if (a == "--set") {
       o.settings.push_back(need_value(args, i));
     } else if (a == "--seed") {
-      const std::string v = need_value(args, i);
-      try {
-        std::size_t used = 0;
-        const unsigned long long s = std::stoull(v, &used);
-        if (used != v.size() || v.front() == '-') throw std::invalid_argument(v);
-        o.seed = s;
-      } catch (const std::exception&) {
-        throw InputError("--seed " + v + ": not a non-negative whole number");
-      }
+      o.seed = parse_seed(need_value(args, i));
     } else if (a == "--no-save") {
       o.no_save = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -82,12 +70,6 @@ CalibrateOptions parse(const std::vector<std::string>& args) {
     }
   }
   return o;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 std::string default_scene(const std::string& what) {

@@ -1,3 +1,4 @@
+#include "cli_args.h"
 #include "compare_command.h"
 
 #include <algorithm>
@@ -36,11 +37,6 @@ struct CompareOptions {
   bool plots = false;
   bool help = false;
 };
-
-std::string need_value(const std::vector<std::string>& args, std::size_t& i) {
-  if (i + 1 >= args.size()) throw InputError(args[i] + ": missing value");
-  return args[++i];
-}
 
 std::vector<std::string> split_list(const std::string& option, const std::string& text,
                                     const std::vector<std::string>& known) {

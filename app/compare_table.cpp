@@ -1,3 +1,4 @@
+#include "cli_args.h"
 #include "compare_table.h"
 
 #include <algorithm>
@@ -10,12 +11,6 @@ namespace lf::app {
 namespace {
 
 using M = sim::RunMetrics;
-
-std::string printf_string(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 std::size_t metric_index(const std::string& name) {
   const auto& ms = compare_metrics();
@@ -47,12 +42,12 @@ constexpr Column kMainColumns[] = {
 
 std::string cell(const CompareRow& r, const Column& c) {
   if (!c.metric) {
-    return r.in_dof_vs_oracle ? printf_string(c.format, *r.in_dof_vs_oracle * c.scale) : "-";
+    return r.in_dof_vs_oracle ? fmt(c.format, *r.in_dof_vs_oracle * c.scale) : "-";
   }
   if (r.runs == 0) return "failed";
   const MeanSpread& v = r.values[metric_index(c.metric)];
-  std::string s = printf_string(c.format, v.mean * c.scale);
-  if (r.runs > 1) s += " ±" + printf_string(c.format, v.sd * c.scale);
+  std::string s = fmt(c.format, v.mean * c.scale);
+  if (r.runs > 1) s += " ±" + fmt(c.format, v.sd * c.scale);
   return s;
 }
 
@@ -200,8 +195,8 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const std::str
         line.emplace_back("failed");
         continue;
       }
-      std::string s = printf_string("%.4g", v.mean);
-      if (r.runs > 1) s += " ± " + printf_string("%.2g", v.sd);
+      std::string s = fmt("%.4g", v.mean);
+      if (r.runs > 1) s += " ± " + fmt("%.2g", v.sd);
       line.push_back(s);
     }
     t.push_back(std::move(line));

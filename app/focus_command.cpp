@@ -1,3 +1,4 @@
+#include "cli_args.h"
 #include "focus_command.h"
 
 #include <chrono>
@@ -69,12 +70,6 @@ FocusOptions parse(const std::vector<std::string>& args) {
     }
   }
   return o;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 const char* phase_name(SweepPhase p) {

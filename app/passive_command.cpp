@@ -1,3 +1,4 @@
+#include "cli_args.h"
 #include "passive_command.h"
 
 #include <chrono>
@@ -86,12 +87,6 @@ PassiveOptions parse(const std::vector<std::string>& args) {
     }
   }
   return o;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 void write_csv(const std::filesystem::path& path, const sim::PassiveScanResult& r) {

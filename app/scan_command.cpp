@@ -1,3 +1,4 @@
+#include "cli_args.h"
 #include "scan_command.h"
 
 #include <chrono>
@@ -49,11 +50,6 @@ struct ScanOptions {
   bool help_keys = false;
 };
 
-std::string need_value(const std::vector<std::string>& args, std::size_t& i) {
-  if (i + 1 >= args.size()) throw InputError(args[i] + ": missing value");
-  return args[++i];
-}
-
 ScanOptions parse(const std::vector<std::string>& args) {
   ScanOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -67,15 +63,7 @@ ScanOptions parse(const std::vector<std::string>& args) {
     } else if (a == "--speed") {
       o.speed = need_value(args, i);
     } else if (a == "--seed") {
-      const std::string v = need_value(args, i);
-      try {
-        std::size_t used = 0;
-        const unsigned long long s = std::stoull(v, &used);
-        if (used != v.size() || v.front() == '-') throw std::invalid_argument(v);
-        o.seed = s;
-      } catch (const std::exception&) {
-        throw InputError("--seed " + v + ": not a non-negative whole number");
-      }
+      o.seed = parse_seed(need_value(args, i));
     } else if (a == "--set") {
       o.settings.push_back(need_value(args, i));
     } else if (a == "--calibration") {
@@ -99,12 +87,6 @@ ScanOptions parse(const std::vector<std::string>& args) {
     }
   }
   return o;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 }  // namespace
