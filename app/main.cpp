@@ -12,6 +12,9 @@
 #include "passive_command.h"
 #include "regress_command.h"
 #include "replay_command.h"
+#ifdef LF_WITH_RIG
+#include "rig/rig_command.h"
+#endif
 #include "sweep_command.h"
 #include "scan_command.h"
 
@@ -37,6 +40,8 @@ commands:
   replay PATH         replay a run folder or a thesis log, open loop ('linefocus replay --help')
   focus [SCENE.yaml]  initial focusing: sweep Z, find the focus peak ('linefocus focus --help')
   passive SCENE.yaml  passive focus measures on a fixed-Z scan ('linefocus passive --help')
+  rig COMMAND         hardware mode: scan or jog on real ports (--config RIG.yaml) or on the
+                      emulated rig (--emulate) ('linefocus rig --help')
 
 options:
   -h, --help          this help
@@ -70,6 +75,9 @@ int main(int argc, char** argv) {
     if (command == "regress") return lf::app::run_regress_command(args);
     if (command == "focus") return lf::app::run_focus_command(args);
     if (command == "passive") return lf::app::run_passive_command(args);
+#ifdef LF_WITH_RIG
+    if (command == "rig") return lf::app::run_rig_command(args);
+#endif
     std::cerr << "linefocus: error: unknown command '" << command << "' (see 'linefocus --help')\n";
     return 2;
   } catch (const lf::InputError& e) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <random>
 #include <system_error>
 
 #include "lf/hw/ild1_commands.h"
@@ -22,10 +23,13 @@ Ild1302Emulator::Ild1302Emulator(const PtyPair& pty, std::uint16_t raw, Duration
   thread_ = std::thread([this] { run(); });
 }
 
-Ild1302Emulator::~Ild1302Emulator() {
+Ild1302Emulator::~Ild1302Emulator() { unplug(); }
+
+void Ild1302Emulator::unplug() {
   stop_ = true;
-  thread_.join();
-  ::close(fd_);
+  if (thread_.joinable()) thread_.join();
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
 }
 
 void Ild1302Emulator::inject(const Bytes& bytes) {
@@ -102,6 +106,7 @@ void Ild1302Emulator::take_commands(Bytes& out) {
 
 void Ild1302Emulator::run() {
   auto next = std::chrono::steady_clock::now();
+  std::mt19937 noise(1302);  // fixed seed: a test sees the same garbage every run
   while (!stop_) {
     Bytes out;
     {
@@ -109,7 +114,10 @@ void Ild1302Emulator::run() {
       out.swap(injected_);
     }
     take_commands(out);
-    if (streaming_) {
+    if (garbage_) {
+      out.push_back(static_cast<std::uint8_t>(noise()));
+      out.push_back(static_cast<std::uint8_t>(noise()));
+    } else if (streaming_) {
       const auto pair = encode_ild1_value(raw_);
       out.push_back(pair[0]);
       out.push_back(pair[1]);

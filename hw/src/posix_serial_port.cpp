@@ -98,8 +98,13 @@ std::size_t PosixSerialPort::read(std::span<std::uint8_t> buffer, Duration timeo
     const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
     if (n < 0) {
       if (errno == EINTR || errno == EAGAIN) continue;
+      // A tty whose other end went away (pty master closed, USB serial unplugged) reads EIO.
+      if (errno == EIO) throw PortClosed("serial: the device hung up (input/output error)");
       throw_errno("serial: read");
     }
+    // poll() said readable but there is nothing: end of file, the line has hung up. Without
+    // this a dead port would look like a quiet one forever.
+    if (n == 0) throw PortClosed("serial: the device hung up (end of file)");
     return static_cast<std::size_t>(n);
   }
 }
@@ -110,6 +115,7 @@ void PosixSerialPort::write(std::span<const std::uint8_t> bytes) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR || errno == EAGAIN) continue;
+      if (errno == EIO) throw PortClosed("serial: the device hung up (input/output error)");
       throw_errno("serial: write");
     }
     done += static_cast<std::size_t>(n);

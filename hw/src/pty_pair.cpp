@@ -42,6 +42,11 @@ PtyPair::~PtyPair() {
   if (master_fd_ >= 0) ::close(master_fd_);
 }
 
+void PtyPair::close_master() {
+  if (master_fd_ >= 0) ::close(master_fd_);
+  master_fd_ = -1;
+}
+
 std::unique_ptr<PosixSerialPort> PtyPair::open_master() const {
   const int fd = ::fcntl(master_fd_, F_DUPFD_CLOEXEC, 0);
   if (fd < 0) throw_errno("pty: dup master");

@@ -31,6 +31,18 @@ XimcEmulator::XimcEmulator(std::unique_ptr<SerialPort> port, std::int32_t start_
   thread_ = std::thread([this] { serve(); });
 }
 
+XimcEmulator::XimcEmulator(std::unique_ptr<SerialPort> port, StageWorld& world,
+                           std::uint32_t serial)
+    : port_(std::move(port)),
+      world_(&world),
+      serial_(serial),
+      position_steps_(0),
+      target_steps_(0),
+      last_update_(std::chrono::steady_clock::now()) {
+  settings_.speed_steps_s = 1000;
+  thread_ = std::thread([this] { serve(); });
+}
+
 XimcEmulator::~XimcEmulator() {
   stop_ = true;
   thread_.join();
@@ -45,8 +57,14 @@ std::int32_t XimcEmulator::target_steps() const {
   return target_steps_;
 }
 std::int32_t XimcEmulator::position_steps() const {
+  if (world_) return static_cast<std::int32_t>(world_->read().position_counts);
   std::lock_guard lock(mutex_);
   return static_cast<std::int32_t>(std::lround(position_steps_));
+}
+bool XimcEmulator::moving() const {
+  if (world_) return world_->read().moving;
+  std::lock_guard lock(mutex_);
+  return std::lround(position_steps_) != target_steps_;
 }
 
 void XimcEmulator::advance() {
@@ -65,7 +83,7 @@ void XimcEmulator::reply(std::string_view name, const Bytes& payload) {
     for (const auto b : payload) out.push_back(b);
     append_le<std::uint16_t>(out, ximc_crc16(payload));
   }
-  port_->write(out);
+  if (replying_) port_->write(out);
 }
 
 void XimcEmulator::serve() {
@@ -108,23 +126,53 @@ void XimcEmulator::handle(const Bytes& request) {
     }
   }
   std::unique_lock lock(mutex_);
-  advance();
-  if (name == "move" || name == "movr") {
-    const auto value = read_le<std::int32_t>(all, 4);
-    target_steps_ =
-        name == "move" ? value : static_cast<std::int32_t>(std::lround(position_steps_)) + value;
-  } else if (name == "stop" || name == "sstp") {
-    target_steps_ = static_cast<std::int32_t>(std::lround(position_steps_));
-    position_steps_ = target_steps_;
-  } else if (name == "smov") {
-    settings_.speed_steps_s = read_le<std::uint32_t>(all, 4);
-    settings_.accel_steps_s2 = read_le<std::uint16_t>(all, 9);
-    settings_.decel_steps_s2 = read_le<std::uint16_t>(all, 11);
+  std::int32_t position = 0;
+  bool moving = false;
+  std::int32_t speed_steps_s = 0;
+  StageReading reading;
+  if (world_) {
+    // The world moves the stage; the emulator only translates (native counts and the host's
+    // speed value pass through unchanged).
+    if (name == "move") {
+      target_steps_ = read_le<std::int32_t>(all, 4);
+      world_->command(move_absolute(AxisId::kZ, target_steps_));
+    } else if (name == "movr") {
+      world_->command({AxisId::kZ, AxisCommand::Kind::kMoveRelative, read_le<std::int32_t>(all, 4)});
+    } else if (name == "stop" || name == "sstp") {
+      world_->command(stop_axis(AxisId::kZ));
+    } else if (name == "smov") {
+      settings_.speed_steps_s = read_le<std::uint32_t>(all, 4);
+      settings_.accel_steps_s2 = read_le<std::uint16_t>(all, 9);
+      settings_.decel_steps_s2 = read_le<std::uint16_t>(all, 11);
+      world_->command(set_speed(AxisId::kZ, settings_.speed_steps_s));
+    }
+    reading = world_->read();
+    position = static_cast<std::int32_t>(reading.position_counts);
+    moving = reading.moving;
+    speed_steps_s = static_cast<std::int32_t>(reading.speed_counts_per_s);
+  } else {
+    advance();
+    if (name == "move" || name == "movr") {
+      const auto value = read_le<std::int32_t>(all, 4);
+      target_steps_ =
+          name == "move" ? value : static_cast<std::int32_t>(std::lround(position_steps_)) + value;
+    } else if (name == "stop" || name == "sstp") {
+      target_steps_ = static_cast<std::int32_t>(std::lround(position_steps_));
+      position_steps_ = target_steps_;
+    } else if (name == "smov") {
+      settings_.speed_steps_s = read_le<std::uint32_t>(all, 4);
+      settings_.accel_steps_s2 = read_le<std::uint16_t>(all, 9);
+      settings_.decel_steps_s2 = read_le<std::uint16_t>(all, 11);
+    }
+    position = static_cast<std::int32_t>(std::lround(position_steps_));
+    moving = position != target_steps_;
+    speed_steps_s = moving ? static_cast<std::int32_t>(settings_.speed_steps_s) : 0;
   }
-  const auto position = static_cast<std::int32_t>(std::lround(position_steps_));
-  const bool moving = position != target_steps_;
   const XimcMoveSettings settings = settings_;
   lock.unlock();
+  // protocol.xi GPIOFlags: 0x1 right limit (high counts), 0x2 left limit (low counts).
+  const std::uint32_t gpio = ((reading.limit_high || forced_limit_high_) ? 0x1u : 0u) |
+                             ((reading.limit_low || forced_limit_low_) ? 0x2u : 0u);
 
   Bytes p;
   if (name == "gpos") {
@@ -141,8 +189,10 @@ void XimcEmulator::handle(const Bytes& request) {
     append_le(p, position);
     append_le<std::int16_t>(p, 0);
     append_le<std::int64_t>(p, 0);
-    append_le<std::int32_t>(p, moving ? static_cast<std::int32_t>(settings.speed_steps_s) : 0);
+    append_le<std::int32_t>(p, speed_steps_s);
     p.resize(48, 0);
+    // GPIOFlags: uint32 at payload offset 39, after Flags at 35 (protocol.xi get_status).
+    for (int i = 0; i < 4; ++i) p[39 + i] = static_cast<std::uint8_t>(gpio >> (8 * i));
   } else if (name == "gmov") {
     p = ximc_move_settings_payload(settings);
   } else if (name == "gser") {

@@ -25,6 +25,12 @@ class Ild1302Emulator {
   void set_raw(std::uint16_t raw) { raw_ = raw; }
   /// Sent once, before the next value.
   void inject(const Bytes& bytes);
+  /// From now on the line carries random bytes instead of values (a broken cable, a wrong baud
+  /// rate): many of them still decode as plausible values.
+  void set_garbage(bool garbage) { garbage_ = garbage; }
+  /// Pulls the plug: stops sending and closes the emulator's master descriptor. Together with
+  /// PtyPair::close_master() the driver's side hangs up.
+  void unplug();
   std::uint64_t values_sent() const { return sent_; }
   bool streaming() const { return streaming_; }
   std::uint32_t averaging_count() const { return averaging_count_; }
@@ -42,6 +48,7 @@ class Ild1302Emulator {
   Bytes commands_;  ///< received bytes not yet forming a whole command
   std::atomic<bool> streaming_{true};
   std::atomic<std::uint32_t> averaging_count_{1};
+  std::atomic<bool> garbage_{false};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

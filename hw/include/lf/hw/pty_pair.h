@@ -20,6 +20,9 @@ class PtyPair {
   int master_fd() const { return master_fd_; }
   /// The master side as a SerialPort (the pair keeps no reference; the port owns a dup).
   std::unique_ptr<PosixSerialPort> open_master() const;
+  /// Closes the pair's own master descriptor: once every dup of it is closed too, the slave side
+  /// hangs up (reads and writes fail) exactly as when a USB adapter is pulled.
+  void close_master();
 
  private:
   int master_fd_ = -1;

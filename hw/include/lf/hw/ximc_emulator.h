@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "lf/hw/posix_serial_port.h"
+#include "lf/hw/stage_world.h"
 #include "lf/hw/ximc_requests.h"
 
 namespace lf::hw {
@@ -18,6 +19,9 @@ class XimcEmulator {
   /// Serves `port` on a thread until destruction.
   XimcEmulator(std::unique_ptr<SerialPort> port, std::int32_t start_position_steps,
                std::uint32_t serial = 4027);
+  /// Serves `port` with `world` as the stage (moves, stops and speeds go to it, gets/gpos read
+  /// it); `world` must outlive the emulator.
+  XimcEmulator(std::unique_ptr<SerialPort> port, StageWorld& world, std::uint32_t serial = 4027);
   ~XimcEmulator();
   XimcEmulator(const XimcEmulator&) = delete;
   XimcEmulator& operator=(const XimcEmulator&) = delete;
@@ -26,6 +30,16 @@ class XimcEmulator {
   Bytes received() const;
   std::int32_t target_steps() const;
   std::int32_t position_steps() const;
+  /// True while the stage is moving (the built-in model or the world).
+  bool moving() const;
+  /// false: requests are still carried out but no reply goes back (a controller whose USB link
+  /// stalls, as the host sees it: timeouts).
+  void set_replying(bool replying) { replying_ = replying; }
+  /// Closes a limit switch in every status reply from now on (gets GPIO flags).
+  void set_limit_switch(bool low, bool high) {
+    forced_limit_low_ = low;
+    forced_limit_high_ = high;
+  }
 
  private:
   void serve();
@@ -34,7 +48,10 @@ class XimcEmulator {
   void reply(std::string_view name, const Bytes& payload);
 
   std::unique_ptr<SerialPort> port_;
+  StageWorld* world_ = nullptr;  ///< null: the built-in stepper below
   std::uint32_t serial_;
+  std::atomic<bool> replying_{true};
+  std::atomic<bool> forced_limit_low_{false}, forced_limit_high_{false};
   mutable std::mutex mutex_;
   Bytes received_;
   double position_steps_;

@@ -1,0 +1,219 @@
+#include "rig_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "lf/core/input_error.h"
+#include "lf/log/event_format.h"
+
+namespace lf::app {
+namespace {
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+[[noreturn]] void fail(const std::string& file, int line, const std::string& key,
+                       const std::string& problem) {
+  throw InputError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                   (key.empty() ? std::string() : key + ": ") + problem);
+}
+
+/// Setters by dotted key; each parses the scalar and throws a plain message on a bad value.
+using Setter = std::function<void(const std::string&)>;
+
+double number(const std::string& v) {
+  std::size_t used = 0;
+  double d = 0;
+  try {
+    d = std::stod(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size()) throw std::invalid_argument("expected a number, got '" + v + "'");
+  return d;
+}
+std::int64_t whole(const std::string& v) {
+  std::size_t used = 0;
+  long long n = 0;
+  try {
+    n = std::stoll(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size()) {
+    throw std::invalid_argument("expected a whole number, got '" + v + "'");
+  }
+  return n;
+}
+Setter positive(double& target) {
+  return [&target](const std::string& v) {
+    const double d = number(v);
+    if (!(d > 0)) throw std::invalid_argument("must be above 0, got " + v);
+    target = d;
+  };
+}
+Setter counts(std::int64_t& target) {
+  return [&target](const std::string& v) { target = whole(v); };
+}
+Setter small_int(int& target, int lo, int hi) {
+  return [&target, lo, hi](const std::string& v) {
+    const std::int64_t n = whole(v);
+    if (n < lo || n > hi) {
+      throw std::invalid_argument("must be " + std::to_string(lo) + ".." + std::to_string(hi));
+    }
+    target = static_cast<int>(n);
+  };
+}
+Setter baud(int& target) {
+  return [&target](const std::string& v) {
+    const std::int64_t n = whole(v);
+    static const std::set<std::int64_t> ok = {9600, 19200, 38400, 57600, 115200, 230400, 460800,
+                                              921600};
+    if (!ok.count(n)) throw std::invalid_argument("not a standard baud rate (9600..921600)");
+    target = static_cast<int>(n);
+  };
+}
+Setter one_of(std::string& target, std::set<std::string> allowed) {
+  return [&target, allowed](const std::string& v) {
+    if (!allowed.count(v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
+      throw std::invalid_argument("'" + v + "' is not one of " + list);
+    }
+    target = v;
+  };
+}
+Setter text(std::string& target) {
+  return [&target](const std::string& v) { target = v; };
+}
+
+void stage_setters(std::map<std::string, Setter>& s, const std::string& name, RigStage& st) {
+  s[name + ".type"] = one_of(st.type, {"ximc", "zaber"});
+  s[name + ".port"] = text(st.port);
+  s[name + ".baud"] = baud(st.baud);
+  s[name + ".device"] = small_int(st.device, 1, 99);
+  s[name + ".axis"] = small_int(st.device_axis, 1, 9);
+  s[name + ".limit_min_counts"] = counts(st.limit_min_counts);
+  s[name + ".limit_max_counts"] = counts(st.limit_max_counts);
+  s[name + ".counts_per_mm"] = positive(st.counts_per_mm);
+  s[name + ".jog_speed"] = [&st](const std::string& v) {
+    const std::int64_t n = whole(v);
+    if (n < 1 || n > 100000) throw std::invalid_argument("must be 1..100000");
+    st.jog_speed = n;
+  };
+  s[name + ".reply_timeout_s"] = positive(st.reply_timeout_s);
+}
+
+void walk(const std::string& file, const YAML::Node& map, const std::string& prefix,
+          const std::map<std::string, Setter>& setters) {
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    const std::string name = kv.first.Scalar();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (!seen.insert(name).second) fail(file, line_of(kv.first), key, "duplicate key");
+    if (kv.second.IsMap()) {
+      walk(file, kv.second, key, setters);
+      continue;
+    }
+    const auto it = setters.find(key);
+    if (it == setters.end()) fail(file, line_of(kv.first), key, "unknown key");
+    if (!kv.second.IsScalar()) fail(file, line_of(kv.second), key, "expected a single value");
+    try {
+      it->second(kv.second.Scalar());
+    } catch (const std::exception& e) {
+      fail(file, line_of(kv.second), key, e.what());
+    }
+  }
+}
+
+std::string n(double v) { return format_number(v); }
+
+}  // namespace
+
+RigFile RigFile::thesis_defaults() {
+  RigFile r;
+  r.x.limit_min_counts = 1000000 - 240 * 631;
+  r.x.limit_max_counts = 1000000 + 240 * 631;
+  r.x.counts_per_mm = 631.0;
+  r.x.jog_speed = 450;
+  r.z.limit_min_counts = 1000000 - 48 * 1561;
+  r.z.limit_max_counts = 1000000 + 48 * 1561;
+  r.z.counts_per_mm = 1561.0;
+  r.z.jog_speed = 400;
+  r.z_safe_min_counts = 1000000 - 45 * 1561;
+  r.z_safe_max_counts = 1000000 + 45 * 1561;
+  return r;
+}
+
+RigFile load_rig_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the rig file");
+  std::ostringstream content;
+  content << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(content.str());
+  } catch (const YAML::Exception& e) {
+    fail(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) fail(path, 0, "", "expected a mapping (laser, x, z, z_safe_range, watchdog)");
+  RigFile r = RigFile::thesis_defaults();
+  r.path = path;
+  std::map<std::string, Setter> s;
+  s["laser.type"] = one_of(r.laser_type, {"ild1302"});
+  s["laser.port"] = text(r.laser_port);
+  s["laser.baud"] = baud(r.laser_baud);
+  s["laser.resolution_bits"] = [&r](const std::string& v) {
+    const std::int64_t b = whole(v);
+    if (b != 12 && b != 14) throw std::invalid_argument("must be 12 or 14");
+    r.laser_resolution_bits = static_cast<int>(b);
+  };
+  stage_setters(s, "x", r.x);
+  stage_setters(s, "z", r.z);
+  s["z_safe_range.min_counts"] = counts(r.z_safe_min_counts);
+  s["z_safe_range.max_counts"] = counts(r.z_safe_max_counts);
+  s["watchdog.stage_poll_s"] = positive(r.stage_poll_s);
+  s["watchdog.laser_publish_s"] = positive(r.laser_publish_s);
+  s["watchdog.laser_silence_s"] = positive(r.laser_silence_s);
+  s["watchdog.laser_invalid_s"] = positive(r.laser_invalid_s);
+  walk(path, root, "", s);
+
+  for (const auto* st : {&r.x, &r.z}) {
+    const std::string axis = st == &r.x ? "x" : "z";
+    if (st->limit_min_counts >= st->limit_max_counts) {
+      fail(path, 0, axis + ".limit_min_counts", "must be below " + axis + ".limit_max_counts");
+    }
+  }
+  if (r.z_safe_min_counts >= r.z_safe_max_counts) {
+    fail(path, 0, "z_safe_range.min_counts", "must be below z_safe_range.max_counts");
+  }
+  if (r.z_safe_min_counts < r.z.limit_min_counts || r.z_safe_max_counts > r.z.limit_max_counts) {
+    fail(path, 0, "z_safe_range", "must lie inside z.limit_min_counts..z.limit_max_counts");
+  }
+  return r;
+}
+
+std::string rig_file_yaml(const RigFile& r) {
+  std::string y = "rig_file: \"" + r.path + "\"\n";
+  y += "laser: {type: " + r.laser_type + ", port: \"" + r.laser_port + "\", baud: " +
+       std::to_string(r.laser_baud) + ", resolution_bits: " +
+       std::to_string(r.laser_resolution_bits) + "}\n";
+  for (const auto* st : {&r.x, &r.z}) {
+    y += std::string(st == &r.x ? "x" : "z") + ": {type: " + st->type + ", port: \"" + st->port +
+         "\", baud: " + std::to_string(st->baud) + ", limit_min_counts: " +
+         std::to_string(st->limit_min_counts) + ", limit_max_counts: " +
+         std::to_string(st->limit_max_counts) + ", counts_per_mm: " + n(st->counts_per_mm) + "}\n";
+  }
+  y += "z_safe_range: {min_counts: " + std::to_string(r.z_safe_min_counts) +
+       ", max_counts: " + std::to_string(r.z_safe_max_counts) + "}\n";
+  y += "watchdog: {stage_poll_s: " + n(r.stage_poll_s) + ", laser_publish_s: " +
+       n(r.laser_publish_s) + ", laser_silence_s: " + n(r.laser_silence_s) +
+       ", laser_invalid_s: " + n(r.laser_invalid_s) + "}\n";
+  return y;
+}
+
+}  // namespace lf::app

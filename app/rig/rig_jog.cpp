@@ -1,0 +1,131 @@
+// `linefocus rig jog`: one axis, by a relative amount or to an absolute position, inside the
+// rig file's limits (Z: the safe range); waits until the stage stops and prints where it is.
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <thread>
+
+#include "cli_args.h"
+#include "embedded_scene.h"
+#include "emulated_rig.h"
+#include "interrupt_flag.h"
+#include "lf/core/input_error.h"
+#include "rig_command.h"
+#include "rig_devices.h"
+#include "run_config.h"
+
+namespace lf::app {
+namespace {
+
+/// Captures the one state a report() pushes.
+class StateInbox final : public Inbox {
+ public:
+  void push(const Input& input) override {
+    if (const auto* s = std::get_if<AxisState>(&input)) state = *s;
+  }
+  std::optional<AxisState> state;
+};
+
+double number(const std::string& option, const std::string& v) {
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(v, &used);
+    if (used == v.size() && std::isfinite(d)) return d;
+  } catch (const std::exception&) {
+  }
+  throw InputError(option + " " + v + ": not a number");
+}
+
+}  // namespace
+
+int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& args) {
+  std::optional<AxisId> axis;
+  std::optional<double> by, to;
+  bool in_mm = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--by") by = number(a, need_value(args, i));
+    else if (a == "--to") to = number(a, need_value(args, i));
+    else if (a == "--mm") in_mm = true;
+    else if ((a == "x" || a == "z") && !axis) axis = a == "x" ? AxisId::kX : AxisId::kZ;
+    else throw InputError("rig jog: unexpected argument " + a + " (see 'linefocus rig --help')");
+  }
+  if (!axis) throw InputError("rig jog: name the axis, x or z");
+  if (by.has_value() == to.has_value()) throw InputError("rig jog: give exactly one of --by, --to");
+
+  const RigFile rig = global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
+  const RigStage& st = *axis == AxisId::kX ? rig.x : rig.z;
+  const std::int64_t lo = *axis == AxisId::kX ? rig.x.limit_min_counts : rig.z_safe_min_counts;
+  const std::int64_t hi = *axis == AxisId::kX ? rig.x.limit_max_counts : rig.z_safe_max_counts;
+  const char* name = *axis == AxisId::kX ? "x" : "z";
+
+  const hw::RealtimeClock clock;
+  std::optional<sim::Scene> scene;
+  std::optional<EmulatedRig> emulated;
+  RunConfig cfg;
+  RigPorts ports{rig.laser_port, rig.x.port, rig.z.port};
+  if (global.emulate) {
+    if (rig.x.type != "ximc" || rig.z.type != "ximc") {
+      throw InputError("rig --emulate emulates XIMC stages only (the rig file names a zaber stage)");
+    }
+    scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+    cfg.sim.render_cube = false;
+    emulated.emplace(*scene, cfg.rig, cfg.sim, nullptr, clock);
+    ports = emulated->ports();
+  }
+  RigDevices devices(rig, ports, clock, /*with_laser=*/false);
+  hw::StageLink& link = devices.stage(*axis);
+  auto read = [&]() -> AxisState {
+    StateInbox got;
+    link.axis->report(clock.now(), got);
+    if (const auto problem = link.link_problem(); problem || !got.state) {
+      throw std::runtime_error(link.name + ": " + problem.value_or("no state"));
+    }
+    return *got.state;
+  };
+  const AxisState start = read();
+  const double scale = in_mm ? st.counts_per_mm : 1.0;
+  const auto target = static_cast<std::int64_t>(
+      std::llround(by ? static_cast<double>(start.position_counts) + *by * scale : *to * scale));
+  if (target < lo || target > hi) {
+    throw InputError("rig jog: " + std::string(name) + " target " + std::to_string(target) +
+                     " counts is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
+                     (*axis == AxisId::kZ ? " (z_safe_range)" : " (x limits)"));
+  }
+  const std::atomic<bool>& interrupted = install_interrupt_flag();
+  link.axis->command(set_speed(*axis, st.jog_speed), clock.now());
+  link.axis->command(move_absolute(*axis, target), clock.now());
+  if (const auto problem = link.link_problem()) throw std::runtime_error(link.name + ": " + *problem);
+  // Generous: the distance at the jog speed (steps/s on XIMC), twice, plus ramps.
+  const double expected_s =
+      std::abs(static_cast<double>(target - start.position_counts)) / static_cast<double>(st.jog_speed);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<long>(2000 * expected_s + 10000));
+  AxisState now_state = read();
+  // The first status can predate the move's start: wait until it moved or the target is reached.
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (interrupted) {
+      link.axis->command(stop_axis(*axis), clock.now());
+      std::cerr << "linefocus: rig jog interrupted: " << name << " stopped at "
+                << read().position_counts << " counts\n";
+      return 130;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    now_state = read();
+    if (!now_state.moving && (now_state.position_counts != start.position_counts ||
+                              target == start.position_counts)) {
+      break;
+    }
+  }
+  if (now_state.moving) {
+    link.axis->command(stop_axis(*axis), clock.now());
+    throw std::runtime_error(link.name + ": still moving after the expected time; stopped");
+  }
+  const double moved = static_cast<double>(now_state.position_counts - start.position_counts);
+  std::cout << name << ": " << now_state.position_counts << " counts (moved " << fmt("%+.0f", moved)
+            << " counts, " << fmt("%+.3f", moved / st.counts_per_mm) << " mm)\n";
+  if (emulated) emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
+  return 0;
+}
+
+}  // namespace lf::app

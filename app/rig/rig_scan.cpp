@@ -1,0 +1,238 @@
+// `linefocus rig scan`: one scan through the real drivers and the real-time harness, on real
+// ports or on the emulated world, writing the same run folder as `linefocus scan`.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "calibration_file.h"
+#include "cli_args.h"
+#include "emulated_rig.h"
+#include "embedded_scene.h"
+#include "interrupt_flag.h"
+#include "lf/core/input_error.h"
+#include "lf/core/scan_controller.h"
+#include "lf/log/event_format.h"
+#include "lf/log/event_log_writer.h"
+#include "lf/sim/line_quality_probe.h"
+#include "rig_command.h"
+#include "rig_devices.h"
+#include "run_calibration.h"
+#include "run_config.h"
+#include "run_folder.h"
+#include "run_writer.h"
+
+namespace lf::app {
+namespace {
+
+struct RigScanOptions {
+  std::optional<std::string> scene_path;
+  std::string controller = "thesis";
+  std::string speed = "normal";
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> settings;
+  std::optional<std::string> calibration;
+  std::optional<std::string> out_dir;
+  std::optional<std::string> fault;
+  bool no_cube = false;
+};
+
+RigScanOptions parse(const std::vector<std::string>& args) {
+  RigScanOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--controller") o.controller = need_value(args, i);
+    else if (a == "--speed") o.speed = need_value(args, i);
+    else if (a == "--seed") o.seed = parse_seed(need_value(args, i));
+    else if (a == "--set") o.settings.push_back(need_value(args, i));
+    else if (a == "--calibration") o.calibration = need_value(args, i);
+    else if (a == "--out") o.out_dir = need_value(args, i);
+    else if (a == "--fault") o.fault = need_value(args, i);
+    else if (a == "--no-cube") o.no_cube = true;
+    else if (!a.empty() && a[0] == '-') {
+      throw InputError("unknown option " + a + " (see 'linefocus rig --help')");
+    } else if (!o.scene_path) o.scene_path = a;
+    else throw InputError("unexpected argument " + a + ": rig scan takes one scene file");
+  }
+  return o;
+}
+
+std::string end_name(hw::RealtimeResult::End e) {
+  switch (e) {
+    case hw::RealtimeResult::End::kDone: return "done";
+    case hw::RealtimeResult::End::kControllerFault: return "controller fault";
+    case hw::RealtimeResult::End::kDeviceFault: return "device fault";
+    case hw::RealtimeResult::End::kInterrupted: return "interrupted";
+    case hw::RealtimeResult::End::kTimeLimit: return "time limit";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>& args) {
+  const RigScanOptions opt = parse(args);
+  RunConfig cfg;
+  if (opt.controller == "oracle") {
+    throw InputError("--controller oracle needs the simulator's ground truth: use 'linefocus scan'");
+  }
+  cfg.controller.policy = parse_focus_policy(opt.controller);
+  apply_speed_preset(cfg, opt.speed);
+  if (!global.emulate && opt.scene_path) {
+    throw InputError("a scene file needs --emulate: on real ports the object is on the table");
+  }
+  if (!global.emulate && opt.fault) throw InputError("--fault needs --emulate");
+  const RigFile rig = global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
+  if (global.emulate && (rig.x.type != "ximc" || rig.z.type != "ximc")) {
+    throw InputError("rig --emulate emulates XIMC stages only (the rig file names a zaber stage)");
+  }
+  const EmulatedFault fault = opt.fault ? parse_emulated_fault(*opt.fault) : EmulatedFault{};
+
+  sim::Scene scene;
+  std::string scene_name = "hw";
+  if (global.emulate) {
+    if (opt.scene_path) {
+      scene = sim::load_scene(*opt.scene_path);
+      cfg.scene_path = *opt.scene_path;
+    } else {
+      scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+      scene.name = "lego";
+      cfg.scene_path = "(embedded) scenes/lego.yaml";
+    }
+    scene_name = scene.name;
+    cfg.controller.scan_length_mm = scene.scan_length_mm;
+  } else {
+    cfg.scene_path = "(real rig)";
+  }
+  if (opt.seed) cfg.sim.seed = *opt.seed;
+  for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  std::vector<std::string> calibration_warnings;
+  if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
+    calibration_warnings = load_run_calibration(
+        cfg, opt.calibration ? *opt.calibration : default_calibration_path(), opt.settings);
+  }
+  // Only the emulated world has a camera (the twin's); real cameras are not driven yet.
+  cfg.sim.render_cube = global.emulate && !opt.no_cube;
+  for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
+
+  const std::string controller_name(to_string(cfg.controller.policy));
+  const std::string run_name = "rig-" + std::string(global.emulate ? "emulated-" : "") +
+                               scene_name + "-" + controller_name + "-" + cfg.speed;
+  RunFolder folder(opt.out_dir ? std::filesystem::path(*opt.out_dir)
+                               : std::filesystem::path("runs/" + run_name));
+  {
+    // config.yaml stays what `linefocus replay` reads back; the rig's side goes next to it.
+    std::ofstream c(folder.file("config.yaml"));
+    c << resolved_config_yaml(cfg);
+    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
+    std::ofstream rf(folder.file("rig.yaml"));
+    rf << "mode: " << (global.emulate ? "emulated" : "hardware") << "\n" << rig_file_yaml(rig);
+    if (!rf) throw std::runtime_error(folder.file("rig.yaml").string() + ": write failed");
+  }
+
+  std::optional<std::string> failure;
+  hw::RealtimeResult result;
+  sim::RunMetrics metrics;
+  std::optional<EmulatorReport> report;
+  std::int64_t lines = 0;
+  {
+    EventLogWriter events(folder.file("events.jsonl").string());
+    ScanController controller(cfg.controller);
+    Session session(controller, &events);
+    RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
+                     "linefocus " + std::string(global.emulate ? "emulated " : "") +
+                         "rig scan of " + scene_name);
+    // Sharpness needs the twin's scene: only the emulated world has one.
+    std::optional<sim::LineQualityProbe> probe;
+    if (global.emulate) probe.emplace(scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed, &writer);
+    const hw::RealtimeClock clock;
+    std::optional<EmulatedRig> emulated;
+    RigPorts ports{rig.laser_port, rig.x.port, rig.z.port};
+    if (global.emulate) {
+      emulated.emplace(scene, cfg.rig, cfg.sim, &*probe, clock, fault);
+      ports = emulated->ports();
+    }
+    {
+      RigDevices devices(rig, ports, clock);
+      hw::RealtimeHarness harness(devices.realtime(emulated ? &emulated->camera() : nullptr),
+                                  devices.params(), clock);
+      const std::atomic<bool>& interrupted = install_interrupt_flag();
+      std::cerr << "linefocus: rig scan running (" << (global.emulate ? "emulated rig" : rig.path)
+                << "); Ctrl-C stops every axis\n";
+      result = harness.run(session, &interrupted);
+    }
+    double max_z_speed = 0.0;
+    if (emulated) {
+      report = emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
+      lines = emulated->lines();
+      max_z_speed = emulated->max_z_speed_mm_s();
+    }
+    sim::RunResult r;
+    r.final_state = result.final_state;
+    r.end_reason = result.end_reason;
+    r.sim_time_s = result.duration_s;
+    r.lines = lines;
+    r.max_z_speed_mm_s = max_z_speed;
+    r.diagnostics = result.diagnostics;
+    metrics = writer.finish(r);
+  }  // the event log is flushed and closed here, whatever happened
+
+  // What the harness saw besides the controller: the end and every warning, for the operator.
+  {
+    std::string text = "end: \"" + end_name(result.end) + "\"\nreason: \"" + result.end_reason +
+                       "\"\nduration_s: " + format_number(result.duration_s) + "\nwarnings:\n";
+    for (const auto& w : result.warnings) {
+      text += "  - {t_s: " + format_number(to_seconds(w.t)) + ", text: \"" + w.text + "\"}\n";
+    }
+    if (report) {
+      text += "emulator:\n  z_moves: " + std::to_string(report->z_moves) +
+              "\n  z_moves_outside_safe_range: " + std::to_string(report->z_moves_outside_safe_range) +
+              "\n  z_stops: " + std::to_string(report->z_stops) +
+              "\n  x_stops: " + std::to_string(report->x_stops) +
+              "\n  z_moving_at_end: " + (report->z_moving_at_end ? "true" : "false") +
+              "\n  x_moving_at_end: " + (report->x_moving_at_end ? "true" : "false") +
+              "\n  fault_injected: " + (report->fault_injected.empty() ? "false" : "true") + "\n";
+    }
+    std::ofstream h(folder.file("harness.yaml"));
+    h << text;
+  }
+  if (!global.emulate) {
+    // No camera and no ground truth on real ports: no lines, no focus metrics to report.
+    std::filesystem::remove(folder.file("lines.csv"));
+    std::filesystem::remove(folder.file("metrics.yaml"));
+  }
+  for (const auto& w : result.warnings) std::cerr << "linefocus: warning: " << w.text << "\n";
+
+  if (!result.ok()) {
+    std::cerr << "linefocus: rig scan stopped: " << result.end_reason
+              << ". Stop sent to X and Z; everything up to here is in "
+              << folder.work_path().string() << "\n";
+    return result.end == hw::RealtimeResult::End::kInterrupted ? 130 : 1;
+  }
+  folder.commit();
+  double spm = 0, xsps = 0, dref = 0;
+  for (const auto& d : result.diagnostics) {
+    if (d.name == "prerun") {
+      spm = d.value("z_steps_per_mm").value_or(0);
+      xsps = d.value("x_counts_per_s").value_or(0);
+      dref = d.value("reference_distance_mm").value_or(0);
+    }
+  }
+  std::cout << "linefocus rig scan: " << scene_name << " (" << controller_name << ", "
+            << cfg.speed << " speed, " << (global.emulate ? "emulated rig" : rig.path) << ")\n";
+  std::cout << "  pre-run      Z " << fmt("%.1f", spm) << " counts/mm, X " << fmt("%.1f", xsps)
+            << " counts/s, reference " << fmt("%.3f", dref) << " mm\n";
+  if (global.emulate) {
+    std::cout << "  lines        " << metrics.lines << "\n";
+    std::cout << "  in DOF       track " << fmt("%.1f", 100 * metrics.in_dof_track)
+              << " %, whole line " << fmt("%.1f", 100 * metrics.in_dof_line) << " %\n";
+    std::cout << "  defocus      RMS " << fmt("%.3f", metrics.rms_defocus_mm) << " mm, max "
+              << fmt("%.3f", metrics.max_defocus_mm) << " mm (track)\n";
+  }
+  std::cout << "  refocus      " << metrics.adjustments << " adjustments\n";
+  std::cout << "  time         " << fmt("%.1f", result.duration_s) << " s wall clock\n";
+  std::cout << "  run folder   " << folder.final_path().string() << "\n";
+  return 0;
+}
+
+}  // namespace lf::app

@@ -1,0 +1,128 @@
+#include "lf/hw/realtime_harness.h"
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+
+namespace lf::hw {
+namespace {
+
+// The loop wakes at least this often to look at the interrupt flag and the alarm.
+constexpr auto kLoopPeriod = std::chrono::milliseconds(25);
+
+bool finished(ControllerState s) {
+  return s == ControllerState::kDone || s == ControllerState::kFault;
+}
+
+}  // namespace
+
+RealtimeHarness::RealtimeHarness(RealtimeDevices devices, const RealtimeParams& params,
+                                 RealtimeClock clock)
+    : devices_(std::move(devices)), params_(params), clock_(clock) {}
+
+RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* interrupt) {
+  RealtimeInbox inbox;
+  RunAlarm alarm;
+  alarm.on_fault([&inbox] { inbox.notify(); });
+  std::vector<std::unique_ptr<StageWorker>> stages;
+  for (const auto& link : devices_.stages) {
+    stages.push_back(std::make_unique<StageWorker>(link, inbox, alarm, clock_,
+                                                   params_.stage_poll_period));
+  }
+  std::optional<LaserWorker> laser;
+  if (devices_.laser) {
+    laser.emplace(*devices_.laser, devices_.laser_name, inbox, alarm, clock_, params_.laser);
+  }
+
+  RealtimeResult result;
+  std::optional<Time> wake_at;
+  bool capturing = false;
+  auto route = [&](const Output& out, Time now) {
+    for (const auto& c : out.commands) {
+      if (const auto* ac = std::get_if<AxisCommand>(&c)) {
+        for (auto& w : stages) {
+          if (w->axis() == ac->axis) w->enqueue(*ac);
+        }
+      } else if (const auto* cc = std::get_if<CameraCommand>(&c)) {
+        capturing = cc->kind == CameraCommand::Kind::kStart;
+        if (devices_.camera) devices_.camera->command(*cc, now);
+      }
+    }
+    for (const auto& d : out.diagnostics) {
+      result.diagnostics.push_back(d);
+      if (d.name == "done" || d.name == "fault") result.end_reason = d.text;
+    }
+    // A sample's output carries no wake-up: the one asked for by the last tick still stands
+    // (samples arrive between ticks here, unlike in sim where they come just before one).
+    if (out.wake_at) wake_at = out.wake_at;
+    result.final_state = out.state;
+  };
+  auto dispatch = [&](const Input& in) { route(session.dispatch(in), time_of(in)); };
+
+  const Time t_start = clock_.now();
+  const Time start_deadline = t_start + params_.startup_timeout;
+  bool started = false, seen_x = false, seen_z = false;
+  for (;;) {
+    if (interrupt && interrupt->load()) {
+      result.end = RealtimeResult::End::kInterrupted;
+      result.end_reason = "interrupted by the operator";
+      break;
+    }
+    if (const auto fault = alarm.fault()) {
+      result.end = RealtimeResult::End::kDeviceFault;
+      result.end_reason = *fault;
+      break;
+    }
+    Time now = clock_.now();
+    if (now - t_start > params_.max_duration) {
+      result.end = RealtimeResult::End::kTimeLimit;
+      result.end_reason = "the run took longer than its time limit";
+      break;
+    }
+    if (!started && ((seen_x && seen_z) || now >= start_deadline)) {
+      started = true;
+      dispatch(OperatorRequest{OperatorRequest::Kind::kStartScan, now});
+    }
+    auto deadline = clock_.to_wall(now) + kLoopPeriod;
+    if (wake_at) deadline = std::min(deadline, clock_.to_wall(*wake_at));
+    if (auto in = inbox.pop_until(deadline)) {
+      if (const auto* s = std::get_if<AxisState>(&*in)) {
+        (s->axis == AxisId::kX ? seen_x : seen_z) = true;
+      }
+      dispatch(*in);
+    }
+    now = clock_.now();
+    if (wake_at && now >= *wake_at) {
+      wake_at.reset();
+      dispatch(TimerTick{now});
+    }
+    if (started && finished(result.final_state)) {
+      result.end = result.final_state == ControllerState::kDone
+                       ? RealtimeResult::End::kDone
+                       : RealtimeResult::End::kControllerFault;
+      break;
+    }
+  }
+
+  if (result.end != RealtimeResult::End::kDone &&
+      result.end != RealtimeResult::End::kControllerFault) {
+    // Stop every axis first, then let the controller close its log with its own stop.
+    for (auto& w : stages) w->emergency_stop();
+    const std::string reason = result.end_reason;
+    if (started && !finished(result.final_state)) {
+      dispatch(OperatorRequest{OperatorRequest::Kind::kStop, clock_.now()});
+    }
+    result.end_reason = reason;
+    if (capturing && devices_.camera) {
+      devices_.camera->command(CameraCommand{CameraCommand::Kind::kStop}, clock_.now());
+    }
+  }
+  // Drains every queue (the controller's final stops included) before the threads end.
+  for (auto& w : stages) w->finish();
+  if (laser) laser->finish();
+  result.warnings = alarm.warnings();
+  result.duration_s = to_seconds(clock_.now() - t_start);
+  return result;
+}
+
+}  // namespace lf::hw

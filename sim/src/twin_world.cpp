@@ -1,0 +1,109 @@
+#include "lf/sim/twin_world.h"
+
+#include <cmath>
+
+#include "lf/sim/line_defocus.h"
+
+namespace lf::sim {
+namespace {
+
+// The same independent streams as SimHarness (1 laser, 2 camera), so a twin world and a
+// simulated run with the same seed draw the same kind of noise.
+std::mt19937_64 stream(std::uint64_t seed, std::uint64_t id) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(id)};
+  return std::mt19937_64(seq);
+}
+
+}  // namespace
+
+TwinWorld::TwinWorld(const Scene& scene, const RigConfig& rig, const SimParams& sim,
+                     LineSink* lines)
+    : scene_(scene),
+      rig_(rig),
+      sim_(sim),
+      lines_sink_(lines),
+      x_(AxisId::kX, rig.x),
+      z_(AxisId::kZ, rig.z),
+      laser_(scene, rig.laser),
+      vibration_(rig.vibration),
+      renderer_(scene, rig.camera),
+      laser_rng_(stream(sim.seed, 1)),
+      camera_rng_(stream(sim.seed, 2)),
+      z_focal_start_mm_(scene.height_mm(scene.scan_start_x_mm, scene.track_y_mm) +
+                        rig.focus_offset_mm),
+      surface_(static_cast<std::size_t>(rig.camera.pixels)),
+      bil_(sim.render_cube ? static_cast<std::size_t>(rig.camera.pixels) *
+                                 static_cast<std::size_t>(rig.camera.bands)
+                           : 0) {
+  laser_.advance_to(Time{}, x_fov_mm(), z_focal_mm(), laser_rng_);
+}
+
+void TwinWorld::advance_to(double t_s) {
+  while (t_s_ + sim_.dt_s <= t_s) step(sim_.dt_s);
+}
+
+void TwinWorld::start_capture() {
+  if (capturing_) return;
+  capturing_ = true;
+  capture_start_s_ = t_s_;
+  capture_start_x_mm_ = x_fov_mm();
+  next_frame_ = 0;
+}
+
+void TwinWorld::stop_capture() { capturing_ = false; }
+
+double TwinWorld::scanned_mm() const {
+  return capturing_ || lines_ > 0 ? x_fov_mm() - capture_start_x_mm_ : 0.0;
+}
+
+void TwinWorld::step(double dt_s) {
+  t_s_ += dt_s;
+  x_.advance(dt_s);
+  z_.advance(dt_s);
+  laser_.advance_to(time_from_seconds(t_s_), x_fov_mm(), z_focal_mm(), laser_rng_);
+  vibration_.advance(dt_s, z_.acceleration_mm_s2(), z_.velocity_mm_s(),
+                     z_.moving() && z_.full_step_mode());
+  if (!capturing_) return;
+  max_z_speed_mm_s_ = std::max(max_z_speed_mm_s_, std::abs(z_.velocity_mm_s()));
+  while (capture_start_s_ + static_cast<double>(next_frame_) * rig_.camera.frame_period_s <=
+         t_s_) {
+    capture_line();
+  }
+}
+
+// The line as SimHarness takes it (sim_harness.cpp): the same ground truth, from the true state.
+void TwinWorld::capture_line() {
+  const double x_world = x_fov_mm() + vibration_.offset_mm();
+  const double z_focal = z_focal_mm();
+  const double track_height = scene_.height_mm(x_world, scene_.track_y_mm);
+  renderer_.set_line_geometry(
+      (rig_.camera.focus_distance_mm + z_focal - track_height) / rig_.camera.focus_distance_mm,
+      std::abs(x_.velocity_mm_s()) * rig_.camera.frame_period_s);
+  renderer_.surface_heights(x_world, surface_);
+  LineRecord rec;
+  rec.line = next_frame_++;
+  rec.t_s = t_s_;
+  rec.x_mm = x_fov_mm() - scene_.scan_start_x_mm;
+  rec.z_focal_mm = z_focal;
+  rec.surface_mm = surface_[static_cast<std::size_t>(renderer_.track_pixel())];
+  rec.defocus_mm = std::abs(rec.surface_mm - z_focal);
+  rec.in_dof = rec.defocus_mm <= rig_.camera.dof_mm;
+  rec.line_of_sight_offset_px = vibration_.offset_mm() / rig_.camera.gsd_mm;
+  const LineDefocus across =
+      measure_line_defocus(surface_, z_focal, rig_.camera, rec.line_of_sight_offset_px);
+  rec.in_dof_line = across.in_dof_fraction;
+  rec.max_defocus_line_mm = across.max_defocus_mm;
+  rec.rms_defocus_line_mm = across.rms_defocus_mm;
+  rec.rms_distortion_px = across.rms_distortion_px;
+  rec.max_distortion_px = across.max_distortion_px;
+  const DisplacementSample laser_now = laser_.latest();
+  rec.laser_mm = laser_now.valid() ? laser_now.distance_mm : std::nan("");
+  rec.laser_true_mm = laser_.centre_distance_mm(x_fov_mm(), z_focal).value_or(std::nan(""));
+  rec.z_stage_mm = z_focal - z_focal_start_mm_;
+  if (sim_.render_cube) renderer_.render(x_world, z_focal, surface_, camera_rng_, bil_);
+  if (lines_sink_) lines_sink_->on_line(rec, bil_);
+  ++lines_;
+}
+
+}  // namespace lf::sim

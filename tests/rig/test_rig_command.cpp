@@ -1,0 +1,154 @@
+// `linefocus rig --emulate` end to end: the program runs the digital twin behind the protocol
+// emulators and the real drivers, so these tests drive the binary (no test target links both
+// lf_sim and lf_hw). Scans are shortened (high speed, a 3 mm scan, a short pre-run Z move) to
+// take seconds of wall clock.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "lf/log/event_log_reader.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShort =
+    " --speed high --set controller.scan_length_mm=3 --set controller.prerun_z_travel_counts=3000"
+    " --set camera.bands=8 --calibration /nonexistent/calibration.yaml";
+
+struct Ran {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path work(const std::string& name) {
+  const fs::path dir = fs::path(LF_BINARY_DIR) / "test-work" / "rig" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Ran run(const std::string& args, const fs::path& dir) {
+  const std::string cmd = "cd '" + dir.string() + "' && '" + LF_LINEFOCUS_BIN + "' " + args +
+                          " > out.txt 2> err.txt";
+  const int status = std::system(cmd.c_str());
+  Ran r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out.txt");
+  r.err = slurp(dir / "err.txt");
+  return r;
+}
+
+std::string scene(const std::string& name) { return std::string(LF_SOURCE_DIR) + "/scenes/" + name; }
+
+/// A value of harness.yaml's emulator section ("  key: value").
+std::string emulator_value(const fs::path& harness, const std::string& key) {
+  const std::string text = slurp(harness);
+  std::smatch m;
+  if (std::regex_search(text, m, std::regex("\\n  " + key + ": ([^\\n]*)"))) return m[1];
+  return "";
+}
+
+int header_int(const std::string& hdr, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(hdr, m, std::regex("\\n" + key + " = ([0-9]+)"))) return -1;
+  return std::stoi(m[1]);
+}
+
+TEST(RigEmulate, ScanCompletesWritesTheRunFolderAndReplays) {
+  const fs::path dir = work("scan");
+  const Ran r = run("rig --emulate scan " + scene("lego.yaml") + kShort + " --out run", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("in DOF"), std::string::npos) << r.out;
+  for (const char* f : {"config.yaml", "rig.yaml", "events.jsonl", "lines.csv", "refocus.csv",
+                        "prerun.yaml", "metrics.yaml", "harness.yaml", "cube.hdr", "cube.raw"}) {
+    EXPECT_TRUE(fs::exists(dir / "run" / f)) << f;
+  }
+  EXPECT_EQ(emulator_value(dir / "run" / "harness.yaml", "z_moves_outside_safe_range"), "0");
+  EXPECT_EQ(emulator_value(dir / "run" / "harness.yaml", "z_moving_at_end"), "false");
+  // The run replays through a fresh controller with identical outputs.
+  const Ran replay = run("replay run", dir);
+  EXPECT_EQ(replay.code, 0) << replay.err;
+  EXPECT_NE(replay.out.find("outputs identical"), std::string::npos) << replay.out;
+  EXPECT_EQ(replay.out.find("differ"), std::string::npos) << replay.out;
+}
+
+TEST(RigEmulate, UnpluggedLaserMidScanStopsZAndKeepsEverythingBefore) {
+  const fs::path dir = work("unplug");
+  const Ran r = run("rig --emulate scan " + scene("lego.yaml") + kShort +
+                        " --set controller.scan_length_mm=20 --fault laser-unplug:1 --out run",
+                    dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("rig scan stopped: laser"), std::string::npos) << r.err;
+  const fs::path partial = dir / "run.partial";
+  ASSERT_TRUE(fs::exists(partial));
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  // Z got a stop and is at rest.
+  EXPECT_NE(emulator_value(partial / "harness.yaml", "z_stops"), "0");
+  EXPECT_EQ(emulator_value(partial / "harness.yaml", "z_moving_at_end"), "false");
+  EXPECT_EQ(emulator_value(partial / "harness.yaml", "x_moving_at_end"), "false");
+  // The log reads back whole; the lines before the fault are there, and the cube holds
+  // exactly that many whole lines.
+  const lf::EventLog log = lf::read_event_log((partial / "events.jsonl").string());
+  EXPECT_GT(log.records.size(), 100u);
+  EXPECT_FALSE(log.truncated_final_record);
+  const std::string csv = slurp(partial / "lines.csv");
+  const auto rows = std::count(csv.begin(), csv.end(), '\n') - 1;
+  EXPECT_GT(rows, 10);
+  const std::string hdr = slurp(partial / "cube.hdr");
+  const int samples = header_int(hdr, "samples"), bands = header_int(hdr, "bands");
+  ASSERT_GT(samples, 0);
+  ASSERT_GT(bands, 0);
+  const auto line_bytes = static_cast<std::uintmax_t>(samples) * static_cast<std::uintmax_t>(bands) * 2;
+  EXPECT_EQ(fs::file_size(partial / "cube.raw"), line_bytes * static_cast<std::uintmax_t>(rows));
+}
+
+TEST(RigEmulate, StageLimitSwitchStopsTheScan) {
+  const fs::path dir = work("limit");
+  const Ran r = run("rig --emulate scan " + scene("lego.yaml") + kShort +
+                        " --no-cube --set controller.scan_length_mm=20 --fault z-limit:0.5 --out run",
+                    dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("Z stage"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("limit switch"), std::string::npos) << r.err;
+  EXPECT_EQ(emulator_value(dir / "run.partial" / "harness.yaml", "z_moving_at_end"), "false");
+}
+
+TEST(RigEmulate, JogMovesOneAxisAndPrintsThePosition) {
+  const fs::path dir = work("jog");
+  const Ran r = run("rig --emulate jog z --by 1 --mm", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The thesis rig's Z: 1561 counts per mm from 1000000.
+  EXPECT_NE(r.out.find("z: 1001561 counts"), std::string::npos) << r.out;
+  const Ran outside = run("rig --emulate jog z --to 2000000", dir);
+  EXPECT_EQ(outside.code, 2);
+  EXPECT_NE(outside.err.find("z_safe_range"), std::string::npos) << outside.err;
+}
+
+TEST(RigFile, UnknownKeyIsAnErrorWithFileLineAndKey) {
+  const fs::path dir = work("rigfile");
+  std::ofstream(dir / "bad.yaml") << "laser:\n  port: /dev/null\nz:\n  speeed: 3\n";
+  const Ran r = run("rig --config bad.yaml scan", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:4: z.speeed: unknown key"), std::string::npos) << r.err;
+  std::ofstream(dir / "range.yaml") << "z_safe_range:\n  min_counts: 900000\n";
+  const Ran range = run("rig --config range.yaml scan", dir);
+  EXPECT_EQ(range.code, 2);
+  EXPECT_NE(range.err.find("z_safe_range"), std::string::npos) << range.err;
+  const Ran example = run("rig --config " + std::string(LF_SOURCE_DIR) +
+                              "/rig/thesis_rig.yaml --emulate jog x --by 100", dir);
+  EXPECT_EQ(example.code, 0) << example.err;
+}
+
+}  // namespace
