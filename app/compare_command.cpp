@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -18,12 +19,15 @@
 #include "lf/sim/scene.h"
 #include "plot_scripts.h"
 #include "progress_bar.h"
+#include "run_calibration.h"
 #include "run_config.h"
 
 namespace lf::app {
 namespace {
 
 const std::vector<std::string> kControllers{"none", "thesis", "thesis-compat", "oracle"};
+const std::vector<std::string> kKnownControllers{"none",    "thesis",           "thesis-compat",
+                                                 "planned", "pause-and-adjust", "oracle"};
 const std::vector<std::string> kSpeeds{"normal", "high"};
 
 struct CompareOptions {
@@ -34,6 +38,7 @@ struct CompareOptions {
   std::string out_dir = "runs/compare";
   int jobs = 0;  ///< 0: as many as help, up to 2
   bool no_vibration_artifacts = false;
+  std::optional<std::string> calibration;
   bool plots = false;
   bool help = false;
 };
@@ -74,7 +79,7 @@ CompareOptions parse(const std::vector<std::string>& args) {
     if (a == "--help" || a == "-h") {
       o.help = true;
     } else if (a == "--controllers") {
-      o.controllers = split_list(a, need_value(args, i), kControllers);
+      o.controllers = split_list(a, need_value(args, i), kKnownControllers);
     } else if (a == "--speeds") {
       o.speeds = split_list(a, need_value(args, i), kSpeeds);
     } else if (a == "--seeds") {
@@ -85,6 +90,8 @@ CompareOptions parse(const std::vector<std::string>& args) {
       o.jobs = positive_int(a, need_value(args, i), 64);
     } else if (a == "--no-vibration-artifacts") {
       o.no_vibration_artifacts = true;
+    } else if (a == "--calibration") {
+      o.calibration = need_value(args, i);
     } else if (a == "--plots") {
       o.plots = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -150,13 +157,17 @@ in-DOF fraction relative to the oracle (the physical limit: 100 %). Each run's f
 DIR/runs/<scene>-<controller>-<speed>-<seed> (readable by scripts/plot_run.py).
 
 options:
-  --controllers LIST  comma-separated: none, thesis, thesis-compat, oracle     (default all four)
+  --controllers LIST  comma-separated: none, thesis, thesis-compat, planned, pause-and-adjust,
+                      oracle              (default none, thesis, thesis-compat, oracle)
   --speeds LIST       comma-separated: normal, high                           (default both)
   --seeds N           seeds 1..N for each combination                          (default 1)
   --out DIR           output folder                                    (default runs/compare)
   --jobs N            runs at the same time (default: up to 2, as many as help)
   --no-vibration-artifacts
                       the oracle keeps vibration below the visible threshold (see scan --help)
+  --calibration FILE  every controller but thesis-compat believes this calibration file from
+                      'linefocus calibrate' (as scan does); without it, the thesis's values, so
+                      that a table does not depend on what was calibrated on this machine
   --plots             draw the excerpts and bar chart with scripts/plot_compare.py
   -h, --help          this help
 
@@ -188,6 +199,18 @@ int run_compare_command(const std::vector<std::string>& args) {
     }
     names.push_back(scenes.back().name);
   }
+  std::optional<CompareCalibration> calibration;
+  if (opt.calibration) {
+    if (!std::filesystem::exists(*opt.calibration)) {
+      throw InputError("--calibration " + *opt.calibration + ": no such file");
+    }
+    RunConfig base;
+    for (const auto& w : load_run_calibration(base, *opt.calibration, {})) {
+      std::cerr << "linefocus: warning: " << w << "\n";
+    }
+    calibration = CompareCalibration{base.calibration_file, base.calibration_status,
+                                     base.controller.calibration};
+  }
   std::vector<CompareJob> jobs;
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     for (const auto& speed : opt.speeds) {
@@ -218,7 +241,9 @@ int run_compare_command(const std::vector<std::string>& args) {
                                    std::to_string(job.seed);
       try {
         results[i] = run_compare_job(scenes[job.scene], opt.scene_paths[job.scene], job,
-                                     opt.no_vibration_artifacts, out_dir / "runs" / run_name,
+                                     opt.no_vibration_artifacts,
+                                     calibration ? &*calibration : nullptr,
+                                     out_dir / "runs" / run_name,
                                      [&](double f) { progress.update(thread, f); });
       } catch (const std::exception& e) {
         results[i].job = job;

@@ -19,6 +19,7 @@ namespace lf::app {
 
 CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_path,
                               const CompareJob& job, bool no_vibration_artifacts,
+                              const CompareCalibration* calibration,
                               const std::filesystem::path& folder_path,
                               const std::function<void(double)>& progress) {
   const bool oracle = job.controller == "oracle";
@@ -29,6 +30,11 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   cfg.controller.scan_length_mm = scene.scan_length_mm;
   cfg.sim.seed = job.seed;
   cfg.sim.render_cube = false;
+  if (calibration && cfg.controller.policy != FocusPolicy::kThesisCompat) {
+    cfg.controller.calibration = calibration->belief;
+    cfg.calibration_file = calibration->file;
+    cfg.calibration_status = calibration->status;
+  }
 
   RunFolder folder(folder_path);
   {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "lf/core/controller_config.h"
 #include "lf/sim/run_metrics.h"
 #include "lf/sim/scene.h"
 
@@ -19,6 +20,13 @@ struct CompareJob {
   std::uint64_t seed = 1;
 };
 
+/// The calibration every run but thesis-compat believes (loaded once by the compare).
+struct CompareCalibration {
+  std::string file;
+  std::string status;
+  CalibrationBelief belief;
+};
+
 struct CompareResult {
   CompareJob job;
   bool ok = false;
@@ -29,9 +37,10 @@ struct CompareResult {
 /// Runs job on scene into folder (committed when the scan finishes, left as .partial if not):
 /// config.yaml, events.jsonl, lines.csv, refocus.csv, prerun.yaml, metrics.yaml, focus_band.png.
 /// progress(fraction of the scan done) is called from the calling thread. The scene is only read,
-/// so one scene may serve runs on several threads.
+/// so one scene may serve runs on several threads. calibration: null for the thesis's beliefs.
 CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_path,
                               const CompareJob& job, bool no_vibration_artifacts,
+                              const CompareCalibration* calibration,
                               const std::filesystem::path& folder,
                               const std::function<void(double)>& progress);
 

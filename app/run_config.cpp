@@ -130,6 +130,14 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
                "pre-run Z speed setting"});
   k.push_back({"controller.speed_setting_min", &c.speed_setting_min, 1, 1000, false, ""});
   k.push_back({"controller.speed_setting_max", &c.speed_setting_max, 1, 1000, false, ""});
+  k.push_back({"controller.z_low_counts", &c.z_low_counts, -1e12, 1e12, false,
+               "lowest Z position the controller may command (Z safe range)"});
+  k.push_back({"controller.z_high_counts", &c.z_high_counts, -1e12, 1e12, false,
+               "highest Z position the controller may command"});
+  k.push_back({"controller.dof_mm", &c.dof_mm, 0, 100, true,
+               "depth of field the planned policies keep the surface in (+-)"});
+  k.push_back({"controller.max_vibration_px", &c.max_vibration_px, 0, 1e12, false,
+               "planned policies: largest camera shake a move may cause"});
   auto& cal = c.calibration;
   k.push_back({"calibration.x_counts_per_mm", &cal.x_counts_per_mm, 0, 1e6, true,
                "believed X counts per mm"});
@@ -157,6 +165,8 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   k.push_back({"calibration.z_latency_s", &cal.z_latency_s, 0, 1, false, "Z command to motion"});
   k.push_back({"calibration.z_pause_s", &cal.z_pause_s, 0, 10, false,
                "Z pause on a command during a move"});
+  k.push_back({"calibration.x_decel_mm_s2", &cal.x_decel_mm_s2, 0, 1e6, true,
+               "X deceleration (the run-on after a stop)"});
   k.push_back({"sim.dt_s", &cfg.sim.dt_s, 1e-6, 0.01, false, "simulation time step"});
   k.push_back({"sim.seed", &cfg.sim.seed, 0, 1.8e19, false, "random seed"});
   k.push_back({"sim.max_time_s", &cfg.sim.max_time_s, 1, 1e6, false, "simulated-time limit"});

@@ -33,7 +33,7 @@ RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, b
   lines_csv_ = open_or_throw(folder.file("lines.csv"));
   std::fputs("line,t_s,x_mm,z_focal_mm,surface_mm,defocus_mm,in_dof,in_dof_line,max_defocus_line_mm,"
              "rms_defocus_line_mm,line_of_sight_offset_px,rms_distortion_px,max_distortion_px,"
-             "sharpness,sharpness_in_focus,laser_mm,laser_true_mm,z_stage_mm\n",
+             "sharpness,sharpness_in_focus,laser_mm,laser_true_mm,z_stage_mm,paused\n",
              lines_csv_);
   if (cube) {
     pixels_ = camera.pixels;
@@ -71,11 +71,11 @@ void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t>
   // An invalid laser reading is an empty field, not a number that looks like a distance.
   row += (std::isnan(r.laser_mm) ? std::string() : n(r.laser_mm)) + ",";
   row += (std::isnan(r.laser_true_mm) ? std::string() : n(r.laser_true_mm)) + ",";
-  row += n(r.z_stage_mm) + "\n";
+  row += n(r.z_stage_mm) + (r.paused ? ",1\n" : ",0\n");
   if (std::fputs(row.c_str(), lines_csv_) < 0) {
     throw std::runtime_error(folder_.file("lines.csv").string() + ": write failed");
   }
-  if (cube_ && !bil.empty()) {
+  if (cube_ && !bil.empty() && !r.paused) {
     std::span<const std::uint16_t> line = bil;
     if (binning_ > 1) {
       sim::bin_bands(bil, pixels_, bands_, binning_, binned_);
@@ -89,12 +89,10 @@ void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t>
 sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   std::fclose(lines_csv_);
   lines_csv_ = nullptr;
-  std::int64_t adjustments = 0;
   std::string refocus = "t_s,x_mm,adjust_mm,speed_setting\n";
   std::string prerun;
   for (const auto& d : result.diagnostics) {
     if (d.name == "refocus") {
-      ++adjustments;
       refocus += n(d.value("t_s").value_or(0)) + "," + n(d.value("x_mm").value_or(0)) + "," +
                  n(d.value("adjust_mm").value_or(0)) + "," +
                  std::to_string(static_cast<long long>(d.value("speed_setting").value_or(0))) +
@@ -108,7 +106,7 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   }
   write_text(folder_.file("refocus.csv"), refocus);
   write_text(folder_.file("prerun.yaml"), prerun.empty() ? "{}\n" : prerun);
-  const sim::RunMetrics m = metrics_.result(adjustments, result.max_z_speed_mm_s);
+  const sim::RunMetrics m = metrics_.result(result.diagnostics, result.max_z_speed_mm_s);
   std::string metrics = "in_dof_track: " + n(m.in_dof_track) + "\n";
   metrics += "in_dof_line: " + n(m.in_dof_line) + "\n";
   metrics += "rms_defocus_mm: " + n(m.rms_defocus_mm) + "\n";
@@ -125,6 +123,8 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   metrics += "adjustments: " + std::to_string(m.adjustments) + "\n";
   metrics += "max_z_speed_mm_s: " + n(m.max_z_speed_mm_s) + "\n";
   metrics += "lines: " + std::to_string(m.lines) + "\n";
+  metrics += "paused_lines: " + std::to_string(m.paused_lines) + "\n";
+  metrics += "pause_time_s: " + n(m.pause_time_s) + "\n";
   write_text(folder_.file("metrics.yaml"), metrics);
   if (cube_) {
     cube_->finish();

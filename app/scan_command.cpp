@@ -101,10 +101,19 @@ X speed), then scans while refocusing the camera with the chosen policy. Without
 the built-in default: scenes/lego.yaml, normal speed, the thesis controller, 40 of 160 bands.
 
 options:
-  --controller NAME   none | thesis | thesis-compat | oracle                (default thesis)
+  --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust | oracle
+                      (default thesis)
                         none           pre-run and scan, Z never moves during the scan
                         thesis         the thesis method with correct arithmetic
                         thesis-compat  the thesis code bit for bit, defects included
+                        planned        Z trajectory planned over the surface the laser has
+                                       mapped ahead, re-planned as it grows; robust to false
+                                       laser readings, keeps vibration below
+                                       controller.max_vibration_px, warns before the surface
+                                       leaves the Z travel
+                        pause-and-adjust  planned, and X stops before a step Z cannot follow
+                                       while scanning; the lines taken while X stands are
+                                       marked (lines.csv 'paused') and left out of the cube
                         oracle         the physical limit (sim only): Z planned from the exact
                                        surface under the stage's real limits; defines 100 %
   --speed SPEED       normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s,
@@ -154,7 +163,7 @@ int run_scan_command(const std::vector<std::string>& args) {
       std::cout << k.key << "  (" << (k.min_exclusive ? ">" : ">=") << " " << k.min << ", <= "
                 << k.max << ")  " << k.help << "\n";
     }
-    std::cout << "controller.policy  (none | thesis | thesis-compat)\n";
+    std::cout << "controller.policy  (none | thesis | thesis-compat | planned | pause-and-adjust)\n";
     return 0;
   }
 
@@ -274,8 +283,19 @@ int run_scan_command(const std::vector<std::string>& args) {
             << " jitter lines\n";
   std::cout << "  refocus      " << m.adjustments << " adjustments, Z up to "
             << fmt("%.2f", m.max_z_speed_mm_s) << " mm/s\n";
+  if (m.paused_lines > 0 || m.pause_time_s > 0) {
+    std::cout << "  pauses       X stood " << fmt("%.1f", m.pause_time_s) << " s for Z at steps; "
+              << m.paused_lines << " lines taken meanwhile (marked in lines.csv, not in the cube "
+              << "or the figures above)\n";
+  }
   std::cout << "  time         " << fmt("%.1f", result.sim_time_s) << " s simulated in "
             << fmt("%.2f", wall_s) << " s\n";
+  for (const auto& d : result.diagnostics) {
+    if (d.name == "warning" && !d.text.empty()) {
+      std::cerr << "linefocus: warning: t = " << fmt("%.1f", d.value("t_s").value_or(0)) << " s: "
+                << d.text << "\n";
+    }
+  }
   if (oracle_driver) {
     const auto& r = oracle_driver->replayed();
     std::cout << "  oracle       " << oracle_driver->plan().moves.size() << " moves planned for "

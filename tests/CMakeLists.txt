@@ -10,13 +10,19 @@ function(lf_add_test_area name dir)
   add_executable(${name} ${sources} ${ARGN})
   if(name STREQUAL "hw")
     target_link_libraries(${name} PRIVATE lf_hw GTest::gtest_main)
+  elseif(name STREQUAL "rig")
+    # Drives the linefocus binary (the emulated rig needs both sim and hw, which only app/ links).
+    target_link_libraries(${name} PRIVATE lf_controller GTest::gtest_main)
+    add_dependencies(${name} linefocus)
+    target_compile_definitions(${name} PRIVATE LF_LINEFOCUS_BIN="$<TARGET_FILE:linefocus>")
   else()
     target_link_libraries(${name} PRIVATE lf_sim GTest::gtest_main)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LF_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+  # Names start with the area ("fidelity.Fidelity.F1..."), so "ctest -R fidelity" selects one.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}." PROPERTIES LABELS ${name})
 endfunction()
 file(GLOB LF_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
 lf_add_test_area(unit unit ${LF_TEST_SUPPORT})
@@ -25,6 +31,7 @@ lf_add_test_area(fidelity fidelity ${LF_TEST_SUPPORT})
 lf_add_test_area(replay replay ${LF_TEST_SUPPORT})
 if(LF_BUILD_HW)
   lf_add_test_area(hw hw)
+  lf_add_test_area(rig rig)
 endif()
 
 # An independent ENVI reader opens a simulated cube (skipped where python3-spectral is missing).

@@ -51,4 +51,14 @@ std::optional<double> Diagnostic::value(std::string_view key) const {
   return std::nullopt;
 }
 
+Diagnostic make_diagnostic(std::string name, Time t,
+                           std::vector<std::pair<std::string, double>> values, std::string text) {
+  Diagnostic d;
+  d.name = std::move(name);
+  d.values.emplace_back("t_s", to_seconds(t));
+  for (auto& v : values) d.values.push_back(std::move(v));
+  d.text = std::move(text);
+  return d;
+}
+
 }  // namespace lf

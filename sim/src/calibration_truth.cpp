@@ -5,7 +5,7 @@
 
 #include "lf/core/controller_config.h"
 #include "lf/runtime/session.h"
-#include "lf/sim/move_profile.h"
+#include "lf/core/move_profile.h"
 #include "lf/sim/stage_model.h"
 
 namespace lf::sim {

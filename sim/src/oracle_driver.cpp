@@ -70,7 +70,7 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   }
 
   const double cpm = rig_.z.counts_per_mm;
-  OracleStage stage;
+  PlanStage stage;
   stage.z0_mm = z_focal_mm;
   stage.accel_mm_s2 = rig_.z.accel_mm_s2;
   stage.decel_mm_s2 = rig_.z.decel_mm_s2;
@@ -85,7 +85,7 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   stage.z_max_mm =
       z_focal_mm - (static_cast<double>(rig_.z.limit_low_counts) - counts0) / cpm - kTravelMarginMm;
 
-  OracleParams params;
+  PlanParams params;
   params.dof_mm = rig_.camera.dof_mm;
   params.knot_period_s = options_.knot_period_s;
   params.z_step_mm = options_.z_step_mm;
@@ -96,7 +96,7 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   // visible threshold, no full-step move at all, then moves further apart (the rocking mode is
   // so lightly damped that many small moves ring it up too).
   for (replans_ = 0;; ++replans_) {
-    plan_ = plan_oracle(lines_, stage, params);
+    plan_ = plan_z_trajectory(lines_, stage, params);
     make_commands(n0, counts0, z_focal_mm);
     replayed_ = replay(z_now, z_focal_mm);
     if (!options_.no_vibration_artifacts || replayed_.jitter_lines == 0 ||

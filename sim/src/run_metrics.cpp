@@ -8,6 +8,10 @@
 namespace lf::sim {
 
 void MetricsAccumulator::add(const LineRecord& line) {
+  if (line.paused) {
+    ++paused_lines_;
+    return;
+  }
   if (lines_ > 0) last_pitch_mm_ = line.x_mm - last_x_mm_;
   // A run of out-of-focus lines ends at the first line back in focus: its length is the distance
   // from the run's first line to this one.
@@ -44,6 +48,7 @@ RunMetrics MetricsAccumulator::result(std::int64_t adjustments, double max_z_spe
   m.lines = lines_;
   m.adjustments = adjustments;
   m.max_z_speed_mm_s = max_z_speed_mm_s;
+  m.paused_lines = paused_lines_;
   if (lines_ == 0) return m;
   const auto n = static_cast<double>(lines_);
   m.in_dof_track = static_cast<double>(in_track_) / n;
@@ -69,6 +74,19 @@ RunMetrics MetricsAccumulator::result(std::int64_t adjustments, double max_z_spe
   m.rms_distortion_px = std::sqrt(distortion_sum_sq_px2_ / n);
   m.max_distortion_px = distortion_max_px_;
   m.sharpness_ratio = sharpness_in_focus_sum_ > 0 ? sharpness_sum_ / sharpness_in_focus_sum_ : 0.0;
+  return m;
+}
+
+RunMetrics MetricsAccumulator::result(std::span<const Diagnostic> diagnostics,
+                                      double max_z_speed_mm_s) const {
+  std::int64_t adjustments = 0;
+  double pause_s = 0.0;
+  for (const auto& d : diagnostics) {
+    adjustments += d.name == "refocus";
+    if (d.name == "pause") pause_s += d.value("duration_s").value_or(0.0);
+  }
+  RunMetrics m = result(adjustments, max_z_speed_mm_s);
+  m.pause_time_s = pause_s;
   return m;
 }
 

@@ -34,9 +34,7 @@ ScanRun run_scan(const Scene& scene, ControllerConfig controller, const RigConfi
   SimHarness harness(scene, rig, sim);
   ScanRun run;
   run.result = harness.run(session, &sink);
-  std::int64_t adjustments = 0;
-  for (const auto& d : run.result.diagnostics) adjustments += d.name == "refocus";
-  run.metrics = sink.acc.result(adjustments, run.result.max_z_speed_mm_s);
+  run.metrics = sink.acc.result(run.result.diagnostics, run.result.max_z_speed_mm_s);
   run.lines = std::move(sink.lines);
   return run;
 }

@@ -175,6 +175,7 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
         rec.laser_mm = laser_now.valid() ? laser_now.distance_mm : std::nan("");
         rec.laser_true_mm = laser.centre_distance_mm(x_fov_mm(), z_focal).value_or(std::nan(""));
         rec.z_stage_mm = z_focal - z_focal_start_mm;
+        rec.paused = !x_stage.moving() && x_fov_mm() != scan_start_x_mm;
         if (sim_.render_cube) renderer.render(x_world, z_focal, surface, camera_rng, bil);
         if (lines) lines->on_line(rec, bil);
         ++result.lines;

@@ -55,9 +55,7 @@ OracleRun run_oracle(const sim::Scene& scene, const sim::OracleOptions& options 
   harness.set_z_driver(&oracle);
   OracleRun run;
   run.result = harness.run(session, &probe);
-  std::int64_t adjustments = 0;
-  for (const auto& d : run.result.diagnostics) adjustments += d.name == "refocus";
-  run.metrics = sink.acc.result(adjustments, run.result.max_z_speed_mm_s);
+  run.metrics = sink.acc.result(run.result.diagnostics, run.result.max_z_speed_mm_s);
   run.replayed_out_of_dof = oracle.replayed().out_of_dof_lines;
   run.out_of_dof = sink.out;
   run.first_out_mm = sink.first_mm;

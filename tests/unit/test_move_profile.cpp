@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lf/sim/move_profile.h"
+#include "lf/core/move_profile.h"
 #include "lf/sim/rig_config.h"
 #include "lf/sim/stage_model.h"
 

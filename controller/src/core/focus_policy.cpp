@@ -9,16 +9,22 @@ std::string_view to_string(FocusPolicy policy) {
     case FocusPolicy::kNone: return "none";
     case FocusPolicy::kThesis: return "thesis";
     case FocusPolicy::kThesisCompat: return "thesis-compat";
+    case FocusPolicy::kPlanned: return "planned";
+    case FocusPolicy::kPauseAndAdjust: return "pause-and-adjust";
   }
   return "none";
 }
 
 FocusPolicy parse_focus_policy(std::string_view name) {
-  for (auto p : {FocusPolicy::kNone, FocusPolicy::kThesis, FocusPolicy::kThesisCompat}) {
+  constexpr FocusPolicy kAll[] = {FocusPolicy::kNone, FocusPolicy::kThesis,
+                                  FocusPolicy::kThesisCompat, FocusPolicy::kPlanned,
+                                  FocusPolicy::kPauseAndAdjust};
+  std::string known;
+  for (auto p : kAll) {
     if (to_string(p) == name) return p;
+    known += (known.empty() ? "" : ", ") + std::string(to_string(p));
   }
-  throw InputError("unknown controller '" + std::string(name) +
-                   "' (known: none, thesis, thesis-compat)");
+  throw InputError("unknown controller '" + std::string(name) + "' (known: " + known + ")");
 }
 
 }  // namespace lf

@@ -1,10 +1,12 @@
 #include "lf/core/scan_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 #include <type_traits>
 
+#include "lf/core/planned_refocus.h"
 #include "lf/core/thesis_compat_refocus.h"
 #include "lf/core/thesis_refocus.h"
 
@@ -15,17 +17,6 @@ namespace {
 constexpr std::int64_t kScanMoveCounts = 400000;
 // A valid reference distance is waited for this many ticks before the pre-run gives up.
 constexpr int kReferenceWaitTicks = 20;
-
-Diagnostic make_diagnostic(std::string name, Time t,
-                           std::vector<std::pair<std::string, double>> values,
-                           std::string text = {}) {
-  Diagnostic d;
-  d.name = std::move(name);
-  d.values.emplace_back("t_s", to_seconds(t));
-  for (auto& v : values) d.values.push_back(std::move(v));
-  d.text = std::move(text);
-  return d;
-}
 
 // X speed from the timestamps of the positions reported while X moved forward: a least-squares
 // slope over the middle 80 % of the move, which leaves out the acceleration and deceleration.
@@ -91,7 +82,9 @@ Output ScanController::handle(const Input& input) {
   const bool active = phase_ != Phase::kIdle && phase_ != Phase::kDone && phase_ != Phase::kFault;
   if (active && (std::holds_alternative<TimerTick>(input) ||
                  std::holds_alternative<OperatorRequest>(input))) {
-    out.wake_at = time_of(input) + duration_from_seconds(config_.tick_period_s);
+    // The next tick is one period on, or earlier where a policy needs it (a timed stop).
+    const Time next = time_of(input) + duration_from_seconds(config_.tick_period_s);
+    out.wake_at = out.wake_at ? std::min(*out.wake_at, next) : next;
   }
   return out;
 }
@@ -225,6 +218,10 @@ void ScanController::on_tick(Time t, Output& out) {
       phase_ = Phase::kXForward;
       if (compat()) {
         refocus_ = std::make_unique<ThesisCompatRefocus>(config_, prerun_, x_last_refocus_counts_);
+      } else if (config_.policy == FocusPolicy::kPlanned ||
+                 config_.policy == FocusPolicy::kPauseAndAdjust) {
+        refocus_ = std::make_unique<PlannedRefocus>(
+            config_, prerun_, config_.policy == FocusPolicy::kPauseAndAdjust);
       } else {
         refocus_ = std::make_unique<ThesisRefocus>(config_, prerun_);
       }
@@ -325,7 +322,8 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
                        {"x_counts_per_s", prerun_.x_counts_per_s},
                        {"reference_distance_mm", prerun_.reference_distance_mm}}));
   out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
-  out.commands.push_back(move_absolute(AxisId::kX, obs.x_counts - kScanMoveCounts));
+  prerun_.x_scan_target_counts = obs.x_counts - kScanMoveCounts;
+  out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
   out.commands.push_back(CameraCommand{CameraCommand::Kind::kStart});
   phase_ = Phase::kScanning;
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "lf/core/spot_target.h"
+
 namespace lf {
 
 ThesisRefocus::ThesisRefocus(const ControllerConfig& config, const PreRunResult& prerun)
@@ -12,23 +14,10 @@ ThesisRefocus::ThesisRefocus(const ControllerConfig& config, const PreRunResult&
       z_motion_(config.calibration.z_motion()),
       sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)) {}
 
-double ThesisRefocus::scan_position_mm(double x_counts) const {
-  // The scan runs towards lower X counts (the thesis's startBackward).
-  return (static_cast<double>(prerun_.x_initial_counts) - x_counts) /
-         config_.calibration.x_counts_per_mm;
-}
-
 void ThesisRefocus::add_sample(const ScanObservation& obs) {
   if (!obs.laser.valid()) return;
-  Target target;
-  // A reading longer than the reference saw the surface lower than the focal plane, where the
-  // tilted beam is nearer the camera line by (d - d_ref) * sin(tilt). The Z counts per laser mm
-  // are the flat-surface value (the pre-run corrects them), so the height needs no more.
-  const double beyond_mm = obs.laser.distance_mm - prerun_.reference_distance_mm;
-  target.laser_s_mm = scan_position_mm(obs.laser_x_counts) + config_.calibration.laser_offset_mm -
-                      beyond_mm * sin_tilt_;
-  target.z_counts = obs.laser_z_counts + beyond_mm * prerun_.z_steps_per_mm;
-  targets_.push_back(target);
+  const SpotTarget t = spot_target(obs, prerun_, config_.calibration, sin_tilt_);
+  targets_.push_back({t.s_mm, t.z_counts});
 }
 
 void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
@@ -40,7 +29,8 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
     d.text = "Z stage is at a travel end: focus cannot follow the surface further";
     out.diagnostics.push_back(std::move(d));
   }
-  const double s_mm = scan_position_mm(static_cast<double>(obs.x_counts));
+  const double s_mm =
+      scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
   if (last_refocus_s_mm_ && s_mm - *last_refocus_s_mm_ < config_.refocus_period_mm) return;
   last_refocus_s_mm_ = s_mm;
 

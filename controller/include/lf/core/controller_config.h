@@ -37,6 +37,9 @@ struct CalibrationBelief {
   double z_decel_counts_per_s2 = 0.0;
   double z_latency_s = 0.0;  ///< command to motion
   double z_pause_s = 0.0;    ///< extra for a command during a move
+  /// X deceleration (RIG.md: the Isel stage's 50 mm/s^2): how far the camera line runs on after
+  /// a stop, which pause-and-adjust plans for.
+  double x_decel_mm_s2 = 50.0;
 
   /// The Z motion model those give; empty while the speeds are 0.
   ZMotionModel z_motion() const;
@@ -58,6 +61,16 @@ struct ControllerConfig {
   std::int64_t prerun_z_speed_setting = 400;
   std::int64_t speed_setting_min = 50;
   std::int64_t speed_setting_max = 1000;  ///< above 1000 the 8SMC1 Z stage slips
+  /// The Z positions the controller may command (the travel, or the safe range inside it). The
+  /// defaults are the reference rig's 100 mm travel around its start position.
+  std::int64_t z_low_counts = 1000000 - 50 * 1561;
+  std::int64_t z_high_counts = 1000000 + 50 * 1561;
+
+  // The planned policies (planned_refocus.h).
+  double dof_mm = 2.5;  ///< the camera's depth of field: in focus within +-dof_mm of the surface
+  /// The largest camera shake (line-of-sight offset, in pixels) a planned move may cause; the
+  /// default is the threshold at which the thesis saw line artifacts (0.5 px).
+  double max_vibration_px = 0.5;
   CalibrationBelief calibration;
 };
 

@@ -9,6 +9,8 @@ enum class FocusPolicy {
   kNone,          ///< never moves Z during the scan (the thesis's "no focusing" run)
   kThesis,        ///< the thesis method with correct arithmetic
   kThesisCompat,  ///< bit-faithful to the thesis code (section 7.8.1), defects included
+  kPlanned,       ///< plans the Z trajectory over the surface mapped ahead (planned_refocus.h)
+  kPauseAndAdjust,  ///< planned, and stops X before a change Z cannot follow while scanning
 };
 
 std::string_view to_string(FocusPolicy policy);

@@ -28,6 +28,7 @@ struct PreRunResult {
   double z_steps_per_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
   double x_counts_per_s = 0.0;
   double reference_distance_mm = 0.0;  ///< laser distance at the camera line: the one to follow
+  std::int64_t x_scan_target_counts = 0;  ///< where the scan move goes (to resume after a stop)
 };
 
 }  // namespace lf

@@ -29,8 +29,6 @@ class ThesisRefocus final : public RefocusPolicy {
     double laser_s_mm = 0.0;  ///< scan position of the spot when sampled
     double z_counts = 0.0;    ///< Z position that puts that point in focus
   };
-  double scan_position_mm(double x_counts) const;
-
   ControllerConfig config_;
   const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   VelocityLaw law_;

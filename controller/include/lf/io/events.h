@@ -40,6 +40,11 @@ struct Diagnostic {
   std::optional<double> value(std::string_view key) const;
 };
 
+/// A diagnostic whose first value is t_s, the time it refers to.
+Diagnostic make_diagnostic(std::string name, Time t,
+                           std::vector<std::pair<std::string, double>> values,
+                           std::string text = {});
+
 struct Output {
   std::vector<Command> commands;
   std::optional<Time> wake_at;

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lf/sim/oracle_planner.h"
+#include "lf/core/z_trajectory_planner.h"
 #include "lf/sim/rig_config.h"
 #include "lf/sim/scene.h"
 #include "lf/sim/z_driver.h"
@@ -25,7 +25,7 @@ struct OracleOptions {
   std::int64_t setting_min = 50;
   std::int64_t setting_max = 1000;
   /// No line of sight off by more than kVisibleJitterPx: the plan is replayed through the twin's
-  /// vibration model and re-planned with stricter rules until it is (see OracleParams).
+  /// vibration model and re-planned with stricter rules until it is (see PlanParams).
   bool no_vibration_artifacts = false;
   double knot_period_s = 0.1;
   double z_step_mm = 0.05;
@@ -41,7 +41,7 @@ class OracleDriver final : public ZDriver {
   void start(double t_s, const StageModel& x, const StageModel& z, double z_focal_mm) override;
   void step(double t_s, Output& out) override;
 
-  const OraclePlan& plan() const { return plan_; }
+  const ZPlan& plan() const { return plan_; }
   /// The plan's commands replayed through a copy of the Z stage and the twin's vibration model,
   /// on the lines planned for: the planner's closed form checked against the models.
   struct Replay {
@@ -73,10 +73,10 @@ class OracleDriver final : public ZDriver {
   OracleOptions options_;
   std::int64_t start_step_ = 0;  ///< harness step at which the camera started
   std::int64_t latency_steps_ = 1;
-  std::vector<OracleLine> lines_;
+  std::vector<PlanLine> lines_;
   std::vector<std::int64_t> line_steps_;
   std::vector<double> line_x_mm_;  ///< scan position of each line
-  OraclePlan plan_;
+  ZPlan plan_;
   std::vector<StepCommand> commands_;
   std::size_t next_ = 0;
   Replay replayed_;

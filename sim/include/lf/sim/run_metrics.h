@@ -1,7 +1,10 @@
 #pragma once
 // Focus quality of a run from its ground-truth lines.
 #include <cstdint>
+#include <span>
 #include <vector>
+
+#include "lf/io/events.h"
 
 #include "lf/sim/line_record.h"
 
@@ -28,7 +31,9 @@ struct RunMetrics {
   double sharpness_ratio = 0.0;
   std::int64_t adjustments = 0;
   double max_z_speed_mm_s = 0.0;
-  std::int64_t lines = 0;
+  std::int64_t lines = 0;  ///< lines of the scan (the paused ones not counted)
+  std::int64_t paused_lines = 0;  ///< taken while X stood still (LineRecord::paused)
+  double pause_time_s = 0.0;      ///< X stopped for Z to adjust (the controller's pause records)
 };
 
 /// Accumulates lines one at a time, in capture order (the cube is never held).
@@ -37,9 +42,13 @@ class MetricsAccumulator {
   void add(const LineRecord& line);
   /// adjustments and max_z_speed come from the controller's log and the harness.
   RunMetrics result(std::int64_t adjustments, double max_z_speed_mm_s) const;
+  /// The same with the adjustments ("refocus") and the pause time ("pause" duration_s) counted
+  /// from the controller's diagnostics.
+  RunMetrics result(std::span<const Diagnostic> diagnostics, double max_z_speed_mm_s) const;
 
  private:
   std::int64_t lines_ = 0;
+  std::int64_t paused_lines_ = 0;
   std::int64_t in_track_ = 0;
   double in_line_sum_ = 0.0;
   double sum_sq_ = 0.0;

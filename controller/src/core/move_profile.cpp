@@ -1,9 +1,9 @@
-#include "lf/sim/move_profile.h"
+#include "lf/core/move_profile.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace lf::sim {
+namespace lf {
 
 MoveProfile::MoveProfile(double distance_mm, double cruise_mm_s, double accel_mm_s2,
                          double decel_mm_s2)
@@ -25,4 +25,4 @@ double MoveProfile::duration_s(double distance_mm, double cruise_mm_s, double ac
   return MoveProfile(distance_mm, cruise_mm_s, accel_mm_s2, decel_mm_s2).duration_s();
 }
 
-}  // namespace lf::sim
+}  // namespace lf

@@ -1,4 +1,4 @@
-#include "lf/sim/oracle_planner.h"
+#include "lf/core/z_trajectory_planner.h"
 
 #include <algorithm>
 #include <array>
@@ -6,9 +6,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "lf/sim/move_profile.h"
+#include "lf/core/move_profile.h"
 
-namespace lf::sim {
+namespace lf {
 namespace {
 
 // Lexicographic: misses first, then the sum of squares.
@@ -50,10 +50,10 @@ struct Choice {
 
 class Planner {
  public:
-  Planner(std::span<const OracleLine> lines, const OracleStage& stage, const OracleParams& params)
+  Planner(std::span<const PlanLine> lines, const PlanStage& stage, const PlanParams& params)
       : lines_(lines), stage_(stage), p_(params) {}
 
-  OraclePlan run();
+  ZPlan run();
 
  private:
   double z_of(int j) const { return stage_.z0_mm + j * p_.z_step_mm; }
@@ -82,9 +82,9 @@ class Planner {
   void tabulate_settings();
   void solve_knot(int k);
 
-  std::span<const OracleLine> lines_;
-  const OracleStage& stage_;
-  OracleParams p_;
+  std::span<const PlanLine> lines_;
+  const PlanStage& stage_;
+  PlanParams p_;
   int knots_ = 0;
   std::vector<std::size_t> begin_;  ///< first line at or after each knot; begin_[knots_] = size
   std::vector<double> surface_at_knot_mm_;
@@ -144,9 +144,9 @@ void Planner::setup() {
     const double z_hi = std::min(stage_.z_max_mm, high + p_.dof_mm + kWindowPadMm);
     lo_[ku] = static_cast<int>(std::ceil((z_lo - stage_.z0_mm) / p_.z_step_mm));
     hi_[ku] = static_cast<int>(std::floor((z_hi - stage_.z0_mm) / p_.z_step_mm));
-    if (k == 0) {  // the stage starts where it is, in the window or not
-      lo_[0] = std::min(lo_[0], 0);
-      hi_[0] = std::max(hi_[0], 0);
+    if (k == 0 || p_.start_height_always_allowed) {  // the stage starts where it is
+      lo_[ku] = std::min(lo_[ku], 0);
+      hi_[ku] = std::max(hi_[ku], 0);
     }
     if (hi_[ku] < lo_[ku]) hi_[ku] = lo_[ku] - 1;  // empty
     value_.emplace_back(static_cast<std::size_t>(hi_[ku] - lo_[ku] + 1), kUnreachable);
@@ -226,6 +226,7 @@ void Planner::solve_knot(int k) {
         const double sign = jb > j ? 1.0 : -1.0;
         const double start_s = knot_s(k);
         Cost c = value(kk, jb);
+        c.sq_mm2 += p_.move_cost_mm2;
         for (std::size_t i = from; i < begin_[kku] && better(c, best); ++i) {
           c += line_cost(i, z + sign * move.position_mm(lines_[i].t_s - start_s));
         }
@@ -240,11 +241,11 @@ void Planner::solve_knot(int k) {
   }
 }
 
-OraclePlan Planner::run() {
+ZPlan Planner::run() {
   setup();
   tabulate_settings();
   for (int k = knots_; k >= 0; --k) solve_knot(k);
-  OraclePlan plan;
+  ZPlan plan;
   // Lines before the first knot are taken at the start height whatever the plan.
   const Cost before = hold_cost(0, begin_[0], stage_.z0_mm);
   const Cost total = before + value(0, 0);
@@ -263,19 +264,19 @@ OraclePlan Planner::run() {
 
 }  // namespace
 
-OraclePlan plan_oracle(std::span<const OracleLine> lines, const OracleStage& stage,
-                       const OracleParams& params) {
-  if (stage.speed_mm_s.empty()) throw std::invalid_argument("plan_oracle: no speed settings");
+ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
+                       const PlanParams& params) {
+  if (stage.speed_mm_s.empty()) throw std::invalid_argument("plan_z_trajectory: no speed settings");
   if (!(params.knot_period_s > 0) || !(params.z_step_mm > 0) || !(params.dof_mm > 0) ||
       !(params.max_move_s >= params.knot_period_s) || !(stage.accel_mm_s2 > 0) ||
       !(stage.decel_mm_s2 > 0)) {
-    throw std::invalid_argument("plan_oracle: knot period, z step, dof, rates must be > 0");
+    throw std::invalid_argument("plan_z_trajectory: knot period, z step, dof, rates must be > 0");
   }
   if (lines.empty()) return {};
   return Planner(lines, stage, params).run();
 }
 
-double planned_focal_mm(const OraclePlan& plan, const OracleStage& stage, double t_s) {
+double planned_focal_mm(const ZPlan& plan, const PlanStage& stage, double t_s) {
   double z = stage.z0_mm;
   for (const auto& m : plan.moves) {
     if (t_s <= m.start_s) return z;
@@ -290,4 +291,4 @@ double planned_focal_mm(const OraclePlan& plan, const OracleStage& stage, double
   return z;
 }
 
-}  // namespace lf::sim
+}  // namespace lf

@@ -1,9 +1,10 @@
 #pragma once
 // A rest-to-rest stage move in closed form, as StageModel runs one: accelerate at accel_mm_s2 to
 // the cruise speed, cruise, decelerate at decel_mm_s2 to stop on the target; a move too short to
-// reach the cruise speed is triangular. The oracle plans with it.
+// reach the cruise speed is triangular. The Z trajectory planner scores
+// its moves with it.
 
-namespace lf::sim {
+namespace lf {
 
 class MoveProfile {
  public:
@@ -37,4 +38,4 @@ class MoveProfile {
   double t_stop_s_ = 0.0;
 };
 
-}  // namespace lf::sim
+}  // namespace lf

@@ -1,7 +1,9 @@
 #pragma once
-// The physical limit of refocusing: the Z trajectory a clairvoyant controller that knows the exact
-// surface would command under the stage's real limits. Pure: the oracle driver gives it the camera
-// lines (time, true surface height on the track) and the Z stage's kinematics.
+// The best Z trajectory for a known surface under the stage's limits. Pure: the caller gives it the
+// camera lines (time, surface height on the track) and the Z stage's kinematics. The oracle
+// (sim/oracle_driver.h) gives it the true surface and stage over the whole scan, which makes it the
+// physical limit of refocusing; the `planned` policy (planned_refocus.h) gives it what the laser
+// has mapped ahead and the calibrated stage, and re-plans as the map grows.
 //
 // Objective, in this order: most lines with the track pixel inside the depth of field, then the
 // least sum of squared track defocus (the lowest RMS).
@@ -32,22 +34,22 @@
 // moves of untried durations between a long hold and an arrival (a slightly straighter path, again
 // only RMS). On the hand-solved cases (ramps within and beyond the speed limit, steps up and down)
 // it reaches the analytic in-DOF optimum to within the line and knot quantisation
-// (tests/unit/test_oracle_planner.cpp).
+// (tests/unit/test_z_trajectory_planner.cpp).
 #include <cstdint>
 #include <span>
 #include <vector>
 
-namespace lf::sim {
+namespace lf {
 
-/// One camera line: when it is taken (s from the start of planning) and the true surface height
-/// under its track pixel.
-struct OracleLine {
+/// One camera line: when it is taken (s from the start of planning) and the surface height under
+/// its track pixel.
+struct PlanLine {
   double t_s = 0.0;
   double surface_mm = 0.0;
 };
 
 /// The Z stage as the planner sees it, in focal-plane heights (world z, up).
-struct OracleStage {
+struct PlanStage {
   double z0_mm = 0.0;  ///< focal plane at t = 0, stage at rest
   double accel_mm_s2 = 5.0;
   double decel_mm_s2 = 10.0;
@@ -58,7 +60,7 @@ struct OracleStage {
   double z_max_mm = 1e9;
 };
 
-struct OracleParams {
+struct PlanParams {
   double dof_mm = 2.5;
   double knot_period_s = 0.1;
   double z_step_mm = 0.05;
@@ -71,27 +73,37 @@ struct OracleParams {
   bool no_vibration_artifacts = false;
   std::int64_t vibration_above_setting = 600;
   double vibration_free_move_mm = 5.0;
+  /// Let the stage rest at its start height at every knot, however far the surface is. A plan
+  /// over a horizon that ends while a surface beyond the stage's reach is in view (a step seen
+  /// just before the horizon's end) needs it to stay where it is; over a whole scan it is never
+  /// the better choice, so the oracle leaves it off.
+  bool start_height_always_allowed = false;
+  /// Added to the sum of squares for every move (and included in ZPlan::sum_sq_defocus_mm2): a
+  /// move must gain at least this much to be made. Each start and stop kicks the lightly damped
+  /// camera mode, and kicks a few tenths of a second apart add up to visible shake; the oracle,
+  /// whose plan is checked against the vibration model itself, leaves it at 0.
+  double move_cost_mm2 = 0.0;
 };
 
 /// A complete move: it starts from rest at start_s and ends at rest on target_mm.
-struct OracleMove {
+struct PlannedMove {
   double start_s = 0.0;
   std::int64_t setting = 0;
   double target_mm = 0.0;
 };
 
-struct OraclePlan {
-  std::vector<OracleMove> moves;      ///< in time order, each over before the next starts
+struct ZPlan {
+  std::vector<PlannedMove> moves;      ///< in time order, each over before the next starts
   std::int64_t out_of_dof_lines = 0;  ///< on the lines planned for
   double sum_sq_defocus_mm2 = 0.0;
 };
 
 /// Lines must be in time order. Throws std::invalid_argument on an empty speed table or bad
 /// params.
-OraclePlan plan_oracle(std::span<const OracleLine> lines, const OracleStage& stage,
-                       const OracleParams& params);
+ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
+                       const PlanParams& params);
 
 /// Focal height at t_s under a plan, from the same closed-form moves the planner scores.
-double planned_focal_mm(const OraclePlan& plan, const OracleStage& stage, double t_s);
+double planned_focal_mm(const ZPlan& plan, const PlanStage& stage, double t_s);
 
-}  // namespace lf::sim
+}  // namespace lf

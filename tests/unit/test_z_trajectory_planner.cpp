@@ -1,12 +1,12 @@
-// The oracle's planner on surfaces whose best focus trajectory can be worked out by hand: ramps
-// within and beyond the stage's speed, and steps.
+// The Z trajectory planner (given the true surface, the oracle's) on surfaces whose best focus
+// trajectory can be worked out by hand: ramps within and beyond the stage's speed, and steps.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <vector>
 
-#include "lf/sim/oracle_planner.h"
+#include "lf/core/z_trajectory_planner.h"
 #include "lf/sim/rig_config.h"
 #include "lf/sim/stage_model.h"
 
@@ -17,10 +17,10 @@ constexpr double kLineS = 0.03;  // normal-speed frame period
 constexpr double kDofMm = 2.5;
 
 // The twin's Z stage (its ramps and its true speed for settings 50..1000).
-OracleStage z_stage(double z0_mm) {
+PlanStage z_stage(double z0_mm) {
   const StageParams p = RigConfig::default_z_stage();
   const StageModel model(AxisId::kZ, p);
-  OracleStage s;
+  PlanStage s;
   s.z0_mm = z0_mm;
   s.accel_mm_s2 = p.accel_mm_s2;
   s.decel_mm_s2 = p.decel_mm_s2;
@@ -31,14 +31,14 @@ OracleStage z_stage(double z0_mm) {
   return s;
 }
 
-std::vector<OracleLine> lines_of(const std::function<double(double)>& surface_mm, double end_s) {
-  std::vector<OracleLine> out;
+std::vector<PlanLine> lines_of(const std::function<double(double)>& surface_mm, double end_s) {
+  std::vector<PlanLine> out;
   for (int i = 0; i * kLineS <= end_s; ++i) out.push_back({i * kLineS, surface_mm(i * kLineS)});
   return out;
 }
 
-OracleParams params() {
-  OracleParams p;
+PlanParams params() {
+  PlanParams p;
   p.dof_mm = kDofMm;
   return p;
 }
@@ -50,8 +50,8 @@ struct Outcome {
 };
 
 // Scores the plan on the lines with planned_focal_mm, independently of the planner's own sums.
-Outcome score(const OraclePlan& plan, const OracleStage& stage,
-              const std::vector<OracleLine>& lines) {
+Outcome score(const ZPlan& plan, const PlanStage& stage,
+              const std::vector<PlanLine>& lines) {
   Outcome o;
   double sq = 0;
   for (const auto& l : lines) {
@@ -67,12 +67,12 @@ Outcome score(const OraclePlan& plan, const OracleStage& stage,
   return o;
 }
 
-TEST(OraclePlanner, RampWithinTheSpeedLimitIsFollowedEverywhere) {
+TEST(ZTrajectoryPlanner, RampWithinTheSpeedLimitIsFollowedEverywhere) {
   // 1 mm/s, inside the 0.4..5.8 mm/s of settings 50..1000: slow moves track it; the only errors
   // are the lag while the stage speeds up from rest, at most v^2 / 2a, and the 0.05 mm z grid.
   const auto lines = lines_of([](double t) { return 10.0 + 1.0 * t; }, 20.0);
-  const OracleStage stage = z_stage(10.0);
-  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const PlanStage stage = z_stage(10.0);
+  const ZPlan plan = plan_z_trajectory(lines, stage, params());
   const Outcome o = score(plan, stage, lines);
   EXPECT_EQ(plan.out_of_dof_lines, 0);
   EXPECT_EQ(o.out_lines, 0);
@@ -81,7 +81,7 @@ TEST(OraclePlanner, RampWithinTheSpeedLimitIsFollowedEverywhere) {
               1e-9);
 }
 
-TEST(OraclePlanner, RampBeyondTheSpeedLimitMissesOnlyWhatSpeedForces) {
+TEST(ZTrajectoryPlanner, RampBeyondTheSpeedLimitMissesOnlyWhatSpeedForces) {
   // The surface climbs 20 mm at R = 10 mm/s from t = 5 s; the stage tops out at V = 5.66 mm/s.
   // Best (by hand): reach the top of the DOF (e = z - surface = +2.5) at full speed as the ramp
   // starts; e then falls at R - V and leaves the DOF after 2 dof / (R - V); the stage, still at V,
@@ -89,25 +89,25 @@ TEST(OraclePlanner, RampBeyondTheSpeedLimitMissesOnlyWhatSpeedForces) {
   // Speeding up (3.2 mm) and slowing down (1.6 mm) fit inside the DOF band on either side.
   const auto lines =
       lines_of([](double t) { return t < 5 ? 0.0 : (t < 7 ? 10.0 * (t - 5) : 20.0); }, 14.0);
-  const OracleStage stage = z_stage(0.0);
+  const PlanStage stage = z_stage(0.0);
   const double v = stage.speed_mm_s.back();
   const double out_s = (20.0 - 2 * kDofMm) / v - 2 * kDofMm / (10.0 - v);
-  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const ZPlan plan = plan_z_trajectory(lines, stage, params());
   const Outcome o = score(plan, stage, lines);
   EXPECT_EQ(o.out_lines, plan.out_of_dof_lines);
   EXPECT_GE(o.out_lines, std::floor(out_s / kLineS) - 1);  // cannot beat the speed limit
   EXPECT_LE(o.out_lines, std::ceil(out_s / kLineS) + 4);   // the knot grid costs a few lines
 }
 
-TEST(OraclePlanner, StepIsCrossedAtFullSpeedCentredOnTheEdge) {
+TEST(ZTrajectoryPlanner, StepIsCrossedAtFullSpeedCentredOnTheEdge) {
   // 9 mm up at t = 5 s. The focal plane must cross the 4 mm between the two DOF bands; at full
   // speed that is (9 - 2 dof) / V out of focus. Which lines are lost does not change their
   // number, the RMS does: it is least with the crossing centred on the edge, so the move starts
   // before the edge by more than half the crossing.
   const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 12.0);
-  const OracleStage stage = z_stage(0.0);
+  const PlanStage stage = z_stage(0.0);
   const double crossing_s = (9.0 - 2 * kDofMm) / stage.speed_mm_s.back();
-  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const ZPlan plan = plan_z_trajectory(lines, stage, params());
   const Outcome o = score(plan, stage, lines);
   EXPECT_GE(o.out_lines, std::floor(crossing_s / kLineS) - 1);
   EXPECT_LE(o.out_lines, std::ceil(crossing_s / kLineS) + 3);
@@ -123,39 +123,39 @@ TEST(OraclePlanner, StepIsCrossedAtFullSpeedCentredOnTheEdge) {
   EXPECT_TRUE(started_early);
 }
 
-TEST(OraclePlanner, StepCentringSharpensWithAFinerKnotGrid) {
+TEST(ZTrajectoryPlanner, StepCentringSharpensWithAFinerKnotGrid) {
   // The same step on a 0.02 s grid: the crossing is centred to within that and a line.
   const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 8.0);
-  const OracleStage stage = z_stage(0.0);
-  OracleParams fine = params();
+  const PlanStage stage = z_stage(0.0);
+  PlanParams fine = params();
   fine.knot_period_s = 0.02;
   fine.max_move_s = 3.0;
-  const OraclePlan plan = plan_oracle(lines, stage, fine);
+  const ZPlan plan = plan_z_trajectory(lines, stage, fine);
   const Outcome o = score(plan, stage, lines);
   EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.02 + kLineS);
   // A finer grid contains the coarse grid's plans (0.1 = 5 x 0.02), so it is never worse.
-  const OraclePlan coarse = plan_oracle(lines, stage, params());
+  const ZPlan coarse = plan_z_trajectory(lines, stage, params());
   EXPECT_LE(plan.out_of_dof_lines, coarse.out_of_dof_lines);
 }
 
-TEST(OraclePlanner, DropIsCrossedAtFullSpeedToo) {
+TEST(ZTrajectoryPlanner, DropIsCrossedAtFullSpeedToo) {
   // 18 mm down (the lego structure's end): (18 - 2 dof) / V out of focus, slowing down at 10.
   const auto lines = lines_of([](double t) { return t < 5 ? 18.0 : 0.0; }, 12.0);
-  const OracleStage stage = z_stage(18.0);
+  const PlanStage stage = z_stage(18.0);
   const double crossing_s = (18.0 - 2 * kDofMm) / stage.speed_mm_s.back();
-  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const ZPlan plan = plan_z_trajectory(lines, stage, params());
   const Outcome o = score(plan, stage, lines);
   EXPECT_GE(o.out_lines, std::floor(crossing_s / kLineS) - 1);
   EXPECT_LE(o.out_lines, std::ceil(crossing_s / kLineS) + 3);
   EXPECT_NEAR(0.5 * (o.first_out_s + o.last_out_s), 5.0, 0.1 + kLineS);
 }
 
-TEST(OraclePlanner, NoVibrationArtifactsKeepsLongMovesInMicrostepMode) {
+TEST(ZTrajectoryPlanner, NoVibrationArtifactsKeepsLongMovesInMicrostepMode) {
   const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 12.0);
-  const OracleStage stage = z_stage(0.0);
-  OracleParams quiet = params();
+  const PlanStage stage = z_stage(0.0);
+  PlanParams quiet = params();
   quiet.no_vibration_artifacts = true;
-  const OraclePlan plan = plan_oracle(lines, stage, quiet);
+  const ZPlan plan = plan_z_trajectory(lines, stage, quiet);
   double z = stage.z0_mm;
   for (const auto& m : plan.moves) {
     if (std::abs(m.target_mm - z) > quiet.vibration_free_move_mm) {
@@ -166,17 +166,17 @@ TEST(OraclePlanner, NoVibrationArtifactsKeepsLongMovesInMicrostepMode) {
   // Slower than full speed, but no worse than one crossing at setting 600.
   const double v600 = stage.speed_mm_s[600 - 50];
   const Outcome o = score(plan, stage, lines);
-  EXPECT_GT(o.out_lines, score(plan_oracle(lines, stage, params()), stage, lines).out_lines);
+  EXPECT_GT(o.out_lines, score(plan_z_trajectory(lines, stage, params()), stage, lines).out_lines);
   EXPECT_LE(o.out_lines, std::ceil((9.0 - 2 * kDofMm) / v600 / kLineS) + 3);
 }
 
-TEST(OraclePlanner, StaysInsideTheTravel) {
+TEST(ZTrajectoryPlanner, StaysInsideTheTravel) {
   // The stage may not rise above 5 mm: the 9 mm level (in focus from 6.5) is out of reach, so
   // every line from the edge on is lost, and nothing before it need be.
   const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : 9.0; }, 8.0);
-  OracleStage stage = z_stage(0.0);
+  PlanStage stage = z_stage(0.0);
   stage.z_max_mm = 5.0;
-  const OraclePlan plan = plan_oracle(lines, stage, params());
+  const ZPlan plan = plan_z_trajectory(lines, stage, params());
   const Outcome o = score(plan, stage, lines);
   int after_edge = 0;
   for (const auto& l : lines) after_edge += l.t_s >= 5.0;

@@ -1,0 +1,97 @@
+#pragma once
+// The `planned` and `pause-and-adjust` policies: refocus when and as the surface ahead needs, not
+// on a fixed period (the thesis's own next step, section 6).
+//
+// The laser maps the track laser_offset_mm ahead of the camera line (6.5 s at normal speed, 2.2 s
+// at high). Whenever the Z stage is at rest, the policy plans the best Z trajectory over what is
+// mapped (z_trajectory_planner.h: most camera lines in the depth of field, then the least RMS
+// defocus) with the calibrated stage: speeds per setting, ramps, command latency, the speed
+// limits, and the vibration limit below. It starts the plan's first move when the plan starts it
+// now, and plans again when that move is over (the 8SMC1 pauses on a command during a move, so a
+// running move is never interrupted). Only the controller's own readings go in: the map
+// (track_height_map.h) rejects outliers, bridges short dropouts and holds over long ones.
+//
+// Vibration: the camera rocks when the Z stage runs long in full-step mode (settings above the
+// microstep range). Lightly damped and driven near its frequency, the rocking grows with the time
+// spent there, hence with the move's length at a given speed. The thesis saw artifacts (> 0.5 px)
+// for 5.4-7.1 mm full-step moves and none for shorter ones (5.6.6): the planner allows full-step
+// moves up to 5 mm * max_vibration_px / 0.5 px, and none with max_vibration_px = 0.
+//
+// Travel: plans stay inside [z_low_counts, z_high_counts]; when the map shows a surface the focal
+// plane cannot reach within the depth of field, a warning names where, as soon as it is mapped.
+//
+// pause-and-adjust: when the plan leaves camera lines out of focus (a step higher than the stage
+// can climb in the time the scan gives it), the policy finds the edge in the map, plans up to it,
+// stops X with the camera line just before it, moves Z to the height after it, and resumes. The
+// lines captured while X stands still show the same strip of the object; the harness marks them.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "lf/core/controller_config.h"
+#include "lf/core/refocus_policy.h"
+#include "lf/core/track_height_map.h"
+#include "lf/core/z_trajectory_planner.h"
+
+namespace lf {
+
+class PlannedRefocus final : public RefocusPolicy {
+ public:
+  PlannedRefocus(const ControllerConfig& config, const PreRunResult& prerun, bool pause_and_adjust);
+  void add_sample(const ScanObservation& obs) override;
+  void refocus(const ScanObservation& obs, Output& out) override;
+
+  const TrackHeightMap& map() const { return map_; }
+
+ private:
+  enum class Mode { kFollowing, kMoving, kStopping, kAdjusting };
+  struct Horizon {
+    std::vector<PlanLine> lines;
+    std::vector<double> s_mm;  ///< each line's scan position
+    std::size_t mapped_lines = 0;  ///< the first lines, whose surface the map gives; then a tail
+  };
+
+  double counts_per_mm() const;  ///< Z counts per mm of focal-plane height
+  double focal_mm(double z_counts) const;
+  std::int64_t counts_of(double focal_mm) const;
+  double x_speed_mm_s() const;
+  /// Camera lines from now on to the end of the map (or until_mm), their surface from the map.
+  Horizon horizon(const ScanObservation& obs, std::optional<double> until_mm) const;
+  PlanStage stage_from(double z0_mm) const;  ///< the calibrated Z stage at rest at z0_mm
+  PlanParams plan_params(double horizon_s, bool vibration_limit) const;
+  void follow(const ScanObservation& obs, Output& out);
+  bool move_done(const ScanObservation& obs);
+  void send_move(const ScanObservation& obs, std::int64_t setting, double target_focal_mm,
+                 Output& out);
+  /// pause-and-adjust: the edge to stop before, from the first line the plan leaves out of focus.
+  std::optional<double> edge_before(const Horizon& h, const ZPlan& plan, double z0_mm) const;
+  void check_pause(const ScanObservation& obs, Output& out);
+  void adjust_in_pause(const ScanObservation& obs, Output& out);
+  void warn_travel(const ScanObservation& obs, Output& out);
+
+  ControllerConfig config_;
+  const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
+  bool pause_and_adjust_;
+  double sin_tilt_;
+  TrackHeightMap map_;
+  std::vector<double> speed_counts_per_s_;  ///< settings speed_setting_min..max, non-decreasing
+
+  Mode mode_ = Mode::kFollowing;
+  Time next_plan_t_{};
+  std::int64_t target_counts_ = 0;
+  Time sent_t_{};
+  bool seen_moving_ = false;
+  double expected_move_s_ = 0.0;
+  // pause-and-adjust
+  std::optional<double> pause_at_mm_;   ///< camera line position at which X must stand
+  std::optional<double> edge_mm_;       ///< the edge it stops before
+  double last_edge_mm_ = -1e9;          ///< edges within a window of this one are done
+  Time stop_sent_t_{};
+  // warnings: the mapped stretch already checked against the travel, and so on
+  double travel_checked_until_mm_ = -1e9;
+  bool beyond_travel_ = false;
+  double vibration_warned_until_mm_ = -1e9;
+  bool warned_limit_ = false;
+};
+
+}  // namespace lf

@@ -1,0 +1,74 @@
+#pragma once
+// The surface ahead of the camera line, as the laser has mapped it, made robust against the
+// readings the thesis trusted and should not have (RIG.md F6, F7): print edges that shift the spot's
+// centroid, specular patches and lamp light that blind the sensor, occluded valleys.
+//
+// Readings are kept as (scan position of the spot, Z counts that focus there). An estimate at s is
+// the median of the valid readings within half_window_mm of s after a Hampel test (readings
+// more than kHampelSigmas robust standard deviations from the median are dropped): a centroid
+// shifted by black/white print swings both ways as the spot crosses it, so the median over a
+// period of the print ignores it where a single reading would be followed. A stretch without valid readings is
+// bridged by a straight line between its two sides when it is at most bridge_mm long; a longer one
+// is a gap: estimates there hold the last height before it, and the gap is reported.
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace lf {
+
+struct TrackMapParams {
+  /// Readings within this of s support the estimate at s. A quarter of the 2.1-2.3 mm spot: wide
+  /// enough to hold a full period of print finer than the spot (whose centroid error then has a
+  /// median near zero), narrow enough that the many readings a tilted beam takes along a step's
+  /// face (all tagged at the face's x) do not move the edge.
+  double half_window_mm = 0.6;
+  double bridge_mm = 3.0;
+  /// Lower bound of the Hampel test's robust deviation, in Z counts: readings this close to the
+  /// median always count (the sensor's noise is far below the depth of field).
+  double min_deviation_counts = 150.0;
+};
+
+/// A stretch of the track without valid readings longer than bridge_mm.
+struct MapGap {
+  double from_mm = 0.0;
+  double to_mm = 0.0;
+};
+
+class TrackHeightMap {
+ public:
+  explicit TrackHeightMap(const TrackMapParams& params) : params_(params) {}
+
+  void add_valid(double s_mm, double z_counts);
+  /// A reading that gave no distance; s_mm is where the spot would be on the reference surface.
+  void add_invalid(double s_mm);
+
+  /// Furthest scan position with readings on both sides within the window (or past a gap).
+  std::optional<double> mapped_until_mm() const;
+  /// Robust Z counts at s_mm; nullopt before the first reading or beyond mapped_until_mm.
+  std::optional<double> z_counts_at(double s_mm) const;
+  /// Whether s_mm lies in a stretch without valid readings longer than bridge_mm.
+  bool in_gap(double s_mm) const;
+  /// The gaps so far, in order of position.
+  std::vector<MapGap> gaps() const;
+
+  std::int64_t valid_readings() const { return static_cast<std::int64_t>(valid_.size()); }
+  std::int64_t invalid_readings() const { return static_cast<std::int64_t>(invalid_s_.size()); }
+
+ private:
+  struct Reading {
+    double s_mm;
+    double z_counts;
+  };
+  std::optional<double> robust_median(double s_mm) const;
+  /// Valid readings around s_mm: the last at or before it and the first after it (or null).
+  std::pair<const Reading*, const Reading*> neighbours(double s_mm) const;
+
+  TrackMapParams params_;
+  std::vector<Reading> valid_;      ///< sorted by s_mm
+  std::vector<double> invalid_s_;  ///< in arrival order
+  double max_s_mm_ = 0.0;  ///< furthest reading, valid or not
+  bool any_ = false;
+};
+
+}  // namespace lf

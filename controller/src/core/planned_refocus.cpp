@@ -1,0 +1,425 @@
+#include "lf/core/planned_refocus.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "lf/core/move_profile.h"
+#include "lf/core/spot_target.h"
+#include "lf/core/step_sharpening.h"
+#include "lf/core/velocity_law.h"
+
+namespace lf {
+namespace {
+
+// The 8SMC1's factory ramps (RIG.md), used while the Z ramps are not calibrated.
+constexpr double kFactoryAccelMmS2 = 5.0;
+constexpr double kFactoryDecelMmS2 = 10.0;
+// Thesis 5.6.6: full-step moves up to this long gave no visible artifact (0.5 px).
+constexpr double kThesisFreeMoveMm = 5.0;
+constexpr double kVisibleArtifactPx = 0.5;
+// The planner's grid. Rest heights every 0.1 mm: at most 0.05 mm from any height, far inside
+// the depth of field. Moves start on knots kKnotTicks control ticks apart; since the plan is made
+// again at the tick its first move is due, that move still starts on the right tick, and the
+// coarser grid only shapes the later moves, which are planned again before they start. One line
+// per tick scores the plan (0.2 mm of scan at normal speed, finer than the 2.2 mm spot resolves).
+constexpr double kZStepMm = 0.1;
+constexpr int kKnotTicks = 2;
+// Planning looks no further ahead than this (the laser's lead is 6.5 s at the slowest scan).
+constexpr double kMaxHorizonS = 10.0;
+// pause-and-adjust: the camera line stops this far before an edge; edges are looked for this far
+// around the first line the plan leaves out of focus, on a grid this fine.
+constexpr double kPauseMarginMm = 0.05;
+constexpr double kEdgeSearchMm = 3.0;
+constexpr double kEdgeGridMm = 0.05;
+// The height after an edge is the median of the map over this stretch.
+constexpr double kAfterEdgeMm = 1.5;
+// What a move must gain in the plan's sum of squared defocus over its lines (one per tick): 0.3
+// mm^2 is, e.g., 0.1 mm less defocus over 30 lines of 0.1 mm. Without it the plan chases every
+// 0.1 mm, and the many small moves, a few tenths of a second apart, shake the camera visibly.
+constexpr double kMoveCostMm2 = 0.3;
+// Without a move due, the plan is made again after this long: new readings extend the map by one
+// tick's travel each, and a step appears at its far end.
+constexpr double kReplanS = 0.5;
+// How far past the map's end a plan extends: with the lead, long enough for the longest move the
+// vibration limit leaves (18 mm at the microstep range's 3.5 mm/s, ramps included).
+constexpr double kTailS = 4.0;
+// The longest move a plan tries (18 mm at 3.5 mm/s).
+constexpr double kMaxMoveS = 6.0;
+// Travel check resolution along the map.
+constexpr double kTravelCheckMm = 0.2;
+// A move is taken as over when the stage reports this close to its target without moving.
+constexpr std::int64_t kArrivedCounts = 3;
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResult& prerun,
+                               bool pause_and_adjust)
+    : config_(config),
+      prerun_(prerun),
+      pause_and_adjust_(pause_and_adjust),
+      sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)),
+      map_(TrackMapParams{}) {
+  const ZMotionModel motion = config.calibration.z_motion();
+  const VelocityLaw law{config.calibration.z_velocity_a, config.calibration.z_velocity_b};
+  double fastest = 0.0;
+  for (std::int64_t s = config.speed_setting_min; s <= config.speed_setting_max; ++s) {
+    // Without a calibrated motion model the thesis's velocity law (setting = a + b v) gives it.
+    const double v = motion.empty() ? (static_cast<double>(s) - law.a) / law.b
+                                    : motion.counts_per_s(s);
+    // The planner needs speeds that do not fall with the setting: a slower setting above a faster
+    // one is never the better choice, so it is planned as the faster one's speed.
+    fastest = std::max(fastest, v);
+    speed_counts_per_s_.push_back(fastest);
+  }
+}
+
+double PlannedRefocus::counts_per_mm() const {
+  // The pre-run measures Z counts per mm of laser reading; the beam is tilted, so one mm of
+  // height is 1 / cos(tilt) mm of reading.
+  const double cos_tilt = std::sqrt(1.0 - sin_tilt_ * sin_tilt_);
+  return prerun_.z_steps_per_mm / cos_tilt;
+}
+
+double PlannedRefocus::focal_mm(double z_counts) const {
+  return (static_cast<double>(prerun_.z_initial_counts) - z_counts) / counts_per_mm();
+}
+
+std::int64_t PlannedRefocus::counts_of(double focal) const {
+  const auto c = std::llround(static_cast<double>(prerun_.z_initial_counts) - focal * counts_per_mm());
+  return std::clamp<std::int64_t>(c, config_.z_low_counts, config_.z_high_counts);
+}
+
+double PlannedRefocus::x_speed_mm_s() const {
+  return prerun_.x_counts_per_s / config_.calibration.x_counts_per_mm;
+}
+
+void PlannedRefocus::add_sample(const ScanObservation& obs) {
+  if (obs.laser.valid()) {
+    const SpotTarget t = spot_target(obs, prerun_, config_.calibration, sin_tilt_);
+    map_.add_valid(t.s_mm, t.z_counts);
+  } else {
+    map_.add_invalid(nominal_spot_mm(obs, prerun_, config_.calibration));
+  }
+}
+
+PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
+                                                std::optional<double> until_mm) const {
+  Horizon h;
+  const auto mapped = map_.mapped_until_mm();
+  if (!mapped) return h;
+  const double end_mm = until_mm ? std::min(*mapped, *until_mm) : *mapped;
+  const double v = x_speed_mm_s();
+  const double s0 = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  const double dt = config_.tick_period_s;
+  for (int i = 0;; ++i) {
+    const double t = i * dt;
+    const double s = s0 + v * t;
+    if (s > end_mm || t > kMaxHorizonS) break;
+    const auto z = map_.z_counts_at(s);
+    if (!z) break;
+    h.lines.push_back({t, focal_mm(*z)});
+    h.s_mm.push_back(s);
+  }
+  h.mapped_lines = h.lines.size();
+  if (h.lines.size() > 1) {
+    std::vector<double> f;
+    for (const auto& l : h.lines) f.push_back(l.surface_mm);
+    sharpen_steps(f, v * dt);
+    for (std::size_t i = 0; i < f.size(); ++i) h.lines[i].surface_mm = f[i];
+  }
+  // Beyond the map the surface is taken to stay at its last height, for as long as the longest
+  // move takes: otherwise a move longer than the lead (a big step at high speed, or under the
+  // vibration limit) never fits in a plan and is never started. Not up to a planned pause: X
+  // stands there.
+  if (!h.lines.empty() && !until_mm) {
+    const double last_mm = h.lines.back().surface_mm;
+    const double t_end = h.lines.back().t_s;
+    for (int i = 1; i * dt <= kTailS; ++i) {
+      h.lines.push_back({t_end + i * dt, last_mm});
+      h.s_mm.push_back(h.s_mm.back() + v * dt);
+    }
+  }
+  return h;
+}
+
+PlanStage PlannedRefocus::stage_from(double z0_mm) const {
+  const CalibrationBelief& cal = config_.calibration;
+  const double cpm = counts_per_mm();
+  PlanStage st;
+  st.z0_mm = z0_mm;
+  st.accel_mm_s2 =
+      cal.z_accel_counts_per_s2 > 0 ? cal.z_accel_counts_per_s2 / cpm : kFactoryAccelMmS2;
+  st.decel_mm_s2 =
+      cal.z_decel_counts_per_s2 > 0 ? cal.z_decel_counts_per_s2 / cpm : kFactoryDecelMmS2;
+  st.setting_min = config_.speed_setting_min;
+  st.speed_mm_s.reserve(speed_counts_per_s_.size());
+  for (double v : speed_counts_per_s_) st.speed_mm_s.push_back(v / cpm);
+  // Counts grow downwards: the high end of the travel is the lowest focal plane.
+  st.z_min_mm = focal_mm(static_cast<double>(config_.z_high_counts));
+  st.z_max_mm = focal_mm(static_cast<double>(config_.z_low_counts));
+  return st;
+}
+
+PlanParams PlannedRefocus::plan_params(double horizon_s, bool vibration_limit) const {
+  PlanParams p;
+  p.dof_mm = config_.dof_mm;
+  p.knot_period_s = kKnotTicks * config_.tick_period_s;
+  p.z_step_mm = kZStepMm;
+  p.first_move_s = config_.calibration.z_latency_s;
+  p.max_move_s = std::clamp(horizon_s, p.knot_period_s, kMaxMoveS);
+  p.no_vibration_artifacts = vibration_limit;
+  p.vibration_above_setting = config_.calibration.z_microstep_max_setting;
+  p.vibration_free_move_mm = kThesisFreeMoveMm * config_.max_vibration_px / kVisibleArtifactPx;
+  p.start_height_always_allowed = true;
+  p.move_cost_mm2 = kMoveCostMm2;
+  return p;
+}
+
+void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
+  warn_travel(obs, out);
+  if (obs.z_at_limit && !warned_limit_) {
+    warned_limit_ = true;
+    out.diagnostics.push_back(make_diagnostic(
+        "warning", obs.t, {{"z_counts", static_cast<double>(obs.z_counts)}},
+        "Z stage is at a travel end: focus cannot follow the surface further"));
+  }
+  if (!(prerun_.x_counts_per_s > 0)) return;
+  switch (mode_) {
+    case Mode::kMoving:
+      check_pause(obs, out);
+      if (mode_ != Mode::kMoving || !move_done(obs)) return;
+      mode_ = Mode::kFollowing;
+      [[fallthrough]];
+    case Mode::kFollowing:
+      check_pause(obs, out);
+      if (mode_ == Mode::kFollowing) follow(obs, out);
+      return;
+    case Mode::kStopping:
+      adjust_in_pause(obs, out);
+      return;
+    case Mode::kAdjusting:
+      if (!move_done(obs)) return;
+      out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
+      out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
+      out.diagnostics.push_back(make_diagnostic(
+          "pause", obs.t,
+          {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
+           {"edge_mm", *edge_mm_},
+           {"duration_s", to_seconds(obs.t - stop_sent_t_)}},
+          "X resumed after adjusting Z at a step"));
+      last_edge_mm_ = *edge_mm_;
+      edge_mm_.reset();
+      pause_at_mm_.reset();
+      mode_ = Mode::kFollowing;
+      return;
+  }
+}
+
+void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
+  if (obs.t < next_plan_t_) return;
+  Horizon h = horizon(obs, pause_at_mm_);
+  if (h.lines.size() < 2) return;
+  const PlanStage st = stage_from(focal_mm(static_cast<double>(obs.z_counts)));
+  PlanParams params = plan_params(h.lines.back().t_s, true);
+  ZPlan plan = plan_z_trajectory(h.lines, st, params);
+  if (pause_and_adjust_ && !pause_at_mm_ && plan.out_of_dof_lines > 0) {
+    if (const auto edge = edge_before(h, plan, st.z0_mm)) {
+      edge_mm_ = edge;
+      pause_at_mm_ = *edge - kPauseMarginMm;
+      out.diagnostics.push_back(make_diagnostic(
+          "pause_planned", obs.t, {{"edge_mm", *edge}, {"out_of_dof_lines", static_cast<double>(plan.out_of_dof_lines)}},
+          "a step ahead is higher than Z can follow while scanning: X will stop before it"));
+      h = horizon(obs, pause_at_mm_);
+      if (h.lines.size() < 2) return;
+      params = plan_params(h.lines.back().t_s, true);
+      plan = plan_z_trajectory(h.lines, st, params);
+    }
+  }
+  if (plan.out_of_dof_lines > 0 && config_.max_vibration_px < 1e9 &&
+      h.s_mm.front() > vibration_warned_until_mm_) {
+    const ZPlan free = plan_z_trajectory(h.lines, st, plan_params(h.lines.back().t_s, false));
+    if (free.out_of_dof_lines < plan.out_of_dof_lines) {
+      const double to_mm = h.s_mm[h.mapped_lines - 1];
+      vibration_warned_until_mm_ = to_mm;
+      out.diagnostics.push_back(make_diagnostic(
+          "warning", obs.t,
+          {{"x_from_mm", h.s_mm.front()}, {"x_to_mm", to_mm},
+           {"lines", static_cast<double>(plan.out_of_dof_lines - free.out_of_dof_lines)}},
+          format("the vibration limit (%.2f px) keeps Z too slow for the surface at x = %.1f-%.1f "
+                 "mm: more of it out of focus than without",
+                 config_.max_vibration_px, h.s_mm.front(), to_mm)));
+    }
+  }
+  // Plan again when the first move is due, and meanwhile often enough to see new steps early.
+  const double until_move_s =
+      plan.moves.empty() ? kReplanS : plan.moves.front().start_s - params.first_move_s;
+  if (until_move_s > 1e-9) {
+    next_plan_t_ = obs.t + duration_from_seconds(std::min(kReplanS, until_move_s) -
+                                                 0.5 * config_.tick_period_s);
+    return;
+  }
+  send_move(obs, plan.moves.front().setting, plan.moves.front().target_mm, out);
+}
+
+void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
+                               double target_focal_mm, Output& out) {
+  const std::int64_t target = counts_of(target_focal_mm);
+  if (target == obs.z_counts) return;
+  const double move_counts = static_cast<double>(target - obs.z_counts);
+  out.commands.push_back(set_speed(AxisId::kZ, setting));
+  out.commands.push_back(move_absolute(AxisId::kZ, target));
+  target_counts_ = target;
+  sent_t_ = obs.t;
+  seen_moving_ = false;
+  const PlanStage st = stage_from(0.0);
+  expected_move_s_ = MoveProfile::duration_s(
+      std::abs(move_counts) / counts_per_mm(),
+      st.speed_mm_s[static_cast<std::size_t>(setting - config_.speed_setting_min)], st.accel_mm_s2,
+      st.decel_mm_s2);
+  mode_ = mode_ == Mode::kStopping ? Mode::kAdjusting : Mode::kMoving;
+  out.diagnostics.push_back(make_diagnostic(
+      "refocus", obs.t,
+      {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
+       {"adjust_mm", -move_counts / prerun_.z_steps_per_mm},
+       {"speed_setting", static_cast<double>(setting)},
+       {"target_counts", static_cast<double>(target)}}));
+}
+
+bool PlannedRefocus::move_done(const ScanObservation& obs) {
+  if (obs.z_moving) {
+    seen_moving_ = true;
+    return false;
+  }
+  if (seen_moving_ || std::llabs(obs.z_counts - target_counts_) <= kArrivedCounts) return true;
+  // Never seen moving and not there: the stage ignored the command. Give up waiting after the
+  // move's own time and a margin, and plan again from where it is.
+  return to_seconds(obs.t - sent_t_) >
+         config_.calibration.z_latency_s + expected_move_s_ + 5 * config_.tick_period_s;
+}
+
+std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan& plan,
+                                                  double z0_mm) const {
+  // The plan's focal height, from the same closed-form moves the planner scored.
+  const PlanStage st = stage_from(z0_mm);
+  std::optional<double> first_miss_mm;
+  for (std::size_t i = 0; i < h.mapped_lines; ++i) {
+    const double f = planned_focal_mm(plan, st, h.lines[i].t_s);
+    if (std::abs(f - h.lines[i].surface_mm) > config_.dof_mm) {
+      first_miss_mm = h.s_mm[i];
+      break;
+    }
+  }
+  if (!first_miss_mm) return std::nullopt;
+  const double from = std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm);
+  const double to = std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm);
+  // The map on a fine grid, its steps sharpened: the edge is the largest single change.
+  std::vector<double> f;
+  for (double s = from; s <= to; s += kEdgeGridMm) {
+    const auto z = map_.z_counts_at(s);
+    if (!z) break;
+    f.push_back(focal_mm(*z));
+  }
+  sharpen_steps(f, kEdgeGridMm);
+  double best_jump = 0.0, best_s = from;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i) {
+    const double jump = std::abs(f[i + 1] - f[i]);
+    if (jump > best_jump) {
+      best_jump = jump;
+      best_s = from + static_cast<double>(i) * kEdgeGridMm;
+    }
+  }
+  // Only a step is worth a stop: on a slope too steep to follow, stopping gains nothing.
+  if (best_jump < config_.dof_mm || std::abs(best_s - last_edge_mm_) < kEdgeSearchMm) {
+    return std::nullopt;
+  }
+  return best_s;
+}
+
+void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
+  if (!pause_at_mm_ || mode_ == Mode::kStopping || mode_ == Mode::kAdjusting) return;
+  const double s = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  const double v = x_speed_mm_s();
+  const double run_on_mm = 0.5 * v * v / config_.calibration.x_decel_mm_s2;
+  const double lead_s = (*pause_at_mm_ - run_on_mm - s) / v - config_.calibration.z_latency_s;
+  if (lead_s > 1e-3) {
+    // Wake exactly when the stop must go out: ticks alone would leave up to one period of scan.
+    if (lead_s < config_.tick_period_s) out.wake_at = obs.t + duration_from_seconds(lead_s);
+    return;
+  }
+  out.commands.push_back(stop_axis(AxisId::kX));
+  stop_sent_t_ = obs.t;
+  out.diagnostics.push_back(
+      make_diagnostic("pause_start", obs.t, {{"x_mm", s}, {"edge_mm", *edge_mm_}},
+                      "X stopped before a step to adjust Z"));
+  // A Z move still running finishes first (adjust_in_pause waits for it).
+  if (mode_ == Mode::kMoving) seen_moving_ = seen_moving_ || obs.z_moving;
+  mode_ = Mode::kStopping;
+}
+
+void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
+  if (obs.x_moving || obs.z_moving) return;
+  if (to_seconds(obs.t - stop_sent_t_) < config_.calibration.z_latency_s) return;
+  std::vector<double> after;
+  for (double s = *edge_mm_ + kEdgeGridMm; s <= *edge_mm_ + kAfterEdgeMm; s += kEdgeGridMm) {
+    if (const auto z = map_.z_counts_at(s)) after.push_back(focal_mm(*z));
+  }
+  if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));
+  std::nth_element(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(after.size() / 2),
+                   after.end());
+  const double target = after[after.size() / 2];
+  const double distance_mm = std::abs(target - focal_mm(static_cast<double>(obs.z_counts)));
+  // The lines taken while X stands are not part of the scan, but the camera keeps rocking after a
+  // long full-step move: the vibration limit holds here too.
+  const double free_mm = kThesisFreeMoveMm * config_.max_vibration_px / kVisibleArtifactPx;
+  const std::int64_t setting =
+      distance_mm > free_mm
+          ? std::min(config_.speed_setting_max, config_.calibration.z_microstep_max_setting)
+          : config_.speed_setting_max;
+  send_move(obs, setting, target, out);
+  if (mode_ != Mode::kAdjusting) {  // already there: resume at once
+    mode_ = Mode::kAdjusting;
+    target_counts_ = obs.z_counts;
+    seen_moving_ = true;
+  }
+}
+
+void PlannedRefocus::warn_travel(const ScanObservation& obs, Output& out) {
+  const auto mapped = map_.mapped_until_mm();
+  if (!mapped) return;
+  const double lo = focal_mm(static_cast<double>(config_.z_high_counts)) - config_.dof_mm;
+  const double hi = focal_mm(static_cast<double>(config_.z_low_counts)) + config_.dof_mm;
+  const double s_now =
+      scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  double s = std::max(travel_checked_until_mm_ + kTravelCheckMm, s_now);
+  for (; s <= *mapped; s += kTravelCheckMm) {
+    const auto z = map_.z_counts_at(s);
+    if (!z) break;
+    const double f = focal_mm(*z);
+    const bool beyond = f < lo || f > hi;
+    if (beyond && !beyond_travel_) {
+      const double by_mm = f < lo ? lo - f : f - hi;
+      out.diagnostics.push_back(make_diagnostic(
+          "warning", obs.t, {{"x_mm", s}, {"beyond_mm", by_mm}},
+          format("the surface at x = %.1f mm is %.1f mm beyond the Z travel: focus is given up "
+                 "there (the camera reaches it in %.1f s)",
+                 s, by_mm, (s - s_now) / x_speed_mm_s())));
+      out.diagnostics.push_back(
+          make_diagnostic("focus_given_up", obs.t, {{"x_from_mm", s}}));
+    } else if (!beyond && beyond_travel_) {
+      out.diagnostics.push_back(
+          make_diagnostic("focus_regained", obs.t, {{"x_mm", s}}));
+    }
+    beyond_travel_ = beyond;
+    travel_checked_until_mm_ = s;
+  }
+}
+
+}  // namespace lf

@@ -1,0 +1,117 @@
+#include "lf/core/track_height_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lf {
+namespace {
+
+// Hampel's rule: 3 robust standard deviations, 1.4826 MAD (the MAD of a normal distribution).
+constexpr double kHampelSigmas = 3.0;
+constexpr double kMadToSigma = 1.4826;
+
+double median_of(std::vector<double>& v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  const double upper = *mid;
+  if (v.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(v.begin(), mid);
+  return 0.5 * (lower + upper);
+}
+
+}  // namespace
+
+void TrackHeightMap::add_valid(double s_mm, double z_counts) {
+  const auto at = std::upper_bound(valid_.begin(), valid_.end(), s_mm,
+                                   [](double s, const Reading& r) { return s < r.s_mm; });
+  valid_.insert(at, Reading{s_mm, z_counts});
+  max_s_mm_ = any_ ? std::max(max_s_mm_, s_mm) : s_mm;
+  any_ = true;
+}
+
+void TrackHeightMap::add_invalid(double s_mm) {
+  invalid_s_.insert(std::upper_bound(invalid_s_.begin(), invalid_s_.end(), s_mm), s_mm);
+  max_s_mm_ = any_ ? std::max(max_s_mm_, s_mm) : s_mm;
+  any_ = true;
+}
+
+std::optional<double> TrackHeightMap::mapped_until_mm() const {
+  if (valid_.empty()) return std::nullopt;
+  return max_s_mm_ - params_.half_window_mm;
+}
+
+std::optional<double> TrackHeightMap::robust_median(double s_mm) const {
+  const auto lo = std::lower_bound(
+      valid_.begin(), valid_.end(), s_mm - params_.half_window_mm,
+      [](const Reading& r, double s) { return r.s_mm < s; });
+  std::vector<double> z;
+  for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + params_.half_window_mm; ++it) {
+    z.push_back(it->z_counts);
+  }
+  if (z.empty()) return std::nullopt;
+  std::vector<double> work = z;
+  const double m = median_of(work);
+  std::vector<double> deviations(z.size());
+  for (std::size_t i = 0; i < z.size(); ++i) deviations[i] = std::abs(z[i] - m);
+  work = deviations;
+  const double mad = median_of(work);
+  const double limit = kHampelSigmas * std::max(kMadToSigma * mad, params_.min_deviation_counts);
+  std::vector<double> kept;
+  kept.reserve(z.size());
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (deviations[i] <= limit) kept.push_back(z[i]);
+  }
+  return median_of(kept);  // never empty: the median's own readings are within any limit
+}
+
+std::pair<const TrackHeightMap::Reading*, const TrackHeightMap::Reading*>
+TrackHeightMap::neighbours(double s_mm) const {
+  const auto after = std::upper_bound(valid_.begin(), valid_.end(), s_mm,
+                                      [](double s, const Reading& r) { return s < r.s_mm; });
+  const Reading* left = after == valid_.begin() ? nullptr : &*(after - 1);
+  const Reading* right = after == valid_.end() ? nullptr : &*after;
+  return {left, right};
+}
+
+std::optional<double> TrackHeightMap::z_counts_at(double s_mm) const {
+  const auto until = mapped_until_mm();
+  if (!until || s_mm > *until) return std::nullopt;
+  if (auto m = robust_median(s_mm)) return m;
+  const auto [left, right] = neighbours(s_mm);
+  if (!left) return robust_median(right->s_mm);  // before the first reading: its height
+  const double left_z = *robust_median(left->s_mm);
+  if (!right || right->s_mm - left->s_mm > params_.bridge_mm) return left_z;  // a gap: hold
+  const double right_z = *robust_median(right->s_mm);
+  const auto first_invalid = std::upper_bound(invalid_s_.begin(), invalid_s_.end(), left->s_mm);
+  if (first_invalid == invalid_s_.end() || *first_invalid >= right->s_mm) {
+    // No reading at all fell here: the beam, leaning back towards the camera, passed over this
+    // stretch because something higher ahead (a step up) hid it. What it hid lies below the
+    // beam: the lower side's height (Z counts grow downwards), up to the higher side's edge.
+    return std::max(left_z, right_z);
+  }
+  const double f = (s_mm - left->s_mm) / (right->s_mm - left->s_mm);
+  return left_z + f * (right_z - left_z);
+}
+
+bool TrackHeightMap::in_gap(double s_mm) const {
+  if (!any_ || s_mm > max_s_mm_ || robust_median(s_mm)) return false;
+  const auto [left, right] = neighbours(s_mm);
+  if (!left) return false;
+  const double right_s = right ? right->s_mm : max_s_mm_;
+  return right_s - left->s_mm > params_.bridge_mm;
+}
+
+std::vector<MapGap> TrackHeightMap::gaps() const {
+  std::vector<MapGap> out;
+  for (std::size_t i = 1; i < valid_.size(); ++i) {
+    if (valid_[i].s_mm - valid_[i - 1].s_mm > params_.bridge_mm) {
+      out.push_back({valid_[i - 1].s_mm, valid_[i].s_mm});
+    }
+  }
+  if (!valid_.empty() && max_s_mm_ - valid_.back().s_mm > params_.bridge_mm) {
+    out.push_back({valid_.back().s_mm, max_s_mm_});
+  }
+  return out;
+}
+
+}  // namespace lf

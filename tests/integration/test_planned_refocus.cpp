@@ -1,0 +1,83 @@
+// The planned policies through the whole twin: against the thesis method on a slope, pausing at
+// steps, staying inside the Z travel with a warning ahead of time.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "lf/core/controller_config.h"
+#include "sim_run.h"
+
+namespace lf {
+namespace {
+
+TEST(PlannedRefocus, TracksTheArmSlopeWithLessDefocusThanTheThesisMethod) {
+  // The thesis method's fixed-period sawtooth leaves 0.15-0.5 mm RMS on a smooth slope; a planned
+  // trajectory follows it within the depth of field and with less RMS.
+  const auto thesis = test::simulate("arm.yaml", FocusPolicy::kThesis);
+  const auto planned = test::simulate("arm.yaml", FocusPolicy::kPlanned);
+  EXPECT_DOUBLE_EQ(planned.metrics.in_dof_track, 1.0);
+  EXPECT_LT(planned.metrics.rms_defocus_mm, 0.75 * thesis.metrics.rms_defocus_mm);
+  EXPECT_EQ(planned.metrics.artifact_lines, 0);
+}
+
+TEST(PlannedRefocus, PauseAndAdjustStopsXAtTheLegoStepsAndMarksTheLines) {
+  const auto planned = test::simulate("lego.yaml", FocusPolicy::kPlanned);
+  sim::SimParams params;
+  const sim::Scene scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
+  ControllerConfig controller;
+  controller.policy = FocusPolicy::kPauseAndAdjust;
+  const auto paused = sim::run_scan(scene, controller, sim::RigConfig{}, params, true);
+  int pauses = 0;
+  double pause_s = 0.0;
+  for (const auto& d : paused.result.diagnostics) {
+    if (d.name != "pause") continue;
+    ++pauses;
+    pause_s += *d.value("duration_s");
+    EXPECT_GT(*d.value("duration_s"), 0.0);
+  }
+  EXPECT_GE(pauses, 2);  // at least the step up to 18 mm and the drop
+  EXPECT_DOUBLE_EQ(paused.metrics.pause_time_s, pause_s);
+  // Every line taken while X stood is marked and left out of the figures.
+  std::int64_t marked = 0;
+  for (const auto& l : paused.lines) marked += l.paused;
+  EXPECT_GT(marked, 0);
+  EXPECT_EQ(paused.metrics.paused_lines, marked);
+  EXPECT_EQ(paused.metrics.lines + marked, static_cast<std::int64_t>(paused.lines.size()));
+  EXPECT_GT(paused.metrics.in_dof_track, planned.metrics.in_dof_track);
+  EXPECT_GT(paused.result.sim_time_s, planned.result.sim_time_s);  // the pauses cost time
+}
+
+TEST(PlannedRefocus, WarnsBeforeTheSurfaceLeavesTheZTravelAndNeverCommandsBeyondIt) {
+  // 10 mm of travel above the start: lego's 18 mm top is out of reach of the 2.5 mm DOF.
+  ControllerConfig controller;
+  controller.z_low_counts = 1000000 - 10 * 1561;
+  // The twin's beam tilt, as the tilt calibration finds it: readings are placed where the spot was.
+  controller.calibration.laser_tilt_deg = 15.0;
+  const auto run = test::simulate("lego.yaml", FocusPolicy::kPlanned, false, 1, {}, controller);
+  const Diagnostic* warning = nullptr;
+  for (const auto& d : run.result.diagnostics) {
+    if (d.name == "warning" && d.value("beyond_mm")) {
+      warning = &d;
+      break;
+    }
+  }
+  ASSERT_NE(warning, nullptr);
+  const double at_mm = *warning->value("x_mm");
+  // The top of the second step starts near x = 35 mm; the warning names a place there...
+  EXPECT_NEAR(at_mm, 35.0, 2.0);
+  // ... and comes while the camera line is still well before it (the laser maps 13.65 mm ahead).
+  double camera_mm_then = 0.0;
+  for (const auto& r : run.result.diagnostics) {
+    if (r.name == "refocus" && *r.value("t_s") <= *warning->value("t_s")) {
+      camera_mm_then = *r.value("x_mm");
+    }
+  }
+  EXPECT_LT(camera_mm_then, at_mm - 5.0);
+  for (const auto& d : run.result.diagnostics) {
+    if (d.name == "refocus") EXPECT_GE(*d.value("target_counts"), controller.z_low_counts);
+  }
+}
+
+}  // namespace
+}  // namespace lf
