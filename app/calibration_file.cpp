@@ -12,6 +12,7 @@
 
 #include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
+#include "yaml_file.h"
 
 namespace lf::app {
 namespace {
@@ -20,9 +21,7 @@ namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const std::string& path, const YAML::Node& at, const std::string& key,
                        const std::string& problem) {
-  const int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
-  throw InputError(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                   (key.empty() ? std::string() : key + ": ") + problem);
+  app::fail(path, line_of(at), key, problem);
 }
 
 class EntryReader {
@@ -151,16 +150,7 @@ std::string default_calibration_path() {
 }
 
 CalibrationFile read_calibration_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the calibration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_file(path, "the calibration file");
   CalibrationFile f;
   if (root.IsNull()) return f;
   if (!root.IsMap()) fail(path, root, "", "expected a mapping of calibrations");

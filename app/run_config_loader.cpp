@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lf/core/input_error.h"
+#include "yaml_file.h"
 
 namespace lf::app {
 namespace {
@@ -18,14 +19,6 @@ struct Leaf {
   std::string value;  ///< the scalar's text
   int line = 0;       ///< 1-based
 };
-
-int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
-[[noreturn]] void fail(const std::string& file, int line, const std::string& key,
-                       const std::string& problem) {
-  throw InputError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                   (key.empty() ? std::string() : key + ": ") + problem);
-}
 
 void collect_leaves(const std::string& file, const YAML::Node& map, const std::string& prefix,
                     std::vector<Leaf>& leaves) {
@@ -47,16 +40,7 @@ void collect_leaves(const std::string& file, const YAML::Node& map, const std::s
 }  // namespace
 
 RunConfig load_run_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the run config");
-  std::ostringstream text;
-  text << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    fail(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_file(path, "the run config");
   if (!root.IsMap()) fail(path, 0, "", "expected a mapping of config keys");
 
   std::vector<Leaf> leaves;

@@ -21,9 +21,8 @@
 #include "oracle_config.h"
 #include "plot_scripts.h"
 #include "progress_bar.h"
-#include "calibration_file.h"
-#include "run_calibration.h"
 #include "run_config.h"
+#include "run_options.h"
 #include "run_folder.h"
 #include "run_writer.h"
 
@@ -35,14 +34,7 @@ namespace {
 constexpr int kDefaultRunBands = 40;
 
 struct ScanOptions {
-  std::optional<std::string> scene_path;
-  std::string controller = "thesis";
-  std::string speed = "normal";
-  std::optional<std::uint64_t> seed;
-  std::vector<std::string> settings;
-  std::optional<std::string> calibration;
-  std::optional<std::string> out_dir;
-  bool no_cube = false;
+  RunOptions run;
   bool plots = false;
   bool no_vibration_artifacts = false;
   bool initial_focus = false;
@@ -58,20 +50,7 @@ ScanOptions parse(const std::vector<std::string>& args) {
       o.help = true;
     } else if (a == "--help-keys") {
       o.help_keys = true;
-    } else if (a == "--controller") {
-      o.controller = need_value(args, i);
-    } else if (a == "--speed") {
-      o.speed = need_value(args, i);
-    } else if (a == "--seed") {
-      o.seed = parse_seed(need_value(args, i));
-    } else if (a == "--set") {
-      o.settings.push_back(need_value(args, i));
-    } else if (a == "--calibration") {
-      o.calibration = need_value(args, i);
-    } else if (a == "--out") {
-      o.out_dir = need_value(args, i);
-    } else if (a == "--no-cube") {
-      o.no_cube = true;
+    } else if (take_run_option(args, i, o.run)) {
     } else if (a == "--plots") {
       o.plots = true;
     } else if (a == "--no-vibration-artifacts") {
@@ -80,8 +59,8 @@ ScanOptions parse(const std::vector<std::string>& args) {
       o.initial_focus = true;
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option " + a + " (see 'linefocus scan --help')");
-    } else if (!o.scene_path) {
-      o.scene_path = a;
+    } else if (!o.run.scene_path) {
+      o.run.scene_path = a;
     } else {
       throw InputError("unexpected argument " + a + ": scan takes one scene file");
     }
@@ -169,44 +148,37 @@ int run_scan_command(const std::vector<std::string>& args) {
 
   // Validate everything before any file is written. The oracle is not a controller policy: the
   // controller runs `none` and the oracle drives Z (lf/sim/oracle_driver.h).
-  const bool oracle = opt.controller == "oracle";
-  cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(opt.controller);
+  const bool oracle = opt.run.controller == "oracle";
+  cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(opt.run.controller);
   if (opt.no_vibration_artifacts && !oracle) {
     throw InputError("--no-vibration-artifacts applies to --controller oracle only");
   }
-  apply_speed_preset(cfg, opt.speed);
+  apply_speed_preset(cfg, opt.run.speed);
   sim::Scene scene;
-  const bool embedded = !opt.scene_path;
+  const bool embedded = !opt.run.scene_path;
   if (embedded) {
     scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
     scene.name = "lego";
     cfg.scene_path = "(embedded) scenes/lego.yaml";
     cfg.rig.camera.bands = kDefaultRunBands;
   } else {
-    scene = sim::load_scene(*opt.scene_path);
-    cfg.scene_path = *opt.scene_path;
+    scene = sim::load_scene(*opt.run.scene_path);
+    cfg.scene_path = *opt.run.scene_path;
   }
   cfg.controller.scan_length_mm = scene.scan_length_mm;
-  if (opt.seed) cfg.sim.seed = *opt.seed;
-  for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
-  // The calibration's values replace the thesis's beliefs; --set still wins. thesis-compat is the
-  // thesis's code with the thesis's values.
-  std::vector<std::string> calibration_warnings;
-  if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
-    calibration_warnings = load_run_calibration(
-        cfg, opt.calibration ? *opt.calibration : default_calibration_path(), opt.settings);
-  }
+  // The calibration's values replace the thesis's beliefs; --set still wins.
+  const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
   if (cfg.rig.camera.wavelength_max_nm <= cfg.rig.camera.wavelength_min_nm) {
     throw InputError("camera.wavelength_max_nm must be above camera.wavelength_min_nm");
   }
-  cfg.sim.render_cube = !opt.no_cube;
+  cfg.sim.render_cube = !opt.run.no_cube;
   if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(scene, cfg);
 
   const std::string controller_name =
       oracle ? "oracle" : std::string(to_string(cfg.controller.policy));
   const std::string run_name =
       scene.name + "-" + controller_name + "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
-  const std::filesystem::path out = opt.out_dir ? *opt.out_dir : "runs/" + run_name;
+  const std::filesystem::path out = opt.run.out_dir ? *opt.run.out_dir : "runs/" + run_name;
   if (embedded && cfg.sim.render_cube) {
     std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
               << "to stay small; --set camera.bands=160 gives the full cube\n";

@@ -82,7 +82,7 @@ class EmulatedRig::WorldStage final : public hw::StageWorld {
 void EmulatedRig::WorldCamera::command(const CameraCommand& command, Time /*now*/) {
   std::lock_guard lock(rig_.mutex_);
   if (command.kind == CameraCommand::Kind::kStart) {
-    rig_.world_.start_capture();
+    rig_.world_.start_capture(rig_.world_.time_s());
   } else {
     rig_.world_.stop_capture();
   }

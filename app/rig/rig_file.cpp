@@ -10,17 +10,10 @@
 
 #include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
+#include "yaml_file.h"
 
 namespace lf::app {
 namespace {
-
-int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
-[[noreturn]] void fail(const std::string& file, int line, const std::string& key,
-                       const std::string& problem) {
-  throw InputError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                   (key.empty() ? std::string() : key + ": ") + problem);
-}
 
 /// Setters by dotted key; each parses the scalar and throws a plain message on a bad value.
 using Setter = std::function<void(const std::string&)>;
@@ -150,16 +143,7 @@ RigFile RigFile::thesis_defaults() {
 }
 
 RigFile load_rig_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the rig file");
-  std::ostringstream content;
-  content << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(content.str());
-  } catch (const YAML::Exception& e) {
-    fail(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_file(path, "the rig file");
   if (!root.IsMap()) fail(path, 0, "", "expected a mapping (laser, x, z, z_safe_range, watchdog)");
   RigFile r = RigFile::thesis_defaults();
   r.path = path;

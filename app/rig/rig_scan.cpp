@@ -5,7 +5,6 @@
 #include <iostream>
 #include <optional>
 
-#include "calibration_file.h"
 #include "cli_args.h"
 #include "emulated_rig.h"
 #include "embedded_scene.h"
@@ -17,8 +16,8 @@
 #include "lf/sim/line_quality_probe.h"
 #include "rig_command.h"
 #include "rig_devices.h"
-#include "run_calibration.h"
 #include "run_config.h"
+#include "run_options.h"
 #include "run_folder.h"
 #include "run_writer.h"
 
@@ -26,33 +25,24 @@ namespace lf::app {
 namespace {
 
 struct RigScanOptions {
-  std::optional<std::string> scene_path;
-  std::string controller = "thesis";
-  std::string speed = "normal";
-  std::optional<std::uint64_t> seed;
-  std::vector<std::string> settings;
-  std::optional<std::string> calibration;
-  std::optional<std::string> out_dir;
+  RunOptions run;
   std::optional<std::string> fault;
-  bool no_cube = false;
 };
 
 RigScanOptions parse(const std::vector<std::string>& args) {
   RigScanOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--controller") o.controller = need_value(args, i);
-    else if (a == "--speed") o.speed = need_value(args, i);
-    else if (a == "--seed") o.seed = parse_seed(need_value(args, i));
-    else if (a == "--set") o.settings.push_back(need_value(args, i));
-    else if (a == "--calibration") o.calibration = need_value(args, i);
-    else if (a == "--out") o.out_dir = need_value(args, i);
-    else if (a == "--fault") o.fault = need_value(args, i);
-    else if (a == "--no-cube") o.no_cube = true;
-    else if (!a.empty() && a[0] == '-') {
+    if (take_run_option(args, i, o.run)) continue;
+    if (a == "--fault") {
+      o.fault = need_value(args, i);
+    } else if (!a.empty() && a[0] == '-') {
       throw InputError("unknown option " + a + " (see 'linefocus rig --help')");
-    } else if (!o.scene_path) o.scene_path = a;
-    else throw InputError("unexpected argument " + a + ": rig scan takes one scene file");
+    } else if (!o.run.scene_path) {
+      o.run.scene_path = a;
+    } else {
+      throw InputError("unexpected argument " + a + ": rig scan takes one scene file");
+    }
   }
   return o;
 }
@@ -73,12 +63,12 @@ std::string end_name(hw::RealtimeResult::End e) {
 int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>& args) {
   const RigScanOptions opt = parse(args);
   RunConfig cfg;
-  if (opt.controller == "oracle") {
+  if (opt.run.controller == "oracle") {
     throw InputError("--controller oracle needs the simulator's ground truth: use 'linefocus scan'");
   }
-  cfg.controller.policy = parse_focus_policy(opt.controller);
-  apply_speed_preset(cfg, opt.speed);
-  if (!global.emulate && opt.scene_path) {
+  cfg.controller.policy = parse_focus_policy(opt.run.controller);
+  apply_speed_preset(cfg, opt.run.speed);
+  if (!global.emulate && opt.run.scene_path) {
     throw InputError("a scene file needs --emulate: on real ports the object is on the table");
   }
   if (!global.emulate && opt.fault) throw InputError("--fault needs --emulate");
@@ -91,9 +81,9 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   sim::Scene scene;
   std::string scene_name = "hw";
   if (global.emulate) {
-    if (opt.scene_path) {
-      scene = sim::load_scene(*opt.scene_path);
-      cfg.scene_path = *opt.scene_path;
+    if (opt.run.scene_path) {
+      scene = sim::load_scene(*opt.run.scene_path);
+      cfg.scene_path = *opt.run.scene_path;
     } else {
       scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
       scene.name = "lego";
@@ -104,21 +94,15 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   } else {
     cfg.scene_path = "(real rig)";
   }
-  if (opt.seed) cfg.sim.seed = *opt.seed;
-  for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
-  std::vector<std::string> calibration_warnings;
-  if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
-    calibration_warnings = load_run_calibration(
-        cfg, opt.calibration ? *opt.calibration : default_calibration_path(), opt.settings);
-  }
+  const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
   // Only the emulated world has a camera (the twin's); real cameras are not driven yet.
-  cfg.sim.render_cube = global.emulate && !opt.no_cube;
+  cfg.sim.render_cube = global.emulate && !opt.run.no_cube;
   for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
 
   const std::string controller_name(to_string(cfg.controller.policy));
   const std::string run_name = "rig-" + std::string(global.emulate ? "emulated-" : "") +
                                scene_name + "-" + controller_name + "-" + cfg.speed;
-  RunFolder folder(opt.out_dir ? std::filesystem::path(*opt.out_dir)
+  RunFolder folder(opt.run.out_dir ? std::filesystem::path(*opt.run.out_dir)
                                : std::filesystem::path("runs/" + run_name));
   {
     // config.yaml stays what `linefocus replay` reads back; the rig's side goes next to it.

@@ -7,8 +7,8 @@
 namespace lf::sim {
 namespace {
 
-// The same independent streams as SimHarness (1 laser, 2 camera), so a twin world and a
-// simulated run with the same seed draw the same kind of noise.
+// Independent random streams per model (1 laser, 2 camera; SimHarness's timing is 3), so that
+// rendering a cube or not does not change the laser noise a run sees.
 std::mt19937_64 stream(std::uint64_t seed, std::uint64_t id) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                     static_cast<std::uint32_t>(id)};
@@ -40,13 +40,13 @@ TwinWorld::TwinWorld(const Scene& scene, const RigConfig& rig, const SimParams& 
 }
 
 void TwinWorld::advance_to(double t_s) {
-  while (t_s_ + sim_.dt_s <= t_s) step(sim_.dt_s);
+  while (static_cast<double>(steps_ + 1) * sim_.dt_s <= t_s) step();
 }
 
-void TwinWorld::start_capture() {
+void TwinWorld::start_capture(double t_s) {
   if (capturing_) return;
   capturing_ = true;
-  capture_start_s_ = t_s_;
+  capture_start_s_ = t_s;
   capture_start_x_mm_ = x_fov_mm();
   next_frame_ = 0;
 }
@@ -57,23 +57,25 @@ double TwinWorld::scanned_mm() const {
   return capturing_ || lines_ > 0 ? x_fov_mm() - capture_start_x_mm_ : 0.0;
 }
 
-void TwinWorld::step(double dt_s) {
-  t_s_ += dt_s;
-  x_.advance(dt_s);
-  z_.advance(dt_s);
-  laser_.advance_to(time_from_seconds(t_s_), x_fov_mm(), z_focal_mm(), laser_rng_);
-  vibration_.advance(dt_s, z_.acceleration_mm_s2(), z_.velocity_mm_s(),
+void TwinWorld::step() {
+  ++steps_;
+  const double t_s = time_s();
+  x_.advance(sim_.dt_s);
+  z_.advance(sim_.dt_s);
+  laser_.advance_to(now(), x_fov_mm(), z_focal_mm(), laser_rng_);
+  vibration_.advance(sim_.dt_s, z_.acceleration_mm_s2(), z_.velocity_mm_s(),
                      z_.moving() && z_.full_step_mode());
   if (!capturing_) return;
   max_z_speed_mm_s_ = std::max(max_z_speed_mm_s_, std::abs(z_.velocity_mm_s()));
-  while (capture_start_s_ + static_cast<double>(next_frame_) * rig_.camera.frame_period_s <=
-         t_s_) {
+  while (capture_start_s_ + static_cast<double>(next_frame_) * rig_.camera.frame_period_s <= t_s) {
     capture_line();
   }
 }
 
-// The line as SimHarness takes it (sim_harness.cpp): the same ground truth, from the true state.
 void TwinWorld::capture_line() {
+  // The camera looks where its line of sight points: shifted along the scan by vibration. It sits
+  // focus_distance above its focal plane: an object nearer than that is seen with a smaller
+  // footprint; the X motion during the exposure smears the line.
   const double x_world = x_fov_mm() + vibration_.offset_mm();
   const double z_focal = z_focal_mm();
   const double track_height = scene_.height_mm(x_world, scene_.track_y_mm);
@@ -83,7 +85,7 @@ void TwinWorld::capture_line() {
   renderer_.surface_heights(x_world, surface_);
   LineRecord rec;
   rec.line = next_frame_++;
-  rec.t_s = t_s_;
+  rec.t_s = time_s();
   rec.x_mm = x_fov_mm() - scene_.scan_start_x_mm;
   rec.z_focal_mm = z_focal;
   rec.surface_mm = surface_[static_cast<std::size_t>(renderer_.track_pixel())];
@@ -101,6 +103,7 @@ void TwinWorld::capture_line() {
   rec.laser_mm = laser_now.valid() ? laser_now.distance_mm : std::nan("");
   rec.laser_true_mm = laser_.centre_distance_mm(x_fov_mm(), z_focal).value_or(std::nan(""));
   rec.z_stage_mm = z_focal - z_focal_start_mm_;
+  rec.paused = !x_.moving() && x_fov_mm() != capture_start_x_mm_;
   if (sim_.render_cube) renderer_.render(x_world, z_focal, surface_, camera_rng_, bil_);
   if (lines_sink_) lines_sink_->on_line(rec, bil_);
   ++lines_;

@@ -67,8 +67,16 @@ PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResul
       pause_and_adjust_(pause_and_adjust),
       sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)),
       map_(TrackMapParams{}) {
-  const ZMotionModel motion = config.calibration.z_motion();
-  const VelocityLaw law{config.calibration.z_velocity_a, config.calibration.z_velocity_b};
+  // The calibrated Z stage in focal-plane mm (the pre-run's counts per mm are final by now).
+  const CalibrationBelief& cal = config.calibration;
+  const double cpm = counts_per_mm();
+  stage_.accel_mm_s2 = cal.z_accel_counts_per_s2 > 0 ? cal.z_accel_counts_per_s2 / cpm
+                                                     : kFactoryAccelMmS2;
+  stage_.decel_mm_s2 = cal.z_decel_counts_per_s2 > 0 ? cal.z_decel_counts_per_s2 / cpm
+                                                     : kFactoryDecelMmS2;
+  stage_.setting_min = config.speed_setting_min;
+  const ZMotionModel motion = cal.z_motion();
+  const VelocityLaw law{cal.z_velocity_a, cal.z_velocity_b};
   double fastest = 0.0;
   for (std::int64_t s = config.speed_setting_min; s <= config.speed_setting_max; ++s) {
     // Without a calibrated motion model the thesis's velocity law (setting = a + b v) gives it.
@@ -77,8 +85,11 @@ PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResul
     // The planner needs speeds that do not fall with the setting: a slower setting above a faster
     // one is never the better choice, so it is planned as the faster one's speed.
     fastest = std::max(fastest, v);
-    speed_counts_per_s_.push_back(fastest);
+    stage_.speed_mm_s.push_back(fastest / cpm);
   }
+  // Counts grow downwards: the high end of the travel is the lowest focal plane.
+  stage_.z_min_mm = focal_mm(static_cast<double>(config.z_high_counts));
+  stage_.z_max_mm = focal_mm(static_cast<double>(config.z_low_counts));
 }
 
 double PlannedRefocus::counts_per_mm() const {
@@ -151,20 +162,8 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
 }
 
 PlanStage PlannedRefocus::stage_from(double z0_mm) const {
-  const CalibrationBelief& cal = config_.calibration;
-  const double cpm = counts_per_mm();
-  PlanStage st;
+  PlanStage st = stage_;
   st.z0_mm = z0_mm;
-  st.accel_mm_s2 =
-      cal.z_accel_counts_per_s2 > 0 ? cal.z_accel_counts_per_s2 / cpm : kFactoryAccelMmS2;
-  st.decel_mm_s2 =
-      cal.z_decel_counts_per_s2 > 0 ? cal.z_decel_counts_per_s2 / cpm : kFactoryDecelMmS2;
-  st.setting_min = config_.speed_setting_min;
-  st.speed_mm_s.reserve(speed_counts_per_s_.size());
-  for (double v : speed_counts_per_s_) st.speed_mm_s.push_back(v / cpm);
-  // Counts grow downwards: the high end of the travel is the lowest focal plane.
-  st.z_min_mm = focal_mm(static_cast<double>(config_.z_high_counts));
-  st.z_max_mm = focal_mm(static_cast<double>(config_.z_low_counts));
   return st;
 }
 
@@ -279,11 +278,10 @@ void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
   target_counts_ = target;
   sent_t_ = obs.t;
   seen_moving_ = false;
-  const PlanStage st = stage_from(0.0);
   expected_move_s_ = MoveProfile::duration_s(
       std::abs(move_counts) / counts_per_mm(),
-      st.speed_mm_s[static_cast<std::size_t>(setting - config_.speed_setting_min)], st.accel_mm_s2,
-      st.decel_mm_s2);
+      stage_.speed_mm_s[static_cast<std::size_t>(setting - config_.speed_setting_min)],
+      stage_.accel_mm_s2, stage_.decel_mm_s2);
   mode_ = mode_ == Mode::kStopping ? Mode::kAdjusting : Mode::kMoving;
   out.diagnostics.push_back(make_diagnostic(
       "refocus", obs.t,

@@ -41,8 +41,6 @@ class PlannedRefocus final : public RefocusPolicy {
   void add_sample(const ScanObservation& obs) override;
   void refocus(const ScanObservation& obs, Output& out) override;
 
-  const TrackHeightMap& map() const { return map_; }
-
  private:
   enum class Mode { kFollowing, kMoving, kStopping, kAdjusting };
   struct Horizon {
@@ -74,7 +72,7 @@ class PlannedRefocus final : public RefocusPolicy {
   bool pause_and_adjust_;
   double sin_tilt_;
   TrackHeightMap map_;
-  std::vector<double> speed_counts_per_s_;  ///< settings speed_setting_min..max, non-decreasing
+  PlanStage stage_;  ///< the calibrated Z stage; speeds of settings min..max, non-decreasing
 
   Mode mode_ = Mode::kFollowing;
   Time next_plan_t_{};

@@ -1,0 +1,39 @@
+#include "run_options.h"
+
+#include "calibration_file.h"
+#include "cli_args.h"
+#include "run_calibration.h"
+
+namespace lf::app {
+
+bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOptions& o) {
+  const std::string& a = args[i];
+  if (a == "--controller") {
+    o.controller = need_value(args, i);
+  } else if (a == "--speed") {
+    o.speed = need_value(args, i);
+  } else if (a == "--seed") {
+    o.seed = parse_seed(need_value(args, i));
+  } else if (a == "--set") {
+    o.settings.push_back(need_value(args, i));
+  } else if (a == "--calibration") {
+    o.calibration = need_value(args, i);
+  } else if (a == "--out") {
+    o.out_dir = need_value(args, i);
+  } else if (a == "--no-cube") {
+    o.no_cube = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg) {
+  if (o.seed) cfg.sim.seed = *o.seed;
+  for (const auto& s : o.settings) apply_setting(cfg, s, "--set");
+  if (cfg.controller.policy == FocusPolicy::kThesisCompat) return {};
+  return load_run_calibration(cfg, o.calibration ? *o.calibration : default_calibration_path(),
+                              o.settings);
+}
+
+}  // namespace lf::app

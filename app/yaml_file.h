@@ -1,0 +1,21 @@
+#pragma once
+// Reading the program's own YAML files (run configs, calibration files, rig files) with errors
+// that name the file, the line and the key, as every file the program reads does.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace lf::app {
+
+/// 1-based line of a node in its file; 0 when unknown.
+int line_of(const YAML::Node& node);
+
+/// Throws lf::InputError "file:line: key: problem" (the line and key left out when 0 / empty).
+[[noreturn]] void fail(const std::string& file, int line, const std::string& key,
+                       const std::string& problem);
+
+/// The parsed document; what ("the run config", ...) names the file in the error when it cannot
+/// be opened. Malformed YAML is an error naming the line.
+YAML::Node load_yaml_file(const std::string& path, const std::string& what);
+
+}  // namespace lf::app
