@@ -138,6 +138,15 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
                "depth of field the planned policies keep the surface in (+-)"});
   k.push_back({"controller.max_vibration_px", &c.max_vibration_px, 0, 1e12, false,
                "planned policies: largest camera shake a move may cause"});
+  k.push_back({"controller.vibration.frequency_hz", &c.vibration.frequency_hz, 0.1, 1000, false,
+               "believed camera rocking mode (the planned policies' forecast)"});
+  k.push_back({"controller.vibration.damping", &c.vibration.damping, 1e-4, 2, false, ""});
+  k.push_back({"controller.vibration.accel_gain", &c.vibration.accel_gain, 0, 1e4, false, ""});
+  k.push_back({"controller.vibration.ripple_gain", &c.vibration.ripple_gain, 0, 1e4, false, ""});
+  k.push_back({"controller.vibration.ripple_speed_mm_s", &c.vibration.ripple_speed_mm_s, 0, 100,
+               false, ""});
+  k.push_back({"controller.camera_gsd_mm", &c.camera_gsd_mm, 0, 100, true,
+               "believed camera pixel at the object (shake in pixels)"});
   auto& cal = c.calibration;
   k.push_back({"calibration.x_counts_per_mm", &cal.x_counts_per_mm, 0, 1e6, true,
                "believed X counts per mm"});

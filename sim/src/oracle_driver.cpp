@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "lf/sim/line_defocus.h"
-#include "lf/sim/vibration_model.h"
+#include "lf/core/vibration_model.h"
 
 namespace lf::sim {
 namespace {

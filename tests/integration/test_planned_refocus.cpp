@@ -75,7 +75,9 @@ TEST(PlannedRefocus, WarnsBeforeTheSurfaceLeavesTheZTravelAndNeverCommandsBeyond
   }
   EXPECT_LT(camera_mm_then, at_mm - 5.0);
   for (const auto& d : run.result.diagnostics) {
-    if (d.name == "refocus") EXPECT_GE(*d.value("target_counts"), controller.z_low_counts);
+    if (d.name == "refocus") {
+      EXPECT_GE(*d.value("target_counts"), controller.z_low_counts);
+    }
   }
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "lf/sim/vibration_model.h"
+#include "lf/core/vibration_model.h"
 
 namespace lf::sim {
 namespace {

@@ -33,12 +33,15 @@ constexpr double kMaxHorizonS = 10.0;
 constexpr double kPauseMarginMm = 0.05;
 constexpr double kEdgeSearchMm = 3.0;
 constexpr double kEdgeGridMm = 0.05;
+constexpr double kRampMm = 6.0;  // the widest ramp a step becomes (step_sharpening.h)
 // The height after an edge is the median of the map over this stretch.
 constexpr double kAfterEdgeMm = 1.5;
 // What a move must gain in the plan's sum of squared defocus over its lines (one per tick): 0.3
 // mm^2 is, e.g., 0.1 mm less defocus over 30 lines of 0.1 mm. Without it the plan chases every
 // 0.1 mm, and the many small moves, a few tenths of a second apart, shake the camera visibly.
 constexpr double kMoveCostMm2 = 0.3;
+// Re-plans allowed per move to keep the forecast shake below max_vibration_px.
+constexpr int kMaxVibrationReplans = 3;
 // Without a move due, the plan is made again after this long: new readings extend the map by one
 // tick's travel each, and a step appears at its far end.
 constexpr double kReplanS = 0.5;
@@ -66,7 +69,8 @@ PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResul
       prerun_(prerun),
       pause_and_adjust_(pause_and_adjust),
       sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)),
-      map_(TrackMapParams{}) {
+      map_(TrackMapParams{}),
+      vibration_(config.vibration, config.camera_gsd_mm) {
   // The calibrated Z stage in focal-plane mm (the pre-run's counts per mm are final by now).
   const CalibrationBelief& cal = config.calibration;
   const double cpm = counts_per_mm();
@@ -130,22 +134,32 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
   const double v = x_speed_mm_s();
   const double s0 = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
   const double dt = config_.tick_period_s;
+  // The map on a fine grid with its steps sharpened (step_sharpening.h), from a ramp's width
+  // behind the camera line to a ramp's width past a planned pause, so that no ramp is cut.
+  const double grid_from_mm = s0 - kRampMm;
+  const double grid_to_mm = until_mm ? std::min(*mapped, *until_mm + kRampMm) : *mapped;
+  std::vector<double> grid;
+  for (double s = grid_from_mm; s <= grid_to_mm; s += kEdgeGridMm) {
+    const auto z = map_.z_counts_at(s);
+    grid.push_back(z ? focal_mm(*z) : std::nan(""));
+  }
+  // Before the first reading (the scan's start) there is nothing to sharpen.
+  const auto first_known = static_cast<std::size_t>(
+      std::find_if(grid.begin(), grid.end(), [](double f) { return !std::isnan(f); }) -
+      grid.begin());
+  std::vector<double> known(grid.begin() + static_cast<std::ptrdiff_t>(first_known), grid.end());
+  sharpen_steps(known, kEdgeGridMm, SharpenRamps::kRises);
+  std::copy(known.begin(), known.end(), grid.begin() + static_cast<std::ptrdiff_t>(first_known));
   for (int i = 0;; ++i) {
     const double t = i * dt;
     const double s = s0 + v * t;
     if (s > end_mm || t > kMaxHorizonS) break;
-    const auto z = map_.z_counts_at(s);
-    if (!z) break;
-    h.lines.push_back({t, focal_mm(*z)});
+    const auto k = static_cast<std::size_t>(std::lround((s - grid_from_mm) / kEdgeGridMm));
+    if (k >= grid.size() || std::isnan(grid[k])) break;
+    h.lines.push_back({t, grid[k]});
     h.s_mm.push_back(s);
   }
   h.mapped_lines = h.lines.size();
-  if (h.lines.size() > 1) {
-    std::vector<double> f;
-    for (const auto& l : h.lines) f.push_back(l.surface_mm);
-    sharpen_steps(f, v * dt);
-    for (std::size_t i = 0; i < f.size(); ++i) h.lines[i].surface_mm = f[i];
-  }
   // Beyond the map the surface is taken to stay at its last height, for as long as the longest
   // move takes: otherwise a move longer than the lead (a big step at high speed, or under the
   // vibration limit) never fits in a plan and is never started. Not up to a planned pause: X
@@ -183,6 +197,7 @@ PlanParams PlannedRefocus::plan_params(double horizon_s, bool vibration_limit) c
 }
 
 void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
+  vibration_.advance_to(to_seconds(obs.t), made_);
   warn_travel(obs, out);
   if (obs.z_at_limit && !warned_limit_) {
     warned_limit_ = true;
@@ -242,6 +257,26 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
       plan = plan_z_trajectory(h.lines, st, params);
     }
   }
+  // Before a move starts: the shake the plan would cause by the vibration belief, and stricter
+  // rules until it stays below the limit (as the oracle does with the twin's own model): no
+  // full-step move at all, then moves further apart, since many small moves ring the lightly
+  // damped mode up too.
+  if (config_.max_vibration_px < 1e9 && starts_now(plan, params)) {
+    const double t0_s = to_seconds(obs.t);
+    const double until_s = t0_s + h.lines[h.mapped_lines - 1].t_s;
+    for (int tries = 0; tries < kMaxVibrationReplans; ++tries) {
+      if (vibration_.peak_px(made_, timed_moves(plan, st, t0_s), until_s) <=
+          config_.max_vibration_px) {
+        break;
+      }
+      if (params.vibration_free_move_mm > 0.0) {
+        params.vibration_free_move_mm = 0.0;
+      } else {
+        params.knot_period_s *= 2.0;
+      }
+      plan = plan_z_trajectory(h.lines, st, params);
+    }
+  }
   if (plan.out_of_dof_lines > 0 && config_.max_vibration_px < 1e9 &&
       h.s_mm.front() > vibration_warned_until_mm_) {
     const ZPlan free = plan_z_trajectory(h.lines, st, plan_params(h.lines.back().t_s, false));
@@ -260,12 +295,30 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
   // Plan again when the first move is due, and meanwhile often enough to see new steps early.
   const double until_move_s =
       plan.moves.empty() ? kReplanS : plan.moves.front().start_s - params.first_move_s;
-  if (until_move_s > 1e-9) {
+  if (!starts_now(plan, params)) {
     next_plan_t_ = obs.t + duration_from_seconds(std::min(kReplanS, until_move_s) -
                                                  0.5 * config_.tick_period_s);
     return;
   }
   send_move(obs, plan.moves.front().setting, plan.moves.front().target_mm, out);
+}
+
+bool PlannedRefocus::starts_now(const ZPlan& plan, const PlanParams& params) {
+  return !plan.moves.empty() && plan.moves.front().start_s <= params.first_move_s + 1e-9;
+}
+
+std::vector<TimedMove> PlannedRefocus::timed_moves(const ZPlan& plan, const PlanStage& st,
+                                                   double t0_s) const {
+  std::vector<TimedMove> out;
+  double z = st.z0_mm;
+  for (const auto& m : plan.moves) {
+    const double speed = st.speed_mm_s[static_cast<std::size_t>(m.setting - st.setting_min)];
+    out.push_back({t0_s + m.start_s, m.target_mm > z ? 1.0 : -1.0,
+                   MoveProfile(std::abs(m.target_mm - z), speed, st.accel_mm_s2, st.decel_mm_s2),
+                   m.setting > config_.calibration.z_microstep_max_setting});
+    z = m.target_mm;
+  }
+  return out;
 }
 
 void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
@@ -278,10 +331,15 @@ void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
   target_counts_ = target;
   sent_t_ = obs.t;
   seen_moving_ = false;
-  expected_move_s_ = MoveProfile::duration_s(
+  const MoveProfile profile(
       std::abs(move_counts) / counts_per_mm(),
       stage_.speed_mm_s[static_cast<std::size_t>(setting - config_.speed_setting_min)],
       stage_.accel_mm_s2, stage_.decel_mm_s2);
+  expected_move_s_ = profile.duration_s();
+  // Counts grow downwards: fewer counts raise the focal plane.
+  made_.push_back({to_seconds(obs.t) + config_.calibration.z_latency_s,
+                   move_counts < 0 ? 1.0 : -1.0, profile,
+                   setting > config_.calibration.z_microstep_max_setting});
   mode_ = mode_ == Mode::kStopping ? Mode::kAdjusting : Mode::kMoving;
   out.diagnostics.push_back(make_diagnostic(
       "refocus", obs.t,
@@ -316,34 +374,51 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan&
     }
   }
   if (!first_miss_mm) return std::nullopt;
-  const double from = std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm);
-  const double to = std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm);
-  // The map on a fine grid, its steps sharpened: the edge is the largest single change.
-  std::vector<double> f;
-  for (double s = from; s <= to; s += kEdgeGridMm) {
+  const auto edge = locate_edge(std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm),
+                                std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm));
+  if (!edge || std::abs(*edge - last_edge_mm_) < kEdgeSearchMm) return std::nullopt;
+  return edge;
+}
+
+std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
+  // The map on a fine grid, its steps sharpened: the edge is the largest single change. The grid
+  // starts a ramp's width earlier, so that a ramp ending in the window is sharpened whole.
+  std::vector<double> f, at_mm;
+  for (double s = from_mm - kRampMm; s <= to_mm; s += kEdgeGridMm) {
     const auto z = map_.z_counts_at(s);
-    if (!z) break;
+    if (!z) {
+      if (s < from_mm) continue;
+      break;
+    }
     f.push_back(focal_mm(*z));
+    at_mm.push_back(s);
   }
-  sharpen_steps(f, kEdgeGridMm);
-  double best_jump = 0.0, best_s = from;
+  sharpen_steps(f, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
+  double best_jump = 0.0, best_s = from_mm;
   for (std::size_t i = 0; i + 1 < f.size(); ++i) {
     const double jump = std::abs(f[i + 1] - f[i]);
-    if (jump > best_jump) {
+    if (at_mm[i] >= from_mm - 1e-9 && jump > best_jump) {
       best_jump = jump;
-      best_s = from + static_cast<double>(i) * kEdgeGridMm;
+      best_s = at_mm[i];
     }
   }
   // Only a step is worth a stop: on a slope too steep to follow, stopping gains nothing.
-  if (best_jump < config_.dof_mm || std::abs(best_s - last_edge_mm_) < kEdgeSearchMm) {
-    return std::nullopt;
-  }
+  if (best_jump < config_.dof_mm) return std::nullopt;
   return best_s;
 }
 
 void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
   if (!pause_at_mm_ || mode_ == Mode::kStopping || mode_ == Mode::kAdjusting) return;
   const double s = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  // The edge was first seen at the map's far end, where the spot-blurred ramp was not yet whole;
+  // the laser has passed it since: place it again on the map as it is now.
+  const auto mapped = map_.mapped_until_mm();
+  if (mapped && *mapped > *edge_mm_ + kEdgeSearchMm) {
+    if (const auto edge = locate_edge(std::max(s, *edge_mm_ - kEdgeSearchMm), *edge_mm_ + kEdgeSearchMm)) {
+      edge_mm_ = edge;
+      pause_at_mm_ = *edge - kPauseMarginMm;
+    }
+  }
   const double v = x_speed_mm_s();
   const double run_on_mm = 0.5 * v * v / config_.calibration.x_decel_mm_s2;
   const double lead_s = (*pause_at_mm_ - run_on_mm - s) / v - config_.calibration.z_latency_s;
@@ -369,6 +444,7 @@ void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
   for (double s = *edge_mm_ + kEdgeGridMm; s <= *edge_mm_ + kAfterEdgeMm; s += kEdgeGridMm) {
     if (const auto z = map_.z_counts_at(s)) after.push_back(focal_mm(*z));
   }
+  sharpen_steps(after, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
   if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));
   std::nth_element(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(after.size() / 2),
                    after.end());

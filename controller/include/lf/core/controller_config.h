@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "lf/core/focus_policy.h"
+#include "lf/core/vibration_model.h"
 #include "lf/core/z_motion_model.h"
 
 namespace lf {
@@ -71,6 +72,11 @@ struct ControllerConfig {
   /// The largest camera shake (line-of-sight offset, in pixels) a planned move may cause; the
   /// default is the threshold at which the thesis saw line artifacts (0.5 px).
   double max_vibration_px = 0.5;
+  /// The camera's rocking mode as the controller believes it: by default the model fitted to the
+  /// thesis's observations (vibration_model.h), the same fit the twin uses unless its rig.vibration
+  /// keys are changed; and the camera's pixel size at the object, to express it in pixels.
+  VibrationParams vibration;
+  double camera_gsd_mm = 0.055;
   CalibrationBelief calibration;
 };
 

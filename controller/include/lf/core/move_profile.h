@@ -25,6 +25,20 @@ class MoveProfile {
     return distance_mm_;
   }
 
+  /// Speed and acceleration t_s after the start (along the move, >= 0 speed); 0 outside it.
+  double velocity_mm_s(double t_s) const {
+    if (t_s <= 0.0 || t_s >= t_stop_s_) return 0.0;
+    if (t_s < t_cruise_s_) return accel_ * t_s;
+    if (t_s < t_brake_s_) return peak_mm_s_;
+    return decel_ * (t_stop_s_ - t_s);
+  }
+  double acceleration_mm_s2(double t_s) const {
+    if (t_s <= 0.0 || t_s >= t_stop_s_) return 0.0;
+    if (t_s < t_cruise_s_) return accel_;
+    if (t_s < t_brake_s_) return 0.0;
+    return -decel_;
+  }
+
   /// Time a move of distance_mm takes at this cruise speed.
   static double duration_s(double distance_mm, double cruise_mm_s, double accel_mm_s2,
                            double decel_mm_s2);

@@ -15,7 +15,10 @@
 // microstep range). Lightly damped and driven near its frequency, the rocking grows with the time
 // spent there, hence with the move's length at a given speed. The thesis saw artifacts (> 0.5 px)
 // for 5.4-7.1 mm full-step moves and none for shorter ones (5.6.6): the planner allows full-step
-// moves up to 5 mm * max_vibration_px / 0.5 px, and none with max_vibration_px = 0.
+// moves up to 5 mm * max_vibration_px / 0.5 px, and none with max_vibration_px = 0. Before each
+// move it forecasts the shake of the whole plan with the vibration belief
+// (ControllerConfig::vibration, vibration_forecast.h) driven by every move made so far, and plans
+// again with stricter rules while the forecast exceeds max_vibration_px.
 //
 // Travel: plans stay inside [z_low_counts, z_high_counts]; when the map shows a surface the focal
 // plane cannot reach within the depth of field, a warning names where, as soon as it is mapped.
@@ -31,6 +34,7 @@
 #include "lf/core/controller_config.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/track_height_map.h"
+#include "lf/core/vibration_forecast.h"
 #include "lf/core/z_trajectory_planner.h"
 
 namespace lf {
@@ -59,10 +63,15 @@ class PlannedRefocus final : public RefocusPolicy {
   PlanParams plan_params(double horizon_s, bool vibration_limit) const;
   void follow(const ScanObservation& obs, Output& out);
   bool move_done(const ScanObservation& obs);
+  static bool starts_now(const ZPlan& plan, const PlanParams& params);
+  /// The plan's moves on the controller's clock (t0_s: the plan's time 0).
+  std::vector<TimedMove> timed_moves(const ZPlan& plan, const PlanStage& st, double t0_s) const;
   void send_move(const ScanObservation& obs, std::int64_t setting, double target_focal_mm,
                  Output& out);
   /// pause-and-adjust: the edge to stop before, from the first line the plan leaves out of focus.
   std::optional<double> edge_before(const Horizon& h, const ZPlan& plan, double z0_mm) const;
+  /// The largest step in the map between from_mm and to_mm (sharpened), if it beats the DOF.
+  std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);
   void adjust_in_pause(const ScanObservation& obs, Output& out);
   void warn_travel(const ScanObservation& obs, Output& out);
@@ -72,6 +81,8 @@ class PlannedRefocus final : public RefocusPolicy {
   bool pause_and_adjust_;
   double sin_tilt_;
   TrackHeightMap map_;
+  VibrationForecast vibration_;  ///< the camera's rocking as the belief has it, from made_
+  std::vector<TimedMove> made_;  ///< every Z move sent, in order
   PlanStage stage_;  ///< the calibrated Z stage; speeds of settings min..max, non-decreasing
 
   Mode mode_ = Mode::kFollowing;

@@ -1,17 +1,25 @@
 #pragma once
-// A step seen through the 2.1-2.3 mm spot is a ramp about as wide as the spot (every reading
-// whose footprint straddles the edge is a centroid between the two sides), and a staircase where
-// readings are sparse. The camera sees the step itself, so a monotonic stretch no wider than
-// kFootprintMm that rises or falls by more than kMinStepMm at more than kSteepSlope on average is
-// put back as a step. Where: the beam leans back towards the camera, so it sees the upper side
-// right up to its edge and the lower side only up to (step height) * tan(tilt) before it; the
-// readings in between mix the two. The step is where the upper side ends, and the stretch takes
-// the lower side's height.
+// A step seen through the 2.1-2.3 mm spot is a ramp (every reading whose footprint straddles the
+// edge is a centroid between the two sides), and a staircase where readings are sparse. The
+// camera sees the step itself, so a monotonic stretch no wider than kFootprintMm (6 mm: the spot
+// plus the shadow of a 9 mm step) that rises or falls by more than kMinStepMm at more than
+// kSteepSlope on average is put back as a step. Where, on the scan's way (increasing s):
+// - a rise: the beam, leaning back towards the camera, is shadowed by the step, so the lower side
+//   near the edge is never seen and the readings reach the upper side only at the edge: the step
+//   is where they come within a tenth of the rise of it;
+// - a fall: the beam sees the face itself, whose readings the tilt correction places at the
+//   face's x, from the top to the bottom: the step is at half the height.
 #include <vector>
 
 namespace lf {
 
+/// Which ramps to put back as steps. A rise's ramp is always an artefact of the spot and the
+/// shadow; a fall's is the face itself, which may be a real steep flank (a stone's) as well as a
+/// vertical drop: only where a step is already assumed (to place a stop before it) are falls
+/// sharpened too.
+enum class SharpenRamps { kRises, kRisesAndFalls };
+
 /// f: heights (mm, up positive) every ds_mm along the scan; sharpened in place.
-void sharpen_steps(std::vector<double>& f, double ds_mm);
+void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which);
 
 }  // namespace lf

@@ -6,7 +6,7 @@
 #include "lf/sim/camera_params.h"
 #include "lf/sim/laser_model.h"
 #include "lf/sim/stage_model.h"
-#include "lf/sim/vibration_model.h"
+#include "lf/core/vibration_model.h"
 
 namespace lf::sim {
 

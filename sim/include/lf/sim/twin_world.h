@@ -15,7 +15,7 @@
 #include "lf/sim/rig_config.h"
 #include "lf/sim/scene.h"
 #include "lf/sim/stage_model.h"
-#include "lf/sim/vibration_model.h"
+#include "lf/core/vibration_model.h"
 
 namespace lf::sim {
 

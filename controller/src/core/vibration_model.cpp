@@ -1,10 +1,10 @@
-#include "lf/sim/vibration_model.h"
+#include "lf/core/vibration_model.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace lf::sim {
+namespace lf {
 
 VibrationModel::VibrationModel(const VibrationParams& params)
     : params_(params), omega_(2 * std::numbers::pi * params.frequency_hz) {}
@@ -24,4 +24,4 @@ void VibrationModel::advance(double dt_s, double z_accel_mm_s2, double z_speed_m
   t_s_ += dt_s;
 }
 
-}  // namespace lf::sim
+}  // namespace lf

@@ -13,7 +13,13 @@
 // This is a fitted model of the effect, not a mechanical model of the rig: its parameters are
 // chosen so the twin reproduces the thesis's observations, and they are config keys
 // (rig.vibration.*) for a rig that behaves differently.
-namespace lf::sim {
+//
+// Pure, so it serves both sides: the twin's truth (RigConfig::vibration) and the planned
+// policies' belief (ControllerConfig::vibration), with which they forecast the shake their moves
+// will cause.
+#include <cmath>
+
+namespace lf {
 
 struct VibrationParams {
   double frequency_hz = 10.0;  ///< rocking mode, 8-15 Hz
@@ -35,6 +41,12 @@ class VibrationModel {
   void advance(double dt_s, double z_accel_mm_s2, double z_speed_mm_s, bool full_step);
   /// Line-of-sight offset along the scan at the object (mm).
   double offset_mm() const { return q_mm_; }
+  double frequency_hz() const { return params_.frequency_hz; }
+  /// The free rocking's amplitude now, sqrt(q^2 + (q'/w)^2): what it would swing to undriven.
+  double amplitude_mm() const { return std::hypot(q_mm_, v_mm_s_ / omega_); }
+  /// Moves the ripple's clock on by dt_s without advancing the mode: a belief does not know the
+  /// phase of the step ripple against the rocking, so a forecast tries several.
+  void shift_ripple_clock(double dt_s) { t_s_ += dt_s; }
 
  private:
   VibrationParams params_;
@@ -44,4 +56,4 @@ class VibrationModel {
   double v_mm_s_ = 0.0;
 };
 
-}  // namespace lf::sim
+}  // namespace lf
