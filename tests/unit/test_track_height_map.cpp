@@ -6,8 +6,15 @@
 namespace lf {
 namespace {
 
+// The hand computations below use a 0.6 mm window (the edge window; the default is wider).
+TrackMapParams params() {
+  TrackMapParams p;
+  p.half_window_mm = 0.6;
+  return p;
+}
+
 TEST(TrackHeightMap, MedianIgnoresASingleFalseReading) {
-  TrackHeightMap map(TrackMapParams{});
+  TrackHeightMap map(params());
   for (int i = 0; i <= 20; ++i) map.add_valid(0.2 * i, i == 5 ? 5000.0 : 1000.0);
   // Readings at 0.4..1.6 support s = 1.0; the 5000 at s = 1.0 is one of seven.
   EXPECT_DOUBLE_EQ(*map.z_counts_at(1.0), 1000.0);
@@ -15,7 +22,7 @@ TEST(TrackHeightMap, MedianIgnoresASingleFalseReading) {
 }
 
 TEST(TrackHeightMap, HampelDropsAnOutlierEvenWhereItIsTheMiddleValue) {
-  TrackHeightMap map(TrackMapParams{});
+  TrackHeightMap map(params());
   // Four readings: 1000, 1000, 1010, 9000. Median 1005, MAD 5 -> limit 3 * max(7.4, 150) = 450:
   // the 9000 goes, and the median of 1000, 1000, 1010 is 1000.
   map.add_valid(0.0, 1000.0);
@@ -27,7 +34,7 @@ TEST(TrackHeightMap, HampelDropsAnOutlierEvenWhereItIsTheMiddleValue) {
 }
 
 TEST(TrackHeightMap, ShortDropoutIsBridgedByAStraightLine) {
-  TrackHeightMap map(TrackMapParams{});
+  TrackHeightMap map(params());
   map.add_valid(0.0, 1000.0);
   for (double s = 0.2; s < 3.0; s += 0.2) map.add_invalid(s);
   map.add_valid(3.0, 2000.0);
@@ -39,7 +46,7 @@ TEST(TrackHeightMap, ShortDropoutIsBridgedByAStraightLine) {
 }
 
 TEST(TrackHeightMap, LongDropoutHoldsTheLastHeightAndIsReported) {
-  TrackHeightMap map(TrackMapParams{});
+  TrackHeightMap map(params());
   map.add_valid(0.0, 1000.0);
   for (double s = 0.2; s < 5.2; s += 0.2) map.add_invalid(s);
   map.add_valid(5.2, 3000.0);
@@ -52,7 +59,7 @@ TEST(TrackHeightMap, LongDropoutHoldsTheLastHeightAndIsReported) {
 }
 
 TEST(TrackHeightMap, StretchWithoutAnyReadingTakesTheLowerSide) {
-  TrackHeightMap map(TrackMapParams{});
+  TrackHeightMap map(params());
   // A step up: the table (1000 counts) up to 0, then the top (500 counts: higher, fewer counts)
   // from 2.0. The beam skipped 0-2 mm without a reading: what it hid is table.
   map.add_valid(-0.2, 1000.0);
@@ -63,7 +70,7 @@ TEST(TrackHeightMap, StretchWithoutAnyReadingTakesTheLowerSide) {
 }
 
 TEST(TrackHeightMap, MapsUpToHalfAWindowBeforeTheNewestReading) {
-  TrackHeightMap map(TrackMapParams{});
+  TrackHeightMap map(params());
   EXPECT_FALSE(map.mapped_until_mm());
   EXPECT_FALSE(map.z_counts_at(0.0));
   map.add_valid(0.0, 1000.0);

@@ -139,8 +139,10 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
   const double grid_from_mm = s0 - kRampMm;
   const double grid_to_mm = until_mm ? std::min(*mapped, *until_mm + kRampMm) : *mapped;
   std::vector<double> grid;
+  // Up to a planned pause a step is assumed at its edge: the map there is read as edges are
+  // located (narrow window, falls sharpened too), or the plan would leave the upper side early.
   for (double s = grid_from_mm; s <= grid_to_mm; s += kEdgeGridMm) {
-    const auto z = map_.z_counts_at(s);
+    const auto z = until_mm ? map_.z_counts_at_edge(s) : map_.z_counts_at(s);
     grid.push_back(z ? focal_mm(*z) : std::nan(""));
   }
   // Before the first reading (the scan's start) there is nothing to sharpen.
@@ -148,7 +150,8 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
       std::find_if(grid.begin(), grid.end(), [](double f) { return !std::isnan(f); }) -
       grid.begin());
   std::vector<double> known(grid.begin() + static_cast<std::ptrdiff_t>(first_known), grid.end());
-  sharpen_steps(known, kEdgeGridMm, SharpenRamps::kRises);
+  sharpen_steps(known, kEdgeGridMm,
+                until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
   std::copy(known.begin(), known.end(), grid.begin() + static_cast<std::ptrdiff_t>(first_known));
   for (int i = 0;; ++i) {
     const double t = i * dt;
@@ -385,7 +388,7 @@ std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) 
   // starts a ramp's width earlier, so that a ramp ending in the window is sharpened whole.
   std::vector<double> f, at_mm;
   for (double s = from_mm - kRampMm; s <= to_mm; s += kEdgeGridMm) {
-    const auto z = map_.z_counts_at(s);
+    const auto z = map_.z_counts_at_edge(s);
     if (!z) {
       if (s < from_mm) continue;
       break;
@@ -442,7 +445,7 @@ void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
   if (to_seconds(obs.t - stop_sent_t_) < config_.calibration.z_latency_s) return;
   std::vector<double> after;
   for (double s = *edge_mm_ + kEdgeGridMm; s <= *edge_mm_ + kAfterEdgeMm; s += kEdgeGridMm) {
-    if (const auto z = map_.z_counts_at(s)) after.push_back(focal_mm(*z));
+    if (const auto z = map_.z_counts_at_edge(s)) after.push_back(focal_mm(*z));
   }
   sharpen_steps(after, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
   if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));

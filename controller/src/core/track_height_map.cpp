@@ -40,12 +40,12 @@ std::optional<double> TrackHeightMap::mapped_until_mm() const {
   return max_s_mm_ - params_.half_window_mm;
 }
 
-std::optional<double> TrackHeightMap::robust_median(double s_mm) const {
+std::optional<double> TrackHeightMap::robust_median(double s_mm, double half_window_mm) const {
   const auto lo = std::lower_bound(
-      valid_.begin(), valid_.end(), s_mm - params_.half_window_mm,
+      valid_.begin(), valid_.end(), s_mm - half_window_mm,
       [](const Reading& r, double s) { return r.s_mm < s; });
   std::vector<double> z;
-  for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + params_.half_window_mm; ++it) {
+  for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + half_window_mm; ++it) {
     z.push_back(it->z_counts);
   }
   if (z.empty()) return std::nullopt;
@@ -73,15 +73,15 @@ TrackHeightMap::neighbours(double s_mm) const {
   return {left, right};
 }
 
-std::optional<double> TrackHeightMap::z_counts_at(double s_mm) const {
+std::optional<double> TrackHeightMap::at(double s_mm, double half_window_mm) const {
   const auto until = mapped_until_mm();
   if (!until || s_mm > *until) return std::nullopt;
-  if (auto m = robust_median(s_mm)) return m;
+  if (auto m = robust_median(s_mm, half_window_mm)) return m;
   const auto [left, right] = neighbours(s_mm);
-  if (!left) return robust_median(right->s_mm);  // before the first reading: its height
-  const double left_z = *robust_median(left->s_mm);
+  if (!left) return robust_median(right->s_mm, half_window_mm);  // before the first reading
+  const double left_z = *robust_median(left->s_mm, half_window_mm);
   if (!right || right->s_mm - left->s_mm > params_.bridge_mm) return left_z;  // a gap: hold
-  const double right_z = *robust_median(right->s_mm);
+  const double right_z = *robust_median(right->s_mm, half_window_mm);
   const auto first_invalid = std::upper_bound(invalid_s_.begin(), invalid_s_.end(), left->s_mm);
   if (first_invalid == invalid_s_.end() || *first_invalid >= right->s_mm) {
     // No reading at all fell here: the beam, leaning back towards the camera, passed over this
@@ -94,7 +94,7 @@ std::optional<double> TrackHeightMap::z_counts_at(double s_mm) const {
 }
 
 bool TrackHeightMap::in_gap(double s_mm) const {
-  if (!any_ || s_mm > max_s_mm_ || robust_median(s_mm)) return false;
+  if (!any_ || s_mm > max_s_mm_ || robust_median(s_mm, params_.half_window_mm)) return false;
   const auto [left, right] = neighbours(s_mm);
   if (!left) return false;
   const double right_s = right ? right->s_mm : max_s_mm_;

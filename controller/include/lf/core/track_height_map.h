@@ -18,11 +18,13 @@
 namespace lf {
 
 struct TrackMapParams {
-  /// Readings within this of s support the estimate at s. A quarter of the 2.1-2.3 mm spot: wide
-  /// enough to hold a full period of print finer than the spot (whose centroid error then has a
-  /// median near zero), narrow enough that the many readings a tilted beam takes along a step's
-  /// face (all tagged at the face's x) do not move the edge.
-  double half_window_mm = 0.6;
+  /// Readings within this of s support the estimate at s: half the 2.1-2.3 mm spot, which holds
+  /// two periods of print finer than the spot (whose centroid error then has a median near zero).
+  double half_window_mm = 1.1;
+  /// The narrower window edges are located with (z_counts_at's `edge` form): the many readings a
+  /// tilted beam takes along a step's face, all tagged at the face's x, move a wide median's
+  /// edge by up to the window.
+  double edge_half_window_mm = 0.6;
   double bridge_mm = 3.0;
   /// Lower bound of the Hampel test's robust deviation, in Z counts: readings this close to the
   /// median always count (the sensor's noise is far below the depth of field).
@@ -46,7 +48,11 @@ class TrackHeightMap {
   /// Furthest scan position with readings on both sides within the window (or past a gap).
   std::optional<double> mapped_until_mm() const;
   /// Robust Z counts at s_mm; nullopt before the first reading or beyond mapped_until_mm.
-  std::optional<double> z_counts_at(double s_mm) const;
+  std::optional<double> z_counts_at(double s_mm) const { return at(s_mm, params_.half_window_mm); }
+  /// The same over the narrower edge window, for placing steps.
+  std::optional<double> z_counts_at_edge(double s_mm) const {
+    return at(s_mm, params_.edge_half_window_mm);
+  }
   /// Whether s_mm lies in a stretch without valid readings longer than bridge_mm.
   bool in_gap(double s_mm) const;
   /// The gaps so far, in order of position.
@@ -60,7 +66,8 @@ class TrackHeightMap {
     double s_mm;
     double z_counts;
   };
-  std::optional<double> robust_median(double s_mm) const;
+  std::optional<double> at(double s_mm, double half_window_mm) const;
+  std::optional<double> robust_median(double s_mm, double half_window_mm) const;
   /// Valid readings around s_mm: the last at or before it and the first after it (or null).
   std::pair<const Reading*, const Reading*> neighbours(double s_mm) const;
 
