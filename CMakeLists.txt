@@ -11,6 +11,16 @@ endif()
 option(LF_BUILD_TESTS "Build the test suite" ON)
 option(LF_BUILD_BENCH "Build the benchmarks" ON)
 option(LF_BUILD_HW "Build the hardware library" ON)
+# GenICam cameras through Aravis (Debian: libaravis-dev). On by default where pkg-config finds it.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(ARAVIS QUIET IMPORTED_TARGET aravis-0.8)
+endif()
+option(LF_WITH_ARAVIS "Build the Aravis (GenICam) camera backend in lf_hw" ${ARAVIS_FOUND})
+if(LF_WITH_ARAVIS AND NOT ARAVIS_FOUND)
+  message(FATAL_ERROR "LF_WITH_ARAVIS is ON but pkg-config cannot find aravis-0.8 "
+                      "(apt-get install libaravis-dev libusb-1.0-0-dev zlib1g-dev)")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 

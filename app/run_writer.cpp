@@ -42,8 +42,8 @@ RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, b
     const int out_bands = sim::binned_band_count(camera.bands, binning_);
     const auto wavelengths = sim::binned_wavelengths_nm(sim::band_wavelengths_nm(camera), binning_);
     binned_.resize(static_cast<std::size_t>(camera.pixels) * static_cast<std::size_t>(out_bands));
-    cube_ = std::make_unique<sim::EnviWriter>(folder.file("cube").string(), camera.pixels,
-                                              out_bands, wavelengths, description);
+    cube_ = std::make_unique<EnviWriter>(folder.file("cube").string(), camera.pixels,
+                                         out_bands, wavelengths, description);
     quicklook_ = std::make_unique<sim::Quicklook>(camera.pixels, out_bands, wavelengths);
   }
 }

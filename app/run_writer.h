@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "lf/sim/envi_writer.h"
+#include "lf/log/envi_writer.h"
 #include "lf/sim/line_record.h"
 #include "lf/sim/quicklook.h"
 #include "lf/sim/rig_config.h"
@@ -27,7 +27,7 @@ class RunWriter final : public sim::LineSink {
  private:
   const RunFolder& folder_;
   std::FILE* lines_csv_ = nullptr;
-  std::unique_ptr<sim::EnviWriter> cube_;
+  std::unique_ptr<EnviWriter> cube_;
   std::unique_ptr<sim::Quicklook> quicklook_;
   int pixels_ = 0, bands_ = 0, binning_ = 1;
   std::vector<std::uint16_t> binned_;  ///< one binned line, reused

@@ -30,6 +30,17 @@ z:                         # Standa 8MT175-100 (100 mm travel, 10 mm/s), 25 kg c
   jog_speed: 400
   reply_timeout_s: 0.5
 
+camera:                    # the hyperspectral camera; focus control works without one
+  type: none               # none | aravis: a GenICam camera (GigE/USB3 Vision) through Aravis
+  # device: "Fake_1"       # Aravis device id (arv-tool-0.8 lists them); Fake_1: Aravis's simulator
+  # pixels: 1600           # frame width = spatial pixels (0 or absent: the camera's)
+  # bands: 160             # frame height = spectral bands: one frame is one scan line
+  # pixel_format: mono16   # mono16 | mono8 (widened to 16 bit, not scaled)
+  # line_rate_hz: 100      # AcquisitionFrameRate = lines per second
+  # exposure_us: 5000
+  # wavelength_first_nm: 400   # the cube header's wavelengths, evenly spread over the bands
+  # wavelength_last_nm: 1000
+
 # Every Z target is clamped into this range before a byte is sent (higher counts move the camera
 # down towards the object). Must lie inside z's limits.
 z_safe_range:

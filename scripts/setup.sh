@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libaravis-dev libusb-1.0-0-dev zlib1g-dev
   python3 python3-numpy python3-matplotlib python3-spectral python3-pywt)
 missing=()
 for p in "${packages[@]}"; do

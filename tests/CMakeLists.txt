@@ -14,7 +14,8 @@ function(lf_add_test_area name dir)
     # Drives the linefocus binary (the emulated rig needs both sim and hw, which only app/ links).
     target_link_libraries(${name} PRIVATE lf_controller GTest::gtest_main)
     add_dependencies(${name} linefocus)
-    target_compile_definitions(${name} PRIVATE LF_LINEFOCUS_BIN="$<TARGET_FILE:linefocus>")
+    target_compile_definitions(${name} PRIVATE LF_LINEFOCUS_BIN="$<TARGET_FILE:linefocus>"
+      LF_WITH_ARAVIS=$<BOOL:${LF_WITH_ARAVIS}>)
   else()
     target_link_libraries(${name} PRIVATE lf_sim GTest::gtest_main)
   endif()

@@ -158,6 +158,16 @@ RigFile load_rig_file(const std::string& path) {
   };
   stage_setters(s, "x", r.x);
   stage_setters(s, "z", r.z);
+  s["camera"] = one_of(r.camera.type, {"none"});  // `camera: none`; a camera is a mapping
+  s["camera.type"] = one_of(r.camera.type, {"none", "aravis"});
+  s["camera.device"] = text(r.camera.device);
+  s["camera.pixels"] = small_int(r.camera.pixels, 0, 65535);
+  s["camera.bands"] = small_int(r.camera.bands, 0, 65535);
+  s["camera.pixel_format"] = one_of(r.camera.pixel_format, {"mono8", "mono16"});
+  s["camera.line_rate_hz"] = positive(r.camera.line_rate_hz);
+  s["camera.exposure_us"] = positive(r.camera.exposure_us);
+  s["camera.wavelength_first_nm"] = positive(r.camera.wavelength_first_nm);
+  s["camera.wavelength_last_nm"] = positive(r.camera.wavelength_last_nm);
   s["z_safe_range.min_counts"] = counts(r.z_safe_min_counts);
   s["z_safe_range.max_counts"] = counts(r.z_safe_max_counts);
   s["watchdog.stage_poll_s"] = positive(r.stage_poll_s);
@@ -178,6 +188,9 @@ RigFile load_rig_file(const std::string& path) {
   if (r.z_safe_min_counts < r.z.limit_min_counts || r.z_safe_max_counts > r.z.limit_max_counts) {
     fail(path, 0, "z_safe_range", "must lie inside z.limit_min_counts..z.limit_max_counts");
   }
+  if (r.camera.wavelength_last_nm < r.camera.wavelength_first_nm) {
+    fail(path, 0, "camera.wavelength_last_nm", "must not be below camera.wavelength_first_nm");
+  }
   return r;
 }
 
@@ -192,6 +205,12 @@ std::string rig_file_yaml(const RigFile& r) {
          std::to_string(st->limit_min_counts) + ", limit_max_counts: " +
          std::to_string(st->limit_max_counts) + ", counts_per_mm: " + n(st->counts_per_mm) + "}\n";
   }
+  const RigCamera& c = r.camera;
+  y += "camera: {type: " + c.type + ", device: \"" + c.device + "\", pixels: " +
+       std::to_string(c.pixels) + ", bands: " + std::to_string(c.bands) + ", pixel_format: " +
+       c.pixel_format + ", line_rate_hz: " + n(c.line_rate_hz) + ", exposure_us: " +
+       n(c.exposure_us) + ", wavelength_first_nm: " + n(c.wavelength_first_nm) +
+       ", wavelength_last_nm: " + n(c.wavelength_last_nm) + "}\n";
   y += "z_safe_range: {min_counts: " + std::to_string(r.z_safe_min_counts) +
        ", max_counts: " + std::to_string(r.z_safe_max_counts) + "}\n";
   y += "watchdog: {stage_poll_s: " + n(r.stage_poll_s) + ", laser_publish_s: " +

@@ -21,6 +21,21 @@ struct RigStage {
   double reply_timeout_s = 0.5;
 };
 
+/// The hyperspectral camera. Focus control needs none (the thesis rig recorded with its own
+/// software); with one, `rig scan` writes the lines it delivers to the run's ENVI cube.
+struct RigCamera {
+  std::string type = "none";  ///< none | aravis (GenICam through Aravis, needs LF_WITH_ARAVIS)
+  std::string device;         ///< Aravis device id, e.g. "Fake_1"; empty: the first camera found
+  int pixels = 0;             ///< frame width = spatial pixels; 0 keeps the camera's
+  int bands = 0;              ///< frame height = spectral bands; 0 keeps the camera's
+  std::string pixel_format = "mono16";  ///< mono16 | mono8
+  double line_rate_hz = 0.0;  ///< AcquisitionFrameRate; 0 keeps the camera's
+  double exposure_us = 0.0;   ///< 0 keeps the camera's
+  /// The header's wavelengths, spread evenly over the bands (no per-camera calibration yet).
+  double wavelength_first_nm = 400.0;
+  double wavelength_last_nm = 1000.0;
+};
+
 struct RigFile {
   std::string path = "(built-in thesis rig)";
   std::string laser_type = "ild1302";
@@ -28,6 +43,7 @@ struct RigFile {
   int laser_baud = 115200;
   int laser_resolution_bits = 12;  ///< 12 (ILD1401 mode, as the thesis) or 14
   RigStage x, z;
+  RigCamera camera;
   std::int64_t z_safe_min_counts = 0;  ///< inside z's limits
   std::int64_t z_safe_max_counts = 0;
   double stage_poll_s = 0.02;

@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "cli_args.h"
 #include "emulated_rig.h"
@@ -11,6 +13,10 @@
 #include "interrupt_flag.h"
 #include "lf/core/input_error.h"
 #include "lf/core/scan_controller.h"
+#include "lf/hw/camera_recorder.h"
+#if LF_WITH_ARAVIS
+#include "lf/hw/aravis_line_camera.h"
+#endif
 #include "lf/log/event_format.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/sim/line_quality_probe.h"
@@ -58,6 +64,47 @@ std::string end_name(hw::RealtimeResult::End e) {
   return "?";
 }
 
+/// The rig file's camera, recording into the run folder's cube (real ports only: with --emulate
+/// the twin's camera is the one the scan sees).
+struct RigCameraRecording {
+  std::unique_ptr<hw::LineSource> source;
+  std::unique_ptr<EnviWriter> cube;
+  std::unique_ptr<hw::CameraRecorder> recorder;
+};
+
+RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder) {
+  RigCameraRecording r;
+  if (c.type != "aravis") return r;
+#if !LF_WITH_ARAVIS
+  (void)folder;
+  throw InputError("the rig file asks for camera type aravis, but this linefocus was built "
+                   "without Aravis (install libaravis-dev and configure with -DLF_WITH_ARAVIS=ON)");
+#else
+  hw::AravisCameraConfig config;
+  config.device_id = c.device;
+  config.pixels = c.pixels;
+  config.bands = c.bands;
+  config.pixel_format =
+      c.pixel_format == "mono8" ? hw::CameraPixelFormat::kMono8 : hw::CameraPixelFormat::kMono16;
+  if (c.line_rate_hz > 0) config.line_rate_hz = c.line_rate_hz;
+  if (c.exposure_us > 0) config.exposure_us = c.exposure_us;
+  auto camera = std::make_unique<hw::AravisLineCamera>(config);
+  const int bands = camera->bands();
+  std::vector<double> wavelengths_nm(static_cast<std::size_t>(bands));
+  for (int b = 0; b < bands; ++b) {
+    const double f = bands > 1 ? static_cast<double>(b) / (bands - 1) : 0.0;
+    wavelengths_nm[static_cast<std::size_t>(b)] =
+        c.wavelength_first_nm + f * (c.wavelength_last_nm - c.wavelength_first_nm);
+  }
+  r.cube = std::make_unique<EnviWriter>(folder.file("cube").string(), camera->pixels(), bands,
+                                        wavelengths_nm,
+                                        "linefocus rig scan, " + camera->description());
+  r.source = std::move(camera);
+  r.recorder = std::make_unique<hw::CameraRecorder>(*r.source, *r.cube);
+  return r;
+#endif
+}
+
 }  // namespace
 
 int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>& args) {
@@ -95,7 +142,8 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     cfg.scene_path = "(real rig)";
   }
   const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
-  // Only the emulated world has a camera (the twin's); real cameras are not driven yet.
+  // The twin's camera renders only in the emulated world; on real ports the rig file's camera
+  // (if any) writes its own cube.
   cfg.sim.render_cube = global.emulate && !opt.run.no_cube;
   for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
 
@@ -119,6 +167,11 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   sim::RunMetrics metrics;
   std::optional<EmulatorReport> report;
   std::int64_t lines = 0;
+  std::optional<hw::CameraRecorderStats> camera_stats;
+  if (global.emulate && rig.camera.type != "none") {
+    std::cerr << "linefocus: warning: --emulate records the twin's camera; the rig file's "
+              << rig.camera.type << " camera is not opened\n";
+  }
   {
     EventLogWriter events(folder.file("events.jsonl").string());
     ScanController controller(cfg.controller);
@@ -136,14 +189,23 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
       emulated.emplace(scene, cfg.rig, cfg.sim, &*probe, clock, fault);
       ports = emulated->ports();
     }
+    RigCameraRecording camera;
+    if (!global.emulate) camera = open_rig_camera(rig.camera, folder);
+    LineCamera* line_camera = camera.recorder ? camera.recorder.get() : nullptr;
+    if (emulated) line_camera = &emulated->camera();
     {
       RigDevices devices(rig, ports, clock);
-      hw::RealtimeHarness harness(devices.realtime(emulated ? &emulated->camera() : nullptr),
-                                  devices.params(), clock);
+      hw::RealtimeHarness harness(devices.realtime(line_camera), devices.params(), clock);
       const std::atomic<bool>& interrupted = install_interrupt_flag();
       std::cerr << "linefocus: rig scan running (" << (global.emulate ? "emulated rig" : rig.path)
                 << "); Ctrl-C stops every axis\n";
       result = harness.run(session, &interrupted);
+    }
+    if (camera.recorder) {
+      // Stops acquisition (if the harness did not) and waits for the last line to be written.
+      camera.recorder->command(CameraCommand{CameraCommand::Kind::kStop}, clock.now());
+      camera_stats = camera.recorder->stats();
+      camera.cube->finish();
     }
     double max_z_speed = 0.0;
     if (emulated) {
@@ -177,6 +239,11 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
               "\n  x_moving_at_end: " + (report->x_moving_at_end ? "true" : "false") +
               "\n  fault_injected: " + (report->fault_injected.empty() ? "false" : "true") + "\n";
     }
+    if (camera_stats) {
+      text += "camera:\n  lines: " + std::to_string(camera_stats->lines) +
+              "\n  bad_frames: " + std::to_string(camera_stats->bad_frames) +
+              "\n  error: \"" + camera_stats->error.value_or("") + "\"\n";
+    }
     std::ofstream h(folder.file("harness.yaml"));
     h << text;
   }
@@ -186,6 +253,10 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     std::filesystem::remove(folder.file("metrics.yaml"));
   }
   for (const auto& w : result.warnings) std::cerr << "linefocus: warning: " << w.text << "\n";
+  if (camera_stats && camera_stats->error) {
+    std::cerr << "linefocus: warning: the camera stopped recording after " << camera_stats->lines
+              << " lines: " << *camera_stats->error << "\n";
+  }
 
   if (!result.ok()) {
     std::cerr << "linefocus: rig scan stopped: " << result.end_reason
@@ -213,6 +284,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     std::cout << "  defocus      RMS " << fmt("%.3f", metrics.rms_defocus_mm) << " mm, max "
               << fmt("%.3f", metrics.max_defocus_mm) << " mm (track)\n";
   }
+  if (camera_stats) std::cout << "  camera       " << camera_stats->lines << " lines in cube.raw\n";
   std::cout << "  refocus      " << metrics.adjustments << " adjustments\n";
   std::cout << "  time         " << fmt("%.1f", result.duration_s) << " s wall clock\n";
   std::cout << "  run folder   " << folder.final_path().string() << "\n";

@@ -151,4 +151,27 @@ TEST(RigFile, UnknownKeyIsAnErrorWithFileLineAndKey) {
   EXPECT_EQ(example.code, 0) << example.err;
 }
 
+TEST(RigFile, CameraKeysAreCheckedAndReachTheCameraBackend) {
+  const fs::path dir = work("rigcamera");
+  std::ofstream(dir / "webcam.yaml") << "camera:\n  type: webcam\n";
+  const Ran bad = run("rig --config webcam.yaml scan", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("webcam.yaml:2: camera.type: 'webcam' is not one of aravis | none"),
+            std::string::npos)
+      << bad.err;
+  std::ofstream(dir / "none.yaml") << "camera: none\n";
+  const Ran none = run("rig --config none.yaml --emulate jog x --by 100", dir);
+  EXPECT_EQ(none.code, 0) << none.err;
+  // On real ports the camera is opened before any serial port: a missing one is named.
+  std::ofstream(dir / "missing.yaml")
+      << "camera:\n  type: aravis\n  device: \"Fake_no_such_camera\"\n";
+  const Ran missing = run("rig --config missing.yaml scan", dir);
+  EXPECT_NE(missing.code, 0);
+#if LF_WITH_ARAVIS
+  EXPECT_NE(missing.err.find("Fake_no_such_camera"), std::string::npos) << missing.err;
+#else
+  EXPECT_NE(missing.err.find("built without Aravis"), std::string::npos) << missing.err;
+#endif
+}
+
 }  // namespace

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "lf/sim/envi_writer.h"
+#include "lf/log/envi_writer.h"
 
-namespace lf::sim {
+namespace lf {
 namespace {
 
 namespace fs = std::filesystem;
@@ -174,4 +174,4 @@ TEST(EnviWriter, ErrorsNameThePath) {
 }
 
 }  // namespace
-}  // namespace lf::sim
+}  // namespace lf

@@ -1,12 +1,14 @@
 #pragma once
 // Streams a hypercube to disk as ENVI (uint16, BIL, little-endian) one camera line at a time.
+// Lives beside the event log because both sim runs and hardware runs write cubes, and log/ is
+// the part of lf_controller allowed to touch files (DESIGN.md, Layout).
 #include <cstdint>
 #include <fstream>
 #include <span>
 #include <string>
 #include <vector>
 
-namespace lf::sim {
+namespace lf {
 
 /// Writes <path>.raw and <path>.hdr. The header is rewritten every kHeaderEveryLines lines with
 /// the lines written so far (and the raw data flushed first), so a run that crashes leaves a cube
@@ -32,6 +34,8 @@ class EnviWriter {
   void finish();
 
   std::int64_t lines() const { return lines_; }
+  int pixels() const { return pixels_; }
+  int bands() const { return bands_; }
   const std::string& raw_path() const { return raw_path_; }
   const std::string& header_path() const { return header_path_; }
 
@@ -49,4 +53,4 @@ class EnviWriter {
   bool finished_ = false;
 };
 
-}  // namespace lf::sim
+}  // namespace lf

@@ -1,4 +1,4 @@
-#include "lf/sim/envi_writer.h"
+#include "lf/log/envi_writer.h"
 
 #include <bit>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <system_error>
 #include <utility>
 
-namespace lf::sim {
+namespace lf {
 namespace {
 
 // The raw file is the samples' in-memory bytes; ENVI "byte order = 0" promises little-endian.
@@ -123,4 +123,4 @@ void EnviWriter::write_header() {
   }
 }
 
-}  // namespace lf::sim
+}  // namespace lf

@@ -1,0 +1,169 @@
+// CameraRecorder: the controller's camera start/stop drive a LineSource, every line ends up in
+// the ENVI cube in order, dropped frames are counted, a failing camera ends only the recording.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "envi_read_back.h"
+#include "lf/hw/camera_recorder.h"
+
+namespace lf::hw {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kPixels = 5;
+constexpr int kBands = 3;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("lf_test_recorder_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::uint16_t sample(int line, int band, int pixel) {
+  return static_cast<std::uint16_t>(1000 * line + 10 * band + pixel);
+}
+
+/// Plays a script of grab results; every grab after the script times out.
+class ScriptedSource final : public LineSource {
+ public:
+  explicit ScriptedSource(std::deque<GrabStatus> script, bool throw_at_end = false)
+      : script_(std::move(script)), throw_at_end_(throw_at_end) {}
+  int pixels() const override { return kPixels; }
+  int bands() const override { return kBands; }
+  void start() override {
+    std::lock_guard lock(mutex_);
+    ++starts_;
+  }
+  void stop() override {
+    std::lock_guard lock(mutex_);
+    ++stops_;
+  }
+  GrabStatus grab(Duration timeout, CameraLine& out) override {
+    std::unique_lock lock(mutex_);
+    if (script_.empty()) {
+      exhausted_ = true;
+      if (throw_at_end_) throw std::runtime_error("camera unplugged");
+      lock.unlock();
+      if (timeout > Duration::zero()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      return GrabStatus::kTimeout;
+    }
+    const GrabStatus status = script_.front();
+    script_.pop_front();
+    if (status == GrabStatus::kLine) {
+      out.frame_id = static_cast<std::uint64_t>(next_line_);
+      out.bil.resize(kPixels * kBands);
+      for (int b = 0; b < kBands; ++b) {
+        for (int p = 0; p < kPixels; ++p) out.bil[b * kPixels + p] = sample(next_line_, b, p);
+      }
+      ++next_line_;
+    }
+    return status;
+  }
+  bool exhausted() const {
+    std::lock_guard lock(mutex_);
+    return exhausted_;
+  }
+  int starts() const {
+    std::lock_guard lock(mutex_);
+    return starts_;
+  }
+  int stops() const {
+    std::lock_guard lock(mutex_);
+    return stops_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::deque<GrabStatus> script_;
+  bool throw_at_end_;
+  bool exhausted_ = false;
+  int next_line_ = 0;
+  int starts_ = 0, stops_ = 0;
+};
+
+// Waits for the recorder's thread to reach the end of the script; a guard against a hang, not
+// a timing requirement.
+void wait_until_exhausted(const ScriptedSource& source) {
+  for (int i = 0; i < 5000 && !source.exhausted(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(source.exhausted()) << "the recorder never consumed the script";
+}
+
+TEST(CameraRecorder, RecordsEveryLineInOrderAndCountsDroppedFrames) {
+  const fs::path dir = fresh_dir("order");
+  std::deque<GrabStatus> script;
+  for (int i = 0; i < 7; ++i) {
+    script.push_back(GrabStatus::kLine);
+    if (i == 2) script.push_back(GrabStatus::kBadFrame);
+    if (i == 4) script.push_back(GrabStatus::kTimeout);
+  }
+  ScriptedSource source(script);
+  CameraRecorderStats stats;
+  {
+    EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "recorder");
+    CameraRecorder recorder(source, cube);
+    recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
+    recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});  // ignored
+    wait_until_exhausted(source);
+    recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
+    stats = recorder.stats();
+    cube.finish();
+  }
+  EXPECT_EQ(stats.lines, 7);
+  EXPECT_EQ(stats.bad_frames, 1);
+  EXPECT_FALSE(stats.error);
+  EXPECT_EQ(source.starts(), 1);
+  EXPECT_EQ(source.stops(), 1);
+
+  const auto header = test::read_envi_header(dir / "cube.hdr");
+  EXPECT_EQ(header.at("samples"), "5");
+  EXPECT_EQ(header.at("bands"), "3");
+  EXPECT_EQ(header.at("lines"), "7");
+  const auto raw = test::read_envi_raw(dir / "cube.raw");
+  ASSERT_EQ(raw.size(), 7u * kBands * kPixels);
+  for (int l = 0; l < 7; ++l) {
+    for (int b = 0; b < kBands; ++b) {
+      for (int p = 0; p < kPixels; ++p) {
+        ASSERT_EQ(raw[(l * kBands + b) * kPixels + p], sample(l, b, p))
+            << "line " << l << " band " << b << " pixel " << p;
+      }
+    }
+  }
+}
+
+TEST(CameraRecorder, AFailingCameraEndsTheRecordingWithItsReason) {
+  const fs::path dir = fresh_dir("fail");
+  ScriptedSource source({GrabStatus::kLine, GrabStatus::kLine}, /*throw_at_end=*/true);
+  EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "");
+  CameraRecorder recorder(source, cube);
+  recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
+  wait_until_exhausted(source);
+  recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
+  const CameraRecorderStats stats = recorder.stats();
+  EXPECT_EQ(stats.lines, 2);
+  ASSERT_TRUE(stats.error);
+  EXPECT_EQ(*stats.error, "camera unplugged");
+  EXPECT_EQ(source.stops(), 1);  // acquisition is switched off even after the failure
+  EXPECT_EQ(cube.lines(), 2);
+}
+
+TEST(CameraRecorder, RejectsACubeOfAnotherSize) {
+  const fs::path dir = fresh_dir("size");
+  ScriptedSource source({});
+  EnviWriter cube((dir / "cube").string(), kPixels + 1, kBands, {500, 600, 700}, "");
+  EXPECT_THROW(CameraRecorder(source, cube), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lf::hw
