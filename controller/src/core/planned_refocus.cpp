@@ -33,7 +33,8 @@ constexpr double kMaxHorizonS = 10.0;
 constexpr double kPauseMarginMm = 0.05;
 constexpr double kEdgeSearchMm = 3.0;
 constexpr double kEdgeGridMm = 0.05;
-constexpr double kRampMm = 6.0;  // the widest ramp a step becomes (step_sharpening.h)
+constexpr double kRampMm = 6.0;
+constexpr double kEdgeDisagreementMm = 1.0;  // the widest ramp a step becomes (step_sharpening.h)
 // The height after an edge is the median of the map over this stretch.
 constexpr double kAfterEdgeMm = 1.5;
 // What a move must gain in the plan's sum of squared defocus over its lines (one per tick): 0.3
@@ -141,8 +142,12 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
   std::vector<double> grid;
   // Up to a planned pause a step is assumed at its edge: the map there is read as edges are
   // located (narrow window, falls sharpened too), or the plan would leave the upper side early.
+  // Elsewhere the wide median, except where the narrow one differs from it by a step's height:
+  // there the wide one blurs a real edge (print finer than the spot never moves it that far).
   for (double s = grid_from_mm; s <= grid_to_mm; s += kEdgeGridMm) {
-    const auto z = until_mm ? map_.z_counts_at_edge(s) : map_.z_counts_at(s);
+    const auto narrow = map_.z_counts_at_edge(s);
+    auto z = until_mm ? narrow : map_.z_counts_at(s);
+    if (z && narrow && std::abs(focal_mm(*z) - focal_mm(*narrow)) > kEdgeDisagreementMm) z = narrow;
     grid.push_back(z ? focal_mm(*z) : std::nan(""));
   }
   // Before the first reading (the scan's start) there is nothing to sharpen.
@@ -200,7 +205,6 @@ PlanParams PlannedRefocus::plan_params(double horizon_s, bool vibration_limit) c
 }
 
 void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
-  vibration_.advance_to(to_seconds(obs.t), made_);
   warn_travel(obs, out);
   if (obs.z_at_limit && !warned_limit_) {
     warned_limit_ = true;
@@ -266,9 +270,10 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
   // damped mode up too.
   if (config_.max_vibration_px < 1e9 && starts_now(plan, params)) {
     const double t0_s = to_seconds(obs.t);
-    const double until_s = t0_s + h.lines[h.mapped_lines - 1].t_s;
+    // To the plan's end, tail included: a move planned into the tail shakes the camera there too.
+    const double until_s = t0_s + h.lines.back().t_s;
     for (int tries = 0; tries < kMaxVibrationReplans; ++tries) {
-      if (vibration_.peak_px(made_, timed_moves(plan, st, t0_s), until_s) <=
+      if (vibration_.peak_px(timed_moves(plan, st, t0_s), t0_s, until_s) <=
           config_.max_vibration_px) {
         break;
       }
@@ -340,9 +345,9 @@ void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
       stage_.accel_mm_s2, stage_.decel_mm_s2);
   expected_move_s_ = profile.duration_s();
   // Counts grow downwards: fewer counts raise the focal plane.
-  made_.push_back({to_seconds(obs.t) + config_.calibration.z_latency_s,
-                   move_counts < 0 ? 1.0 : -1.0, profile,
-                   setting > config_.calibration.z_microstep_max_setting});
+  vibration_.add_move({to_seconds(obs.t) + config_.calibration.z_latency_s,
+                       move_counts < 0 ? 1.0 : -1.0, profile,
+                       setting > config_.calibration.z_microstep_max_setting});
   mode_ = mode_ == Mode::kStopping ? Mode::kAdjusting : Mode::kMoving;
   out.diagnostics.push_back(make_diagnostic(
       "refocus", obs.t,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace lf {
 namespace {
@@ -15,6 +16,8 @@ constexpr int kPhases = 8;
 // rest to rest).
 void kinematics(const std::vector<TimedMove>& moves, double t_s, double& accel, double& speed,
                 bool& full_step) {
+  accel = speed = 0.0;
+  full_step = false;
   for (auto it = moves.rbegin(); it != moves.rend(); ++it) {
     if (it->start_s > t_s) continue;
     const double u = t_s - it->start_s;
@@ -28,46 +31,37 @@ void kinematics(const std::vector<TimedMove>& moves, double t_s, double& accel, 
 
 }  // namespace
 
-void VibrationForecast::step(VibrationModel& m, double t_s, double dt_s,
-                             const std::vector<TimedMove>& a, const std::vector<TimedMove>& b) {
-  double accel = 0.0, speed = 0.0;
-  bool full = false;
-  kinematics(a, t_s, accel, speed, full);
-  if (accel == 0.0 && speed == 0.0) kinematics(b, t_s, accel, speed, full);
-  m.advance(dt_s, accel, speed, full && speed != 0.0);
-}
-
-void VibrationForecast::advance_to(double t_s, const std::vector<TimedMove>& moves) {
-  if (!started_) {
-    t_s_ = t_s;
-    started_ = true;
-    return;
-  }
-  static const std::vector<TimedMove> kNone;
-  while (t_s_ + kDtS <= t_s) {
-    step(model_, t_s_, kDtS, moves, kNone);
-    t_s_ += kDtS;
-  }
-}
-
-double VibrationForecast::peak_px(const std::vector<TimedMove>& past,
-                                  const std::vector<TimedMove>& planned,
-                                  double until_s) const {
-  // The mode is linear: the rocking ahead is the free swing of what is there now plus the response
-  // to the moves from rest. Their phases are not known (the step ripple's phase against the
-  // rocking is not, and errors in the past moves' timing shift the swing's), so the forecast is
-  // the bound: the swing's amplitude plus the worst response over eight ripple phases.
-  double forced_mm = 0.0;
-  const double period_s = 1.0 / model_.frequency_hz();
+VibrationForecast::Response VibrationForecast::response(const std::vector<TimedMove>& moves,
+                                                        double from_s, double until_s) const {
+  Response r;
+  const double period_s = 1.0 / params_.frequency_hz;
   for (int phase = 0; phase < kPhases; ++phase) {
     VibrationModel m(params_);
     m.shift_ripple_clock(phase * period_s / kPhases);
-    for (double t = t_s_; t + kDtS <= until_s; t += kDtS) {
-      step(m, t, kDtS, past, planned);
-      forced_mm = std::max(forced_mm, std::abs(m.offset_mm()));
+    for (double t = from_s; t + kDtS <= until_s; t += kDtS) {
+      double accel = 0.0, speed = 0.0;
+      bool full = false;
+      kinematics(moves, t, accel, speed, full);
+      m.advance(kDtS, accel, speed, full && speed != 0.0);
+      r.peak_mm = std::max(r.peak_mm, std::abs(m.offset_mm()));
     }
+    r.amplitude_at_end_mm = std::max(r.amplitude_at_end_mm, m.amplitude_mm());
   }
-  return (model_.amplitude_mm() + forced_mm) / gsd_mm_;
+  return r;
+}
+
+void VibrationForecast::add_move(const TimedMove& move) {
+  const double end_s = move.start_s + move.profile.duration_s();
+  left_.push_back({end_s, response({move}, move.start_s, end_s + kDtS).amplitude_at_end_mm});
+}
+
+double VibrationForecast::peak_px(const std::vector<TimedMove>& planned, double now_s,
+                                  double until_s) const {
+  const double decay_per_s = params_.damping * 2 * std::numbers::pi * params_.frequency_hz;
+  double swing_mm = 0.0;
+  for (const auto& l : left_) swing_mm += l.amplitude_mm * std::exp(-decay_per_s * std::max(0.0, now_s - l.t_s));
+  const double forced_mm = planned.empty() ? 0.0 : response(planned, now_s, until_s).peak_mm;
+  return (swing_mm + forced_mm) / gsd_mm_;
 }
 
 }  // namespace lf

@@ -81,8 +81,7 @@ class PlannedRefocus final : public RefocusPolicy {
   bool pause_and_adjust_;
   double sin_tilt_;
   TrackHeightMap map_;
-  VibrationForecast vibration_;  ///< the camera's rocking as the belief has it, from made_
-  std::vector<TimedMove> made_;  ///< every Z move sent, in order
+  VibrationForecast vibration_;  ///< the camera's rocking as the belief bounds it
   PlanStage stage_;  ///< the calibrated Z stage; speeds of settings min..max, non-decreasing
 
   Mode mode_ = Mode::kFollowing;

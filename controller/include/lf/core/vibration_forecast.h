@@ -1,8 +1,12 @@
 #pragma once
-// The camera shake the planned policies expect from their Z moves: the vibration belief
-// (vibration_model.h) driven by the moves already made and, on a copy, by a plan's moves, read at
-// the camera line times. A plan that would shake the camera beyond max_vibration_px is planned
-// again with stricter rules (planned_refocus.h).
+// The camera shake the planned policies expect from their Z moves, by the vibration belief
+// (vibration_model.h). A plan that would shake the camera beyond max_vibration_px is planned again
+// with stricter rules (planned_refocus.h).
+//
+// The mode is linear, so the rocking is the sum of each move's response; the phase of each (the
+// step ripple's against the rocking, and the moves' exact timing) is not known to a belief, so the
+// forecast is a bound: the amplitudes left by the moves made, each decaying at the mode's damping,
+// plus the worst response of the planned moves from rest over the ripple's phase.
 #include <vector>
 
 #include "lf/core/move_profile.h"
@@ -21,25 +25,31 @@ struct TimedMove {
 class VibrationForecast {
  public:
   VibrationForecast(const VibrationParams& params, double gsd_mm)
-      : params_(params), model_(params), gsd_mm_(gsd_mm) {}
+      : params_(params), gsd_mm_(gsd_mm) {}
 
-  /// The moves made so far, in order; the belief follows them up to t_s.
-  void advance_to(double t_s, const std::vector<TimedMove>& moves);
-  /// The largest line-of-sight offset in pixels from the belief's time to until_s if the planned
-  /// moves (after the past ones) were made. Every instant counts: camera lines come every 10-30
-  /// ms, a third of the mode's period or less.
-  double peak_px(const std::vector<TimedMove>& past, const std::vector<TimedMove>& planned,
-                 double until_s) const;
+  /// A move made: the amplitude it leaves behind counts in every later forecast.
+  void add_move(const TimedMove& move);
+  /// The bound on the line-of-sight offset, in pixels, between now_s and until_s if the planned
+  /// moves (after every move made) were made. Every instant counts: camera lines come every
+  /// 10-30 ms, a third of the mode's period or less.
+  double peak_px(const std::vector<TimedMove>& planned, double now_s, double until_s) const;
 
  private:
-  static void step(VibrationModel& m, double t_s, double dt_s, const std::vector<TimedMove>& a,
-                   const std::vector<TimedMove>& b);
+  /// The largest |offset| of the moves' response from rest, over the ripple's phase, between
+  /// from_s and until_s; and the largest free-swing amplitude at until_s.
+  struct Response {
+    double peak_mm = 0.0;
+    double amplitude_at_end_mm = 0.0;
+  };
+  Response response(const std::vector<TimedMove>& moves, double from_s, double until_s) const;
 
   VibrationParams params_;
-  VibrationModel model_;
   double gsd_mm_;
-  double t_s_ = 0.0;
-  bool started_ = false;
+  struct Left {
+    double t_s;  ///< when the move ended
+    double amplitude_mm;
+  };
+  std::vector<Left> left_;
 };
 
 }  // namespace lf
