@@ -2,67 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "lf/core/move_profile.h"
 #include "lf/core/spot_target.h"
 #include "lf/core/step_sharpening.h"
 #include "lf/core/velocity_law.h"
+#include "planned_refocus_tuning.h"
 
 namespace lf {
-namespace {
 
-// The 8SMC1's factory ramps (RIG.md), used while the Z ramps are not calibrated.
-constexpr double kFactoryAccelMmS2 = 5.0;
-constexpr double kFactoryDecelMmS2 = 10.0;
-// Thesis 5.6.6: full-step moves up to this long gave no visible artifact (0.5 px).
-constexpr double kThesisFreeMoveMm = 5.0;
-constexpr double kVisibleArtifactPx = 0.5;
-// The planner's grid. Rest heights every 0.1 mm: at most 0.05 mm from any height, far inside
-// the depth of field. Moves start on knots kKnotTicks control ticks apart; since the plan is made
-// again at the tick its first move is due, that move still starts on the right tick, and the
-// coarser grid only shapes the later moves, which are planned again before they start. One line
-// per tick scores the plan (0.2 mm of scan at normal speed, finer than the 2.2 mm spot resolves).
-constexpr double kZStepMm = 0.1;
-constexpr int kKnotTicks = 2;
-// Planning looks no further ahead than this (the laser's lead is 6.5 s at the slowest scan).
-constexpr double kMaxHorizonS = 10.0;
-// pause-and-adjust: the camera line stops this far before an edge; edges are looked for this far
-// around the first line the plan leaves out of focus, on a grid this fine.
-constexpr double kPauseMarginMm = 0.05;
-constexpr double kEdgeSearchMm = 3.0;
-constexpr double kEdgeGridMm = 0.05;
-constexpr double kRampMm = 6.0;
-constexpr double kEdgeDisagreementMm = 1.0;  // the widest ramp a step becomes (step_sharpening.h)
-// The height after an edge is the median of the map over this stretch.
-constexpr double kAfterEdgeMm = 1.5;
-// What a move must gain in the plan's sum of squared defocus over its lines (one per tick): 0.3
-// mm^2 is, e.g., 0.1 mm less defocus over 30 lines of 0.1 mm. Without it the plan chases every
-// 0.1 mm, and the many small moves, a few tenths of a second apart, shake the camera visibly.
-constexpr double kMoveCostMm2 = 0.3;
-// Re-plans allowed per move to keep the forecast shake below max_vibration_px.
-constexpr int kMaxVibrationReplans = 3;
-// Without a move due, the plan is made again after this long: new readings extend the map by one
-// tick's travel each, and a step appears at its far end.
-constexpr double kReplanS = 0.5;
-// How far past the map's end a plan extends: with the lead, long enough for the longest move the
-// vibration limit leaves (18 mm at the microstep range's 3.5 mm/s, ramps included).
-constexpr double kTailS = 4.0;
-// The longest move a plan tries (18 mm at 3.5 mm/s).
-constexpr double kMaxMoveS = 6.0;
-// Travel check resolution along the map.
-constexpr double kTravelCheckMm = 0.2;
-// A move is taken as over when the stage reports this close to its target without moving.
-constexpr std::int64_t kArrivedCounts = 3;
-
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-
-}  // namespace
+using namespace planned;
 
 PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResult& prerun,
                                bool pause_and_adjust)
@@ -367,110 +317,6 @@ bool PlannedRefocus::move_done(const ScanObservation& obs) {
   // move's own time and a margin, and plan again from where it is.
   return to_seconds(obs.t - sent_t_) >
          config_.calibration.z_latency_s + expected_move_s_ + 5 * config_.tick_period_s;
-}
-
-std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan& plan,
-                                                  double z0_mm) const {
-  // The plan's focal height, from the same closed-form moves the planner scored.
-  const PlanStage st = stage_from(z0_mm);
-  std::optional<double> first_miss_mm;
-  for (std::size_t i = 0; i < h.mapped_lines; ++i) {
-    const double f = planned_focal_mm(plan, st, h.lines[i].t_s);
-    if (std::abs(f - h.lines[i].surface_mm) > config_.dof_mm) {
-      first_miss_mm = h.s_mm[i];
-      break;
-    }
-  }
-  if (!first_miss_mm) return std::nullopt;
-  const auto edge = locate_edge(std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm),
-                                std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm));
-  if (!edge || std::abs(*edge - last_edge_mm_) < kEdgeSearchMm) return std::nullopt;
-  return edge;
-}
-
-std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
-  // The map on a fine grid, its steps sharpened: the edge is the largest single change. The grid
-  // starts a ramp's width earlier, so that a ramp ending in the window is sharpened whole.
-  std::vector<double> f, at_mm;
-  for (double s = from_mm - kRampMm; s <= to_mm; s += kEdgeGridMm) {
-    const auto z = map_.z_counts_at_edge(s);
-    if (!z) {
-      if (s < from_mm) continue;
-      break;
-    }
-    f.push_back(focal_mm(*z));
-    at_mm.push_back(s);
-  }
-  sharpen_steps(f, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
-  double best_jump = 0.0, best_s = from_mm;
-  for (std::size_t i = 0; i + 1 < f.size(); ++i) {
-    const double jump = std::abs(f[i + 1] - f[i]);
-    if (at_mm[i] >= from_mm - 1e-9 && jump > best_jump) {
-      best_jump = jump;
-      best_s = at_mm[i];
-    }
-  }
-  // Only a step is worth a stop: on a slope too steep to follow, stopping gains nothing.
-  if (best_jump < config_.dof_mm) return std::nullopt;
-  return best_s;
-}
-
-void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
-  if (!pause_at_mm_ || mode_ == Mode::kStopping || mode_ == Mode::kAdjusting) return;
-  const double s = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
-  // The edge was first seen at the map's far end, where the spot-blurred ramp was not yet whole;
-  // the laser has passed it since: place it again on the map as it is now.
-  const auto mapped = map_.mapped_until_mm();
-  if (mapped && *mapped > *edge_mm_ + kEdgeSearchMm) {
-    if (const auto edge = locate_edge(std::max(s, *edge_mm_ - kEdgeSearchMm), *edge_mm_ + kEdgeSearchMm)) {
-      edge_mm_ = edge;
-      pause_at_mm_ = *edge - kPauseMarginMm;
-    }
-  }
-  const double v = x_speed_mm_s();
-  const double run_on_mm = 0.5 * v * v / config_.calibration.x_decel_mm_s2;
-  const double lead_s = (*pause_at_mm_ - run_on_mm - s) / v - config_.calibration.z_latency_s;
-  if (lead_s > 1e-3) {
-    // Wake exactly when the stop must go out: ticks alone would leave up to one period of scan.
-    if (lead_s < config_.tick_period_s) out.wake_at = obs.t + duration_from_seconds(lead_s);
-    return;
-  }
-  out.commands.push_back(stop_axis(AxisId::kX));
-  stop_sent_t_ = obs.t;
-  out.diagnostics.push_back(
-      make_diagnostic("pause_start", obs.t, {{"x_mm", s}, {"edge_mm", *edge_mm_}},
-                      "X stopped before a step to adjust Z"));
-  // A Z move still running finishes first (adjust_in_pause waits for it).
-  if (mode_ == Mode::kMoving) seen_moving_ = seen_moving_ || obs.z_moving;
-  mode_ = Mode::kStopping;
-}
-
-void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
-  if (obs.x_moving || obs.z_moving) return;
-  if (to_seconds(obs.t - stop_sent_t_) < config_.calibration.z_latency_s) return;
-  std::vector<double> after;
-  for (double s = *edge_mm_ + kEdgeGridMm; s <= *edge_mm_ + kAfterEdgeMm; s += kEdgeGridMm) {
-    if (const auto z = map_.z_counts_at_edge(s)) after.push_back(focal_mm(*z));
-  }
-  sharpen_steps(after, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
-  if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));
-  std::nth_element(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(after.size() / 2),
-                   after.end());
-  const double target = after[after.size() / 2];
-  const double distance_mm = std::abs(target - focal_mm(static_cast<double>(obs.z_counts)));
-  // The lines taken while X stands are not part of the scan, but the camera keeps rocking after a
-  // long full-step move: the vibration limit holds here too.
-  const double free_mm = kThesisFreeMoveMm * config_.max_vibration_px / kVisibleArtifactPx;
-  const std::int64_t setting =
-      distance_mm > free_mm
-          ? std::min(config_.speed_setting_max, config_.calibration.z_microstep_max_setting)
-          : config_.speed_setting_max;
-  send_move(obs, setting, target, out);
-  if (mode_ != Mode::kAdjusting) {  // already there: resume at once
-    mode_ = Mode::kAdjusting;
-    target_counts_ = obs.z_counts;
-    seen_moving_ = true;
-  }
 }
 
 void PlannedRefocus::warn_travel(const ScanObservation& obs, Output& out) {

@@ -1,0 +1,121 @@
+// pause-and-adjust: where the plan leaves lines out of focus at a step, find the edge in the map,
+// stop X just before it, adjust Z for the other side, resume (planned_refocus.h).
+#include "lf/core/planned_refocus.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "lf/core/spot_target.h"
+#include "lf/core/step_sharpening.h"
+#include "planned_refocus_tuning.h"
+
+namespace lf {
+
+using namespace planned;
+
+std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan& plan,
+                                                  double z0_mm) const {
+  // The plan's focal height, from the same closed-form moves the planner scored.
+  const PlanStage st = stage_from(z0_mm);
+  std::optional<double> first_miss_mm;
+  for (std::size_t i = 0; i < h.mapped_lines; ++i) {
+    const double f = planned_focal_mm(plan, st, h.lines[i].t_s);
+    if (std::abs(f - h.lines[i].surface_mm) > config_.dof_mm) {
+      first_miss_mm = h.s_mm[i];
+      break;
+    }
+  }
+  if (!first_miss_mm) return std::nullopt;
+  const auto edge = locate_edge(std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm),
+                                std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm));
+  if (!edge || std::abs(*edge - last_edge_mm_) < kEdgeSearchMm) return std::nullopt;
+  return edge;
+}
+
+std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
+  // The map on a fine grid, its steps sharpened: the edge is the largest single change. The grid
+  // starts a ramp's width earlier, so that a ramp ending in the window is sharpened whole.
+  std::vector<double> f, at_mm;
+  for (double s = from_mm - kRampMm; s <= to_mm; s += kEdgeGridMm) {
+    const auto z = map_.z_counts_at_edge(s);
+    if (!z) {
+      if (s < from_mm) continue;
+      break;
+    }
+    f.push_back(focal_mm(*z));
+    at_mm.push_back(s);
+  }
+  sharpen_steps(f, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
+  double best_jump = 0.0, best_s = from_mm;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i) {
+    const double jump = std::abs(f[i + 1] - f[i]);
+    if (at_mm[i] >= from_mm - 1e-9 && jump > best_jump) {
+      best_jump = jump;
+      best_s = at_mm[i];
+    }
+  }
+  // Only a step is worth a stop: on a slope too steep to follow, stopping gains nothing.
+  if (best_jump < config_.dof_mm) return std::nullopt;
+  return best_s;
+}
+
+void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
+  if (!pause_at_mm_ || mode_ == Mode::kStopping || mode_ == Mode::kAdjusting) return;
+  const double s = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  // The edge was first seen at the map's far end, where the spot-blurred ramp was not yet whole;
+  // the laser has passed it since: place it again on the map as it is now.
+  const auto mapped = map_.mapped_until_mm();
+  if (mapped && *mapped > *edge_mm_ + kEdgeSearchMm) {
+    if (const auto edge = locate_edge(std::max(s, *edge_mm_ - kEdgeSearchMm), *edge_mm_ + kEdgeSearchMm)) {
+      edge_mm_ = edge;
+      pause_at_mm_ = *edge - kPauseMarginMm;
+    }
+  }
+  const double v = x_speed_mm_s();
+  const double run_on_mm = 0.5 * v * v / config_.calibration.x_decel_mm_s2;
+  const double lead_s = (*pause_at_mm_ - run_on_mm - s) / v - config_.calibration.z_latency_s;
+  if (lead_s > 1e-3) {
+    // Wake exactly when the stop must go out: ticks alone would leave up to one period of scan.
+    if (lead_s < config_.tick_period_s) out.wake_at = obs.t + duration_from_seconds(lead_s);
+    return;
+  }
+  out.commands.push_back(stop_axis(AxisId::kX));
+  stop_sent_t_ = obs.t;
+  out.diagnostics.push_back(
+      make_diagnostic("pause_start", obs.t, {{"x_mm", s}, {"edge_mm", *edge_mm_}},
+                      "X stopped before a step to adjust Z"));
+  // A Z move still running finishes first (adjust_in_pause waits for it).
+  if (mode_ == Mode::kMoving) seen_moving_ = seen_moving_ || obs.z_moving;
+  mode_ = Mode::kStopping;
+}
+
+void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
+  if (obs.x_moving || obs.z_moving) return;
+  if (to_seconds(obs.t - stop_sent_t_) < config_.calibration.z_latency_s) return;
+  std::vector<double> after;
+  for (double s = *edge_mm_ + kEdgeGridMm; s <= *edge_mm_ + kAfterEdgeMm; s += kEdgeGridMm) {
+    if (const auto z = map_.z_counts_at_edge(s)) after.push_back(focal_mm(*z));
+  }
+  sharpen_steps(after, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
+  if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));
+  std::nth_element(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(after.size() / 2),
+                   after.end());
+  const double target = after[after.size() / 2];
+  const double distance_mm = std::abs(target - focal_mm(static_cast<double>(obs.z_counts)));
+  // The lines taken while X stands are not part of the scan, but the camera keeps rocking after a
+  // long full-step move: the vibration limit holds here too.
+  const double free_mm = kThesisFreeMoveMm * config_.max_vibration_px / kVisibleArtifactPx;
+  const std::int64_t setting =
+      distance_mm > free_mm
+          ? std::min(config_.speed_setting_max, config_.calibration.z_microstep_max_setting)
+          : config_.speed_setting_max;
+  send_move(obs, setting, target, out);
+  if (mode_ != Mode::kAdjusting) {  // already there: resume at once
+    mode_ = Mode::kAdjusting;
+    target_counts_ = obs.z_counts;
+    seen_moving_ = true;
+  }
+}
+
+}  // namespace lf

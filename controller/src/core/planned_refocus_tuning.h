@@ -1,0 +1,61 @@
+#pragma once
+// The planned policies' tuning, shared by the two halves of PlannedRefocus (planned_refocus.cpp:
+// planning and moves; planned_refocus_pause.cpp: pause-and-adjust). Private to those files.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace lf::planned {
+
+
+// The 8SMC1's factory ramps (RIG.md), used while the Z ramps are not calibrated.
+constexpr double kFactoryAccelMmS2 = 5.0;
+constexpr double kFactoryDecelMmS2 = 10.0;
+// Thesis 5.6.6: full-step moves up to this long gave no visible artifact (0.5 px).
+constexpr double kThesisFreeMoveMm = 5.0;
+constexpr double kVisibleArtifactPx = 0.5;
+// The planner's grid. Rest heights every 0.1 mm: at most 0.05 mm from any height, far inside
+// the depth of field. Moves start on knots kKnotTicks control ticks apart; since the plan is made
+// again at the tick its first move is due, that move still starts on the right tick, and the
+// coarser grid only shapes the later moves, which are planned again before they start. One line
+// per tick scores the plan (0.2 mm of scan at normal speed, finer than the 2.2 mm spot resolves).
+constexpr double kZStepMm = 0.1;
+constexpr int kKnotTicks = 2;
+// Planning looks no further ahead than this (the laser's lead is 6.5 s at the slowest scan).
+constexpr double kMaxHorizonS = 10.0;
+// pause-and-adjust: the camera line stops this far before an edge; edges are looked for this far
+// around the first line the plan leaves out of focus, on a grid this fine.
+constexpr double kPauseMarginMm = 0.05;
+constexpr double kEdgeSearchMm = 3.0;
+constexpr double kEdgeGridMm = 0.05;
+constexpr double kRampMm = 6.0;  // the widest ramp a step becomes (step_sharpening.h)
+// Where the narrow median differs from the wide one by more than this, the wide one blurs an edge.
+constexpr double kEdgeDisagreementMm = 1.0;
+// The height after an edge is the median of the map over this stretch.
+constexpr double kAfterEdgeMm = 1.5;
+// What a move must gain in the plan's sum of squared defocus over its lines (one per tick): 0.3
+// mm^2 is, e.g., 0.1 mm less defocus over 30 lines of 0.1 mm. Without it the plan chases every
+// 0.1 mm, and the many small moves, a few tenths of a second apart, shake the camera visibly.
+constexpr double kMoveCostMm2 = 0.3;
+// Re-plans allowed per move to keep the forecast shake below max_vibration_px.
+constexpr int kMaxVibrationReplans = 3;
+// Without a move due, the plan is made again after this long: new readings extend the map by one
+// tick's travel each, and a step appears at its far end.
+constexpr double kReplanS = 0.5;
+// How far past the map's end a plan extends: with the lead, long enough for the longest move the
+// vibration limit leaves (18 mm at the microstep range's 3.5 mm/s, ramps included).
+constexpr double kTailS = 4.0;
+// The longest move a plan tries (18 mm at 3.5 mm/s).
+constexpr double kMaxMoveS = 6.0;
+// Travel check resolution along the map.
+constexpr double kTravelCheckMm = 0.2;
+// A move is taken as over when the stage reports this close to its target without moving.
+constexpr std::int64_t kArrivedCounts = 3;
+
+inline std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace lf::planned
