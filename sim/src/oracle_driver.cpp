@@ -1,6 +1,7 @@
 #include "lf/sim/oracle_driver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -17,8 +18,11 @@ namespace {
 constexpr double kPlanPastEndS = 0.5;
 // The planner keeps targets this far inside the Z travel.
 constexpr double kTravelMarginMm = 1.0;
-// Re-plans allowed to get rid of vibration artifacts (--no-vibration-artifacts).
-constexpr int kMaxVibrationReplans = 4;
+// The longest full-step move allowed, from the loosest rule to the strictest (--no-vibration-
+// artifacts); 1e9: no limit.
+constexpr std::array<double, 7> kFullStepMoveLimitsMm{1e9, 12.0, 9.0, 7.0, 5.0, 3.0, 0.0};
+// When no rung is free of artifacts: the knot period doubled up to this many times.
+constexpr int kKnotDoublings = 4;
 
 }  // namespace
 
@@ -91,24 +95,54 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   params.z_step_mm = options_.z_step_mm;
   params.first_move_s = static_cast<double>(latency_steps_) * sim_.dt_s;
   params.no_vibration_artifacts = options_.no_vibration_artifacts;
-  // Without vibration artifacts: the thesis's rule first (no long move in full-step mode), then,
-  // while the replay through the twin's vibration model still shows a line off by more than the
-  // visible threshold, no full-step move at all, then moves further apart (the rocking mode is
-  // so lightly damped that many small moves ring it up too).
-  for (replans_ = 0;; ++replans_) {
+  // Without vibration artifacts: the loosest rule whose plan, replayed through the twin's
+  // vibration model, shows no line off by more than the visible threshold, so that the limit costs
+  // no focus it need not. The rules, loosest first: no limit, full-step moves no longer than
+  // 12 ... 3 mm (the thesis saw artifacts from 5.4 mm on), no full-step move at all, then moves
+  // further apart (the rocking mode is so lightly damped that many small moves ring it up too).
+  // A looser rule allows every plan a stricter one does, so the rungs are searched by bisection.
+  int plans = 0;
+  bool kept = false;
+  ZPlan kept_plan;
+  std::vector<StepCommand> kept_commands;
+  Replay kept_replay;
+  auto attempt = [&](double full_step_limit_mm, double knot_period_s) {
+    params.vibration_free_move_mm = full_step_limit_mm;
+    params.knot_period_s = knot_period_s;
     plan_ = plan_z_trajectory(lines_, stage, params);
     make_commands(n0, counts0, z_focal_mm);
     replayed_ = replay(z_now, z_focal_mm);
-    if (!options_.no_vibration_artifacts || replayed_.jitter_lines == 0 ||
-        replans_ == kMaxVibrationReplans) {
-      break;
+    ++plans;
+    const bool still = replayed_.jitter_lines == 0;
+    if (still) {
+      kept = true;
+      kept_plan = plan_;
+      kept_commands = commands_;
+      kept_replay = replayed_;
     }
-    if (params.vibration_free_move_mm > 0.0) {
-      params.vibration_free_move_mm = 0.0;
-    } else {
-      params.knot_period_s *= 2.0;
+    return still;
+  };
+  const double knot_s = params.knot_period_s;
+  if (!attempt(kFullStepMoveLimitsMm.front(), knot_s) && options_.no_vibration_artifacts) {
+    int lo = 1, hi = static_cast<int>(kFullStepMoveLimitsMm.size()) - 1;
+    while (lo <= hi) {  // the loosest rung in [lo, hi] without artifacts, if any
+      const int mid = lo + (hi - lo) / 2;
+      if (attempt(kFullStepMoveLimitsMm[static_cast<std::size_t>(mid)], knot_s)) {
+        hi = mid - 1;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    for (int k = 1; !kept && k <= kKnotDoublings; ++k) {
+      attempt(0.0, knot_s * std::pow(2.0, k));
+    }
+    if (kept) {
+      plan_ = kept_plan;
+      commands_ = kept_commands;
+      replayed_ = kept_replay;
     }
   }
+  replans_ = plans - 1;
 
   plan_diagnostic_ = Diagnostic{};
   plan_diagnostic_.name = "oracle_plan";

@@ -119,19 +119,39 @@ TEST(Oracle, CrossesAStepAtFullSpeedCentredOnIt) {
 
 TEST(Oracle, NoVibrationArtifactsKeepsTheCameraStill) {
   // Lego at normal speed: crossing the steps at full speed (setting ~1000, full-step mode) shakes
-  // the camera; with the constraint the harness's own vibration model (not the oracle's replay)
-  // sees no line off by more than half a pixel.
-  const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
-  const OracleRun fast = run_oracle(scene);
+  // the camera. Tilted wood: no full-step move at all, but some fifty small ones, a few tenths of
+  // a second apart, ring the lightly damped mode up (only moves further apart keep it still).
+  // With the constraint the harness's own vibration model (not the oracle's replay) sees no line
+  // off by more than half a pixel.
+  for (const char* name : {"lego.yaml", "tilted_wood.yaml"}) {
+    SCOPED_TRACE(name);
+    const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/" + name);
+    const OracleRun fast = run_oracle(scene);
+    sim::OracleOptions quiet;
+    quiet.no_vibration_artifacts = true;
+    const OracleRun still = run_oracle(scene, quiet);
+    ASSERT_EQ(still.result.final_state, ControllerState::kDone) << still.result.end_reason;
+    EXPECT_GT(fast.metrics.artifact_lines, 0);
+    EXPECT_EQ(still.metrics.artifact_lines, 0);
+    EXPECT_LE(still.metrics.max_jitter_px, 0.5);
+    // Slower or fewer moves cost focus: never better than without the constraint.
+    EXPECT_LE(still.metrics.in_dof_track, fast.metrics.in_dof_track);
+    EXPECT_GE(still.metrics.rms_defocus_mm, fast.metrics.rms_defocus_mm);
+  }
+}
+
+TEST(Oracle, NoVibrationArtifactsCostsNothingWhereTheCameraStaysStillAnyway) {
+  // The arm at high speed: the best plan without the constraint already keeps every line below
+  // the visible threshold, so the constraint must change nothing (a rule applied before looking,
+  // such as the thesis's 5 mm limit on full-step moves, made this plan's RMS twice as large).
+  const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/arm.yaml");
+  const OracleRun free = run_oracle(scene, {}, 450);
+  ASSERT_EQ(free.metrics.artifact_lines, 0);
   sim::OracleOptions quiet;
   quiet.no_vibration_artifacts = true;
-  const OracleRun still = run_oracle(scene, quiet);
-  ASSERT_EQ(still.result.final_state, ControllerState::kDone) << still.result.end_reason;
-  EXPECT_GT(fast.metrics.artifact_lines, 0);
-  EXPECT_EQ(still.metrics.artifact_lines, 0);
-  EXPECT_LE(still.metrics.max_jitter_px, 0.5);
-  // Slower crossings cost focus: never better than without the constraint.
-  EXPECT_LE(still.metrics.in_dof_track, fast.metrics.in_dof_track);
+  const OracleRun still = run_oracle(scene, quiet, 450);
+  EXPECT_EQ(still.metrics.in_dof_track, free.metrics.in_dof_track);
+  EXPECT_EQ(still.metrics.rms_defocus_mm, free.metrics.rms_defocus_mm);
 }
 
 TEST(Oracle, IsAtLeastAsGoodAsTheThesisControllerOnLego) {

@@ -24,8 +24,9 @@ struct OracleOptions {
   /// The speed settings the stage may be given: the controller's range (ControllerConfig).
   std::int64_t setting_min = 50;
   std::int64_t setting_max = 1000;
-  /// No line of sight off by more than kVisibleJitterPx: the plan is replayed through the twin's
-  /// vibration model and re-planned with stricter rules until it is (see PlanParams).
+  /// No line of sight off by more than kVisibleJitterPx: plans under rules from none to strict
+  /// (see PlanParams) are replayed through the twin's vibration model, and the loosest rule whose
+  /// replay is free of artifacts is kept.
   bool no_vibration_artifacts = false;
   double knot_period_s = 0.1;
   double z_step_mm = 0.05;
@@ -51,7 +52,8 @@ class OracleDriver final : public ZDriver {
   };
   const Replay& replayed() const { return replayed_; }
   std::int64_t planned_lines() const { return static_cast<std::int64_t>(lines_.size()); }
-  /// Re-plans made to get rid of vibration artifacts (0 without no_vibration_artifacts).
+  /// Plans made after the first, in search of the loosest rule without vibration artifacts (0
+  /// without no_vibration_artifacts).
   int vibration_replans() const { return replans_; }
 
  private:
