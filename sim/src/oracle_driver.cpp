@@ -100,7 +100,9 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   // no focus it need not. The rules, loosest first: no limit, full-step moves no longer than
   // 12 ... 3 mm (the thesis saw artifacts from 5.4 mm on), no full-step move at all, then moves
   // further apart (the rocking mode is so lightly damped that many small moves ring it up too).
-  // A looser rule allows every plan a stricter one does, so the rungs are searched by bisection.
+  // Artifacts lessen as the rule tightens, though not strictly (each rung has its own best plan),
+  // so the rungs are searched by bisection, which can miss a looser artifact-free rung lying
+  // between two that are not. Without any artifact-free plan the strictest one is kept.
   int plans = 0;
   bool kept = false;
   ZPlan kept_plan;
