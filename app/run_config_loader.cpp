@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -20,23 +19,6 @@ struct Leaf {
   int line = 0;       ///< 1-based
 };
 
-void collect_leaves(const std::string& file, const YAML::Node& map, const std::string& prefix,
-                    std::vector<Leaf>& leaves) {
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    const std::string name = kv.first.Scalar();
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (!seen.insert(name).second) fail(file, line_of(kv.first), key, "duplicate key");
-    if (kv.second.IsMap()) {
-      collect_leaves(file, kv.second, key, leaves);
-    } else if (kv.second.IsScalar()) {
-      leaves.push_back({key, kv.second.Scalar(), line_of(kv.second)});
-    } else {
-      fail(file, line_of(kv.first), key, "expected a value or a mapping");
-    }
-  }
-}
-
 }  // namespace
 
 RunConfig load_run_config(const std::string& path) {
@@ -44,7 +26,11 @@ RunConfig load_run_config(const std::string& path) {
   if (!root.IsMap()) fail(path, 0, "", "expected a mapping of config keys");
 
   std::vector<Leaf> leaves;
-  collect_leaves(path, root, "", leaves);
+  for_each_leaf(path, root, [&](const std::string& key, const YAML::Node& key_node,
+                                const YAML::Node& value) {
+    if (!value.IsScalar()) fail(path, line_of(key_node), key, "expected a value or a mapping");
+    leaves.push_back({key, value.Scalar(), line_of(value)});
+  });
   RunConfig cfg;
   // The speed preset first: the recorded keys after it hold the values actually used.
   for (const Leaf& leaf : leaves) {

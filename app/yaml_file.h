@@ -3,6 +3,7 @@
 // that name the file, the line and the key, as every file the program reads does.
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <string>
 
 namespace lf::app {
@@ -13,6 +14,14 @@ int line_of(const YAML::Node& node);
 /// Throws lf::InputError "file:line: key: problem" (the line and key left out when 0 / empty).
 [[noreturn]] void fail(const std::string& file, int line, const std::string& key,
                        const std::string& problem);
+
+/// Calls visit(key, key_node, value_node) for every entry of map and of the maps nested in it
+/// whose value is not itself a map, in file order, with the key dotted from the top
+/// ("rig.z.counts_per_mm"). A key twice in one map is an error naming its line.
+using LeafVisitor =
+    std::function<void(const std::string& key, const YAML::Node& key_node, const YAML::Node& value)>;
+void for_each_leaf(const std::string& file, const YAML::Node& map, const LeafVisitor& visit,
+                   const std::string& prefix = "");
 
 /// The parsed document; what ("the run config", ...) names the file in the error when it cannot
 /// be opened. Malformed YAML is an error naming the line.

@@ -101,28 +101,6 @@ void stage_setters(std::map<std::string, Setter>& s, const std::string& name, Ri
   s[name + ".reply_timeout_s"] = positive(st.reply_timeout_s);
 }
 
-void walk(const std::string& file, const YAML::Node& map, const std::string& prefix,
-          const std::map<std::string, Setter>& setters) {
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    const std::string name = kv.first.Scalar();
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (!seen.insert(name).second) fail(file, line_of(kv.first), key, "duplicate key");
-    if (kv.second.IsMap()) {
-      walk(file, kv.second, key, setters);
-      continue;
-    }
-    const auto it = setters.find(key);
-    if (it == setters.end()) fail(file, line_of(kv.first), key, "unknown key");
-    if (!kv.second.IsScalar()) fail(file, line_of(kv.second), key, "expected a single value");
-    try {
-      it->second(kv.second.Scalar());
-    } catch (const std::exception& e) {
-      fail(file, line_of(kv.second), key, e.what());
-    }
-  }
-}
-
 std::string n(double v) { return format_number(v); }
 
 }  // namespace
@@ -174,7 +152,17 @@ RigFile load_rig_file(const std::string& path) {
   s["watchdog.laser_publish_s"] = positive(r.laser_publish_s);
   s["watchdog.laser_silence_s"] = positive(r.laser_silence_s);
   s["watchdog.laser_invalid_s"] = positive(r.laser_invalid_s);
-  walk(path, root, "", s);
+  for_each_leaf(path, root, [&](const std::string& key, const YAML::Node& key_node,
+                                const YAML::Node& value) {
+    const auto it = s.find(key);
+    if (it == s.end()) fail(path, line_of(key_node), key, "unknown key");
+    if (!value.IsScalar()) fail(path, line_of(value), key, "expected a single value");
+    try {
+      it->second(value.Scalar());
+    } catch (const std::exception& e) {
+      fail(path, line_of(value), key, e.what());
+    }
+  });
 
   for (const auto* st : {&r.x, &r.z}) {
     const std::string axis = st == &r.x ? "x" : "z";
