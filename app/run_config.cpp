@@ -107,6 +107,8 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
                "full-step ripple excitation per mm/s above the threshold"});
   k.push_back({"rig.vibration.ripple_speed_mm_s", &rig.vibration.ripple_speed_mm_s, 0, 100, false,
                "Z speed above which full-step ripple shakes the camera"});
+  k.push_back({"rig.vibration.ripple_phase_deg", &rig.vibration.ripple_phase_deg, 0, 360, false,
+               "step ripple's phase against the rocking at t = 0 (arbitrary)"});
   k.push_back({"rig.timing.command_latency_s", &rig.timing.command_latency_s, 0, 1, false,
                "controller to stage"});
   k.push_back({"rig.timing.tick_jitter_s", &rig.timing.tick_jitter_s, 0, 1, false,

@@ -23,6 +23,8 @@ constexpr double kTravelMarginMm = 1.0;
 constexpr std::array<double, 7> kFullStepMoveLimitsMm{1e9, 12.0, 9.0, 7.0, 5.0, 3.0, 0.0};
 // When no rung is free of artifacts: the knot period doubled up to this many times.
 constexpr int kKnotDoublings = 4;
+// Step ripple phases a plan's replay is checked at (replay()).
+constexpr int kRipplePhases = 8;
 
 }  // namespace
 
@@ -96,10 +98,11 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   params.first_move_s = static_cast<double>(latency_steps_) * sim_.dt_s;
   params.no_vibration_artifacts = options_.no_vibration_artifacts;
   // Without vibration artifacts: the loosest rule whose plan, replayed through the twin's
-  // vibration model, shows no line off by more than the visible threshold, so that the limit costs
-  // no focus it need not. The rules, loosest first: no limit, full-step moves no longer than
-  // 12 ... 3 mm (the thesis saw artifacts from 5.4 mm on), no full-step move at all, then moves
-  // further apart (the rocking mode is so lightly damped that many small moves ring it up too).
+  // vibration model at every step ripple phase (replay()), shows no line off by more than the
+  // visible threshold, so that the limit costs no focus it need not. The rules, loosest first: no
+  // limit, full-step moves no longer than 12 ... 3 mm (the thesis saw artifacts from 5.4 mm on),
+  // no full-step move at all, then moves further apart (the rocking mode is so lightly damped
+  // that many small moves ring it up too).
   // Artifacts lessen as the rule tightens, though not strictly (each rung has its own best plan),
   // so the rungs are searched by bisection, which can miss a looser artifact-free rung lying
   // between two that are not. Without any artifact-free plan the strictest one is kept.
@@ -187,7 +190,16 @@ OracleDriver::Replay OracleDriver::replay(StageModel z, double z_focal_mm) const
   if (line_steps_.empty()) return out;
   // The camera's rocking as the harness drives it; it starts at rest (what the pre-run left is
   // not known here, and has decayed to well under the threshold by the time the scan starts).
-  VibrationModel vibration(rig_.vibration);
+  // The step ripple's phase against the rocking is a property of the fitted model, not something
+  // even a clairvoyant controller could set (it is where the step rate sweeps through the
+  // resonance): the plan must keep the camera still at every phase, as the planned policies'
+  // forecast assumes (vibration_forecast.h).
+  std::vector<VibrationModel> vibration(kRipplePhases, VibrationModel(rig_.vibration));
+  for (int p = 0; p < kRipplePhases; ++p) {
+    vibration[static_cast<std::size_t>(p)].shift_ripple_clock(
+        p / (kRipplePhases * rig_.vibration.frequency_hz));
+  }
+  std::vector<std::int64_t> jitter_lines(kRipplePhases, 0);
   const double travel0_mm = z.travel_mm();
   std::deque<std::pair<std::int64_t, AxisCommand>> pending;
   std::size_t next = 0, line = 0;
@@ -204,18 +216,23 @@ OracleDriver::Replay OracleDriver::replay(StageModel z, double z_focal_mm) const
       ++next;
     }
     z.advance(sim_.dt_s);
-    vibration.advance(sim_.dt_s, z.acceleration_mm_s2(), z.velocity_mm_s(),
-                      z.moving() && z.full_step_mode());
+    for (auto& v : vibration) {
+      v.advance(sim_.dt_s, z.acceleration_mm_s2(), z.velocity_mm_s(),
+                z.moving() && z.full_step_mode());
+    }
     while (line < line_steps_.size() && line_steps_[line] == n) {
       const double focal_mm = z_focal_mm - (z.travel_mm() - travel0_mm);
       out.out_of_dof_lines +=
           std::abs(focal_mm - lines_[line].surface_mm) > rig_.camera.dof_mm ? 1 : 0;
-      const double jitter_px = std::abs(vibration.offset_mm()) / rig_.camera.gsd_mm;
-      out.jitter_lines += jitter_px > kVisibleJitterPx ? 1 : 0;
-      out.max_jitter_px = std::max(out.max_jitter_px, jitter_px);
+      for (std::size_t p = 0; p < vibration.size(); ++p) {
+        const double jitter_px = std::abs(vibration[p].offset_mm()) / rig_.camera.gsd_mm;
+        jitter_lines[p] += jitter_px > kVisibleJitterPx ? 1 : 0;
+        out.max_jitter_px = std::max(out.max_jitter_px, jitter_px);
+      }
       ++line;
     }
   }
+  out.jitter_lines = *std::max_element(jitter_lines.begin(), jitter_lines.end());
   return out;
 }
 

@@ -24,15 +24,17 @@ struct OracleRun {
   std::int64_t replayed_out_of_dof = 0;
   std::int64_t out_of_dof = 0;
   double first_out_mm = -1.0, last_out_mm = -1.0;  ///< scan positions of the out-of-DOF lines
+  ZPlan plan;
 };
 
 OracleRun run_oracle(const sim::Scene& scene, const sim::OracleOptions& options = {},
-                     std::int64_t scan_speed_setting = 150) {
+                     std::int64_t scan_speed_setting = 150, double ripple_phase_deg = 0.0) {
   ControllerConfig controller;
   controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
   controller.scan_length_mm = scene.scan_length_mm;
   controller.scan_speed_setting = scan_speed_setting;
-  const sim::RigConfig rig;
+  sim::RigConfig rig;
+  rig.vibration.ripple_phase_deg = ripple_phase_deg;
   sim::SimParams params;
   params.render_cube = false;
   ScanController c(controller);
@@ -60,6 +62,7 @@ OracleRun run_oracle(const sim::Scene& scene, const sim::OracleOptions& options 
   run.out_of_dof = sink.out;
   run.first_out_mm = sink.first_mm;
   run.last_out_mm = sink.last_mm;
+  run.plan = oracle.plan();
   return run;
 }
 
@@ -141,17 +144,41 @@ TEST(Oracle, NoVibrationArtifactsKeepsTheCameraStill) {
 }
 
 TEST(Oracle, NoVibrationArtifactsCostsNothingWhereTheCameraStaysStillAnyway) {
-  // The arm at high speed: the best plan without the constraint already keeps every line below
-  // the visible threshold, so the constraint must change nothing (a rule applied before looking,
-  // such as the thesis's 5 mm limit on full-step moves, made this plan's RMS twice as large).
-  const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/arm.yaml");
-  const OracleRun free = run_oracle(scene, {}, 450);
+  // A 6 mm block at normal speed: the best plan crosses its edge with one 6 mm move at a
+  // full-step setting, which from rest keeps the camera below the visible threshold at every
+  // ripple phase, so the constraint must change nothing (a rule applied before looking, such as
+  // the thesis's 5 mm limit on full-step moves, makes that move slower and loses lines).
+  const auto scene = scene_from(
+      "{generator: block, start_x_mm: 20, length_mm: 40, width_mm: 60, height_mm: 6}", 45);
+  const OracleRun free = run_oracle(scene);
   ASSERT_EQ(free.metrics.artifact_lines, 0);
+  bool long_full_step = false;
+  double z = 0.0;  // the scan starts in focus on the table
+  for (const auto& m : free.plan.moves) {
+    long_full_step = long_full_step || (m.setting > 600 && std::abs(m.target_mm - z) > 5.0);
+    z = m.target_mm;
+  }
+  ASSERT_TRUE(long_full_step) << "the case needs a full-step move the thesis's rule forbids";
   sim::OracleOptions quiet;
   quiet.no_vibration_artifacts = true;
-  const OracleRun still = run_oracle(scene, quiet, 450);
+  const OracleRun still = run_oracle(scene, quiet);
   EXPECT_EQ(still.metrics.in_dof_track, free.metrics.in_dof_track);
   EXPECT_EQ(still.metrics.rms_defocus_mm, free.metrics.rms_defocus_mm);
+}
+
+TEST(Oracle, NoVibrationArtifactsHoldsAtEveryRipplePhase) {
+  // The step ripple's phase against the rocking is the twin's choice, not the rig's: the arm at
+  // high speed, whose best plan crosses the bump with a 6.7 mm full-step move, keeps the camera
+  // still at the twin's default phase and shakes it at 90 degrees. A plan checked at one phase
+  // only would pass there; the oracle under the limit keeps the camera still at both.
+  const auto scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/arm.yaml");
+  EXPECT_EQ(run_oracle(scene, {}, 450, 0.0).metrics.artifact_lines, 0);
+  EXPECT_GT(run_oracle(scene, {}, 450, 90.0).metrics.artifact_lines, 0);
+  sim::OracleOptions quiet;
+  quiet.no_vibration_artifacts = true;
+  const OracleRun still = run_oracle(scene, quiet, 450, 90.0);
+  EXPECT_EQ(still.metrics.artifact_lines, 0);
+  EXPECT_EQ(still.metrics.in_dof_track, 1.0);
 }
 
 TEST(Oracle, IsAtLeastAsGoodAsTheThesisControllerOnLego) {

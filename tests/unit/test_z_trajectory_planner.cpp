@@ -170,6 +170,23 @@ TEST(ZTrajectoryPlanner, NoVibrationArtifactsKeepsLongMovesInMicrostepMode) {
   EXPECT_LE(o.out_lines, std::ceil((9.0 - 2 * kDofMm) / v600 / kLineS) + 3);
 }
 
+TEST(ZTrajectoryPlanner, DropTooCloseToTheEndIsNotChased) {
+  // A 20 mm drop 1 s before the end: crossing the 15 mm between the two DOF bands takes 2.6 s at
+  // the top speed (5.8 mm/s), so no line after the drop can be brought into focus, and every line
+  // before it can: the best plan loses exactly the lines after the drop. Lower RMS then comes
+  // from setting off for the table once the top is no longer in view, and being cut off by the
+  // end of the plan: the last line is nearer to focus than at the top.
+  const auto lines = lines_of([](double t) { return t < 5 ? 0.0 : -20.0; }, 6.0);
+  const PlanStage stage = z_stage(0.0);
+  const ZPlan plan = plan_z_trajectory(lines, stage, params());
+  const Outcome o = score(plan, stage, lines);
+  int after_drop = 0;
+  for (const auto& l : lines) after_drop += l.t_s >= 5.0;
+  EXPECT_EQ(o.out_lines, after_drop);
+  EXPECT_EQ(o.first_out_s, lines[lines.size() - static_cast<std::size_t>(after_drop)].t_s);
+  EXPECT_LT(planned_focal_mm(plan, stage, lines.back().t_s), -kDofMm);
+}
+
 TEST(ZTrajectoryPlanner, StaysInsideTheTravel) {
   // The stage may not rise above 5 mm: the 9 mm level (in focus from 6.5) is out of reach, so
   // every line from the edge on is lost, and nothing before it need be.

@@ -7,7 +7,9 @@
 namespace lf {
 
 VibrationModel::VibrationModel(const VibrationParams& params)
-    : params_(params), omega_(2 * std::numbers::pi * params.frequency_hz) {}
+    : params_(params),
+      omega_(2 * std::numbers::pi * params.frequency_hz),
+      t_s_(params.ripple_phase_deg / (360.0 * params.frequency_hz)) {}
 
 void VibrationModel::advance(double dt_s, double z_accel_mm_s2, double z_speed_mm_s,
                              bool full_step) {

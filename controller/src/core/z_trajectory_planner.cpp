@@ -197,6 +197,34 @@ void Planner::solve_knot(int k) {
     } else if (in_window(k + 1, j) && reachable(value(k + 1, j))) {
       best = hold_cost(from, begin_[ku + 1], z) + value(k + 1, j);
       pick = {k + 1, j, 0};
+    } else {
+      // A height the search leaves behind here: staying at it to the end, which beats heading
+      // for a surface the stage cannot reach before the scan ends (a drop near its end).
+      best = hold_cost(from, lines_.size(), z);
+    }
+    // Or heading for the last surface at the fastest setting allowed and being cut off by the
+    // end: the stretch that no move can reach in time is then at least nearer to focus.
+    for (const double offset : kOffsetsDof) {
+      const double target_mm =
+          surface_at_knot_mm_[static_cast<std::size_t>(knots_)] + offset * p_.dof_mm;
+      const int jb = static_cast<int>(std::lround((target_mm - stage_.z0_mm) / p_.z_step_mm));
+      if (jb == j || z_of(jb) < stage_.z_min_mm || z_of(jb) > stage_.z_max_mm) continue;
+      const double distance = std::abs(jb - j) * p_.z_step_mm;
+      const int idx = distance > p_.vibration_free_move_mm ? vibration_index_ : full_index_;
+      if (idx < 0) continue;
+      const MoveProfile move(distance, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
+                             stage_.accel_mm_s2, stage_.decel_mm_s2);
+      if (knot_s(k) + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
+      const double sign = jb > j ? 1.0 : -1.0;
+      Cost c;
+      c.sq_mm2 = p_.move_cost_mm2;
+      for (std::size_t i = from; i < lines_.size() && better(c, best); ++i) {
+        c += line_cost(i, z + sign * move.position_mm(lines_[i].t_s - knot_s(k)));
+      }
+      if (better(c, best)) {
+        best = c;
+        pick = {-1, jb, stage_.setting_min + idx};
+      }
     }
     // Targets already reached by some shorter move: a duration outside the tried set is only
     // worth trying as the earliest arrival at a target.
@@ -254,8 +282,8 @@ ZPlan Planner::run() {
   int k = 0, j = 0;
   while (k < knots_) {
     const Choice c = choice(k, j);
-    if (c.next_knot < 0) break;
     if (c.setting != 0) plan.moves.push_back({knot_s(k), c.setting, z_of(c.next_j)});
+    if (c.next_knot < 0) break;
     k = c.next_knot;
     j = c.next_j;
   }

@@ -31,6 +31,11 @@ struct VibrationParams {
   double accel_gain = 0.3;     ///< mm of line of sight per mm of quasi-static stage deflection
   double ripple_gain = 1.4;    ///< mm/s^2 of excitation per mm/s of full-step speed above threshold
   double ripple_speed_mm_s = 3.0;
+  /// Phase of the step ripple against the rocking at t = 0. A property of the fitted model that
+  /// no controller could know or set (where the step rate sweeps through the resonance is, in
+  /// the rig, as good as random): the twin's value is arbitrary, and what must hold for one phase
+  /// must hold for all.
+  double ripple_phase_deg = 0.0;
   bool enabled = true;
 };
 

@@ -22,14 +22,19 @@
 //   target the earliest knot the fastest allowed setting reaches.
 // A hold followed by the fastest move places a step anywhere on the knot grid, which is what the
 // step problem needs: the out-of-focus stretch of an unavoidable miss is as short as the fastest
-// move allows and, through the RMS term, centred on the step.
+// move allows and, through the RMS term, centred on the step. Two endings besides: holding to the
+// end of the plan at a height the search leaves behind, and a move towards the last surface cut
+// off by the end. A drop shortly before the end of a scan that no move can reach in time is best
+// not chased at all: the upper side stays in focus to the end, and what is lost anyway is only
+// approached.
 //
 // How close to the true limit: the result is exactly optimal within that family, scored on the
 // real camera line times with the closed-form moves (move_profile.h, tested against StageModel).
 // Outside it: interrupting a running move (in the stage model an instant stop, an artefact a
 // physical limit must not exploit); resting further than dof + 0.5 mm from every surface height
-// within 1 s (time at rest there is time out of focus); move starts between knots (a placement
-// error up to about one knot period, 0.2 mm of scan at normal speed, that shows only in the RMS);
+// within 1 s except to the end (time at rest there is time out of focus); move starts between
+// knots (a placement error up to about one knot period, 0.2 mm of scan at normal speed, that
+// shows only in the RMS);
 // rest heights off the targets (at most half a z step from the grid, far inside the 2.5 mm DOF);
 // moves of untried durations between a long hold and an arrival (a slightly straighter path, again
 // only RMS). On the hand-solved cases (ramps within and beyond the speed limit, steps up and down)

@@ -25,8 +25,8 @@ struct OracleOptions {
   std::int64_t setting_min = 50;
   std::int64_t setting_max = 1000;
   /// No line of sight off by more than kVisibleJitterPx: plans under rules from none to strict
-  /// (see PlanParams) are replayed through the twin's vibration model, and the loosest rule whose
-  /// replay is free of artifacts is kept.
+  /// (see PlanParams) are replayed through the twin's vibration model at every step ripple phase,
+  /// and the loosest rule whose replay is free of artifacts is kept.
   bool no_vibration_artifacts = false;
   double knot_period_s = 0.1;
   double z_step_mm = 0.05;
@@ -47,8 +47,9 @@ class OracleDriver final : public ZDriver {
   /// on the lines planned for: the planner's closed form checked against the models.
   struct Replay {
     std::int64_t out_of_dof_lines = 0;
-    std::int64_t jitter_lines = 0;  ///< line of sight off by more than kVisibleJitterPx
-    double max_jitter_px = 0.0;
+    /// Line of sight off by more than kVisibleJitterPx, at the worst step ripple phase.
+    std::int64_t jitter_lines = 0;
+    double max_jitter_px = 0.0;  ///< over every phase
   };
   const Replay& replayed() const { return replayed_; }
   std::int64_t planned_lines() const { return static_cast<std::int64_t>(lines_.size()); }
