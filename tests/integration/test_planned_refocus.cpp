@@ -21,6 +21,26 @@ TEST(PlannedRefocus, TracksTheArmSlopeWithLessDefocusThanTheThesisMethod) {
   EXPECT_EQ(planned.metrics.artifact_lines, 0);
 }
 
+TEST(PlannedRefocus, KeepsTheCameraStillAtAnyRipplePhase) {
+  // Lego at normal speed. Without the vibration limit the plan crosses the steps with long
+  // full-step moves, which shake the camera visibly whatever the step ripple's phase against the
+  // rocking (the twin's is arbitrary); with the default limit (0.5 px) the forecast, which does
+  // not know that phase, keeps the camera still at all of them.
+  for (const double phase_deg : {0.0, 90.0, 180.0, 270.0}) {
+    SCOPED_TRACE(phase_deg);
+    sim::RigConfig rig;
+    rig.vibration.ripple_phase_deg = phase_deg;
+    ControllerConfig unlimited;
+    unlimited.max_vibration_px = 1e12;
+    EXPECT_GT(test::simulate("lego.yaml", FocusPolicy::kPlanned, false, 1, rig, unlimited)
+                  .metrics.artifact_lines,
+              0);
+    EXPECT_EQ(
+        test::simulate("lego.yaml", FocusPolicy::kPlanned, false, 1, rig).metrics.artifact_lines,
+        0);
+  }
+}
+
 TEST(PlannedRefocus, PauseAndAdjustStopsXAtTheLegoStepsAndMarksTheLines) {
   const auto planned = test::simulate("lego.yaml", FocusPolicy::kPlanned);
   sim::SimParams params;
