@@ -113,9 +113,10 @@ options:
                       sharpness ratio, which needs rendered lines)
   --no-vibration-artifacts
                       oracle only: no line of sight off by more than 0.5 px (the visible
-                      jitter threshold): the thesis's rule (no move over 5 mm above setting 600,
-                      full-step mode), checked against the twin's vibration model and tightened
-                      until the planned scan shows no jitter
+                      jitter threshold) at any phase of the step ripple: the loosest limit on
+                      full-step moves (above setting 600) whose plan, replayed through the
+                      twin's vibration model, shows no jitter (no limit, then at most 12 ... 3
+                      mm, then no full-step move, then moves further apart)
   --plots             after the run, draw track.png, defocus.png and excerpt.png into the run
                       folder with scripts/plot_run.py (needs python3-matplotlib, python3-numpy)
   -h, --help          this help
