@@ -147,7 +147,7 @@ TEST(Oracle, NoVibrationArtifactsCostsNothingWhereTheCameraStaysStillAnyway) {
   // A 6 mm block at normal speed: the best plan crosses its edge with one 6 mm move at a
   // full-step setting, which from rest keeps the camera below the visible threshold at every
   // ripple phase, so the constraint must change nothing (a rule applied before looking, such as
-  // the thesis's 5 mm limit on full-step moves, makes that move slower and loses lines).
+  // the thesis's 5 mm limit on full-step moves, would make it a slower microstep move).
   const auto scene = scene_from(
       "{generator: block, start_x_mm: 20, length_mm: 40, width_mm: 60, height_mm: 6}", 45);
   const OracleRun free = run_oracle(scene);

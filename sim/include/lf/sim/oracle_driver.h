@@ -6,10 +6,10 @@
 //
 // When the camera starts it predicts every line's time and position by running a copy of the X
 // stage with the harness's step, reads the exact surface height under each line's track pixel,
-// plans the Z trajectory (oracle_planner.h) and turns it into SetSpeed + MoveAbsolute commands in
-// counts with the twin's true counts/mm and speed mapping (fair for a physical limit). The
-// commands then go through the harness like a controller's: command latency, the stage's
-// acceleration, deceleration and speed-setting limits all apply.
+// plans the Z trajectory (lf/core/z_trajectory_planner.h) and turns it into SetSpeed +
+// MoveAbsolute commands in counts with the twin's true counts/mm and speed mapping (fair for a
+// physical limit). The commands then go through the harness like a controller's: command
+// latency, the stage's acceleration, deceleration and speed-setting limits all apply.
 #include <cstdint>
 #include <vector>
 
