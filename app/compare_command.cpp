@@ -267,6 +267,7 @@ int run_compare_command(const std::vector<std::string>& args) {
   write_file(out_dir / "compare.csv", compare_csv(rows));
   write_file(out_dir / "compare.md", compare_markdown(rows, title));
   std::cout << title << "\n\n" << compare_console(rows);
+  for (const auto& note : above_oracle_notes(rows)) std::cout << "\nnote: " << note << "\n";
   char buf[128];
   std::snprintf(buf, sizeof buf, "\n%zu runs in %.1f s on %d thread%s; ", jobs.size(), wall_s,
                 threads, threads == 1 ? "" : "s");

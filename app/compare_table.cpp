@@ -181,6 +181,7 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const std::str
       "physical limit of the same scene and speed. Mean ± sample standard deviation over the "
       "seeds where there are several.\n\n";
   out += markdown(main_table(rows));
+  for (const auto& note : above_oracle_notes(rows)) out += "\nNote: " + note + ".\n";
   out += "\n## Every metric\n\n";
   std::vector<std::vector<std::string>> t;
   std::vector<std::string> head{"scene", "speed", "controller"};
@@ -202,6 +203,32 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const std::str
     t.push_back(std::move(line));
   }
   out += markdown(t);
+  return out;
+}
+
+std::vector<std::string> above_oracle_notes(const std::vector<CompareRow>& rows) {
+  std::vector<std::string> out;
+  const std::size_t jitter = metric_index("artifact_lines");
+  for (const auto& r : rows) {
+    // Above by more than the table's rounding shows.
+    if (r.controller == "oracle" || !r.in_dof_vs_oracle || *r.in_dof_vs_oracle < 1.0005) continue;
+    std::string note = r.controller + " on " + r.scene + " at " + r.speed +
+                       " speed is above the oracle (" + fmt("%.1f", *r.in_dof_vs_oracle * 100.0) +
+                       " %): ";
+    const auto oracle = std::find_if(rows.begin(), rows.end(), [&](const CompareRow& o) {
+      return o.controller == "oracle" && o.scene == r.scene && o.speed == r.speed;
+    });
+    if (oracle != rows.end() && oracle->values[jitter].mean == 0.0 && r.values[jitter].mean > 0.0) {
+      note += "it shakes the camera (" + fmt("%.0f", r.values[jitter].mean) +
+              " jitter lines), which the oracle is kept from";
+    } else {
+      note +=
+          "the oracle is the best of the trajectories its search tries (complete moves started "
+          "on a knot grid and, under --no-vibration-artifacts, each rule's best plan on "
+          "full-step moves, kept if its replay is still), and this run took one it does not try";
+    }
+    out.push_back(std::move(note));
+  }
   return out;
 }
 

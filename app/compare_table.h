@@ -47,5 +47,7 @@ std::string compare_csv(const std::vector<CompareRow>& rows);
 std::string compare_markdown(const std::vector<CompareRow>& rows, const std::string& title);
 /// The main table as fixed-width text for the terminal.
 std::string compare_console(const std::vector<CompareRow>& rows);
+/// One line for every row whose in-DOF fraction is above the oracle's, saying why that can be.
+std::vector<std::string> above_oracle_notes(const std::vector<CompareRow>& rows);
 
 }  // namespace lf::app
