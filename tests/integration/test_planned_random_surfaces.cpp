@@ -120,8 +120,9 @@ double median(std::vector<double> v) {
 
 TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
   std::vector<double> ratio, over_thesis, rms_excess;
-  int jitter_where_oracle_has_none = 0, below_thesis = 0;
-  std::printf("seed speed  in-DOF thesis planned oracle  ratio   RMS planned oracle  jitter p/o\n");
+  int jitter_where_oracle_has_none = 0, below_thesis = 0, below_thesis_still = 0;
+  std::printf(
+      "seed speed  in-DOF thesis planned oracle  ratio   RMS planned oracle  jitter t/p/o\n");
   for (int seed = 1; seed <= kSurfaces; ++seed) {
     const sim::Scene scene = scene_of(static_cast<std::uint64_t>(seed));
     const bool high = seed % 2 == 0;
@@ -138,19 +139,23 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
     ratio.push_back(planned.in_dof_track / oracle.in_dof_track);
     over_thesis.push_back(planned.in_dof_track - thesis.in_dof_track);
     rms_excess.push_back(planned.rms_defocus_mm - oracle.rms_defocus_mm);
-    below_thesis += planned.in_dof_track < thesis.in_dof_track;
+    const bool below = planned.in_dof_track < thesis.in_dof_track;
+    below_thesis += below;
+    below_thesis_still += below && thesis.artifact_lines == 0;
     jitter_where_oracle_has_none += oracle.artifact_lines == 0 && planned.artifact_lines > 0;
-    std::printf("%4d %-6s        %6.3f %7.3f %6.3f  %5.3f        %6.3f %6.3f  %lld/%lld\n", seed,
-                high ? "high" : "normal", thesis.in_dof_track, planned.in_dof_track,
+    std::printf("%4d %-6s        %6.3f %7.3f %6.3f  %5.3f        %6.3f %6.3f  %lld/%lld/%lld\n",
+                seed, high ? "high" : "normal", thesis.in_dof_track, planned.in_dof_track,
                 oracle.in_dof_track, ratio.back(), planned.rms_defocus_mm, oracle.rms_defocus_mm,
+                static_cast<long long>(thesis.artifact_lines),
                 static_cast<long long>(planned.artifact_lines),
                 static_cast<long long>(oracle.artifact_lines));
   }
   const double worst = *std::min_element(ratio.begin(), ratio.end());
-  std::printf("in-DOF planned / oracle: worst %.3f, median %.3f; planned below thesis on %d of %d;"
+  std::printf("in-DOF planned / oracle: worst %.3f, median %.3f; planned below thesis on %d of %d"
+              " (%d where the thesis method does not shake the camera);"
               " planned - thesis worst %+.3f; RMS planned - oracle median %+.3f mm, worst %+.3f mm;"
               " jitter where the oracle has none: %d\n",
-              worst, median(ratio), below_thesis, kSurfaces,
+              worst, median(ratio), below_thesis, kSurfaces, below_thesis_still,
               *std::min_element(over_thesis.begin(), over_thesis.end()), median(rms_excess),
               *std::max_element(rms_excess.begin(), rms_excess.end()), jitter_where_oracle_has_none);
   RecordProperty("worst_ratio", std::to_string(worst));
