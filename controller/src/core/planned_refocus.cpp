@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "lf/core/move_profile.h"
 #include "lf/core/spot_target.h"
 #include "lf/core/step_sharpening.h"
 #include "lf/core/velocity_law.h"
+#include "lf/core/vibration_limited_plan.h"
 #include "planned_refocus_tuning.h"
 
 namespace lf {
@@ -25,18 +27,18 @@ PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResul
   // The calibrated Z stage in focal-plane mm (the pre-run's counts per mm are final by now).
   const CalibrationBelief& cal = config.calibration;
   const double cpm = counts_per_mm();
-  stage_.accel_mm_s2 = cal.z_accel_counts_per_s2 > 0 ? cal.z_accel_counts_per_s2 / cpm
-                                                     : kFactoryAccelMmS2;
-  stage_.decel_mm_s2 = cal.z_decel_counts_per_s2 > 0 ? cal.z_decel_counts_per_s2 / cpm
-                                                     : kFactoryDecelMmS2;
+  stage_.accel_mm_s2 =
+      cal.z_accel_counts_per_s2 > 0 ? cal.z_accel_counts_per_s2 / cpm : kFactoryAccelMmS2;
+  stage_.decel_mm_s2 =
+      cal.z_decel_counts_per_s2 > 0 ? cal.z_decel_counts_per_s2 / cpm : kFactoryDecelMmS2;
   stage_.setting_min = config.speed_setting_min;
   const ZMotionModel motion = cal.z_motion();
   const VelocityLaw law{cal.z_velocity_a, cal.z_velocity_b};
   double fastest = 0.0;
   for (std::int64_t s = config.speed_setting_min; s <= config.speed_setting_max; ++s) {
     // Without a calibrated motion model the thesis's velocity law (setting = a + b v) gives it.
-    const double v = motion.empty() ? (static_cast<double>(s) - law.a) / law.b
-                                    : motion.counts_per_s(s);
+    const double v =
+        motion.empty() ? (static_cast<double>(s) - law.a) / law.b : motion.counts_per_s(s);
     // The planner needs speeds that do not fall with the setting: a slower setting above a faster
     // one is never the better choice, so it is planned as the faster one's speed.
     fastest = std::max(fastest, v);
@@ -59,7 +61,8 @@ double PlannedRefocus::focal_mm(double z_counts) const {
 }
 
 std::int64_t PlannedRefocus::counts_of(double focal) const {
-  const auto c = std::llround(static_cast<double>(prerun_.z_initial_counts) - focal * counts_per_mm());
+  const auto c =
+      std::llround(static_cast<double>(prerun_.z_initial_counts) - focal * counts_per_mm());
   return std::clamp<std::int64_t>(c, config_.z_low_counts, config_.z_high_counts);
 }
 
@@ -83,7 +86,8 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
   if (!mapped) return h;
   const double end_mm = until_mm ? std::min(*mapped, *until_mm) : *mapped;
   const double v = x_speed_mm_s();
-  const double s0 = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  const double s0 =
+      scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
   const double dt = config_.tick_period_s;
   // The map on a fine grid with its steps sharpened (step_sharpening.h), from a ramp's width
   // behind the camera line to a ramp's width past a planned pause, so that no ramp is cut.
@@ -105,8 +109,7 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
       std::find_if(grid.begin(), grid.end(), [](double f) { return !std::isnan(f); }) -
       grid.begin());
   std::vector<double> known(grid.begin() + static_cast<std::ptrdiff_t>(first_known), grid.end());
-  sharpen_steps(known, kEdgeGridMm,
-                until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
+  sharpen_steps(known, kEdgeGridMm, until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
   std::copy(known.begin(), known.end(), grid.begin() + static_cast<std::ptrdiff_t>(first_known));
   for (int i = 0;; ++i) {
     const double t = i * dt;
@@ -158,9 +161,9 @@ void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
   warn_travel(obs, out);
   if (obs.z_at_limit && !warned_limit_) {
     warned_limit_ = true;
-    out.diagnostics.push_back(make_diagnostic(
-        "warning", obs.t, {{"z_counts", static_cast<double>(obs.z_counts)}},
-        "Z stage is at a travel end: focus cannot follow the surface further"));
+    out.diagnostics.push_back(
+        make_diagnostic("warning", obs.t, {{"z_counts", static_cast<double>(obs.z_counts)}},
+                        "Z stage is at a travel end: focus cannot follow the surface further"));
   }
   if (!(prerun_.x_counts_per_s > 0)) return;
   switch (mode_) {
@@ -182,7 +185,8 @@ void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
       out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
       out.diagnostics.push_back(make_diagnostic(
           "pause", obs.t,
-          {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
+          {{"x_mm",
+            scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
            {"edge_mm", *edge_mm_},
            {"duration_s", to_seconds(obs.t - stop_sent_t_)}},
           "X resumed after adjusting Z at a step"));
@@ -206,7 +210,8 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
       edge_mm_ = edge;
       pause_at_mm_ = *edge - kPauseMarginMm;
       out.diagnostics.push_back(make_diagnostic(
-          "pause_planned", obs.t, {{"edge_mm", *edge}, {"out_of_dof_lines", static_cast<double>(plan.out_of_dof_lines)}},
+          "pause_planned", obs.t,
+          {{"edge_mm", *edge}, {"out_of_dof_lines", static_cast<double>(plan.out_of_dof_lines)}},
           "a step ahead is higher than Z can follow while scanning: X will stop before it"));
       h = horizon(obs, pause_at_mm_);
       if (h.lines.size() < 2) return;
@@ -214,26 +219,13 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
       plan = plan_z_trajectory(h.lines, st, params);
     }
   }
-  // Before a move starts: the shake the plan would cause by the vibration belief, and stricter
-  // rules until it stays below the limit (as the oracle does with the twin's own model): no
-  // full-step move at all, then moves further apart, since many small moves ring the lightly
-  // damped mode up too.
-  if (config_.max_vibration_px < 1e9 && starts_now(plan, params)) {
-    const double t0_s = to_seconds(obs.t);
-    // To the plan's end, tail included: a move planned into the tail shakes the camera there too.
-    const double until_s = t0_s + h.lines.back().t_s;
-    for (int tries = 0; tries < kMaxVibrationReplans; ++tries) {
-      if (vibration_.peak_px(timed_moves(plan, st, t0_s), t0_s, until_s) <=
-          config_.max_vibration_px) {
-        break;
-      }
-      if (params.vibration_free_move_mm > 0.0) {
-        params.vibration_free_move_mm = 0.0;
-      } else {
-        params.knot_period_s *= 2.0;
-      }
-      plan = plan_z_trajectory(h.lines, st, params);
-    }
+  // Every plan, also one that waits, within the vibration limit by the forecast: waiting on moves
+  // the limit will not allow when they come due would leave too late (vibration_limited_plan.h).
+  if (config_.max_vibration_px < 1e9) {
+    plan = keep_within_vibration_limit(
+        std::move(plan), h.lines, st, params, vibration_, to_seconds(obs.t),
+        {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
+         kMaxVibrationReplans});
   }
   if (plan.out_of_dof_lines > 0 && config_.max_vibration_px < 1e9 &&
       h.s_mm.front() > vibration_warned_until_mm_) {
@@ -243,7 +235,8 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
       vibration_warned_until_mm_ = to_mm;
       out.diagnostics.push_back(make_diagnostic(
           "warning", obs.t,
-          {{"x_from_mm", h.s_mm.front()}, {"x_to_mm", to_mm},
+          {{"x_from_mm", h.s_mm.front()},
+           {"x_to_mm", to_mm},
            {"lines", static_cast<double>(plan.out_of_dof_lines - free.out_of_dof_lines)}},
           format("the vibration limit (%.2f px) keeps Z too slow for the surface at x = %.1f-%.1f "
                  "mm: more of it out of focus than without",
@@ -263,20 +256,6 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
 
 bool PlannedRefocus::starts_now(const ZPlan& plan, const PlanParams& params) {
   return !plan.moves.empty() && plan.moves.front().start_s <= params.first_move_s + 1e-9;
-}
-
-std::vector<TimedMove> PlannedRefocus::timed_moves(const ZPlan& plan, const PlanStage& st,
-                                                   double t0_s) const {
-  std::vector<TimedMove> out;
-  double z = st.z0_mm;
-  for (const auto& m : plan.moves) {
-    const double speed = st.speed_mm_s[static_cast<std::size_t>(m.setting - st.setting_min)];
-    out.push_back({t0_s + m.start_s, m.target_mm > z ? 1.0 : -1.0,
-                   MoveProfile(std::abs(m.target_mm - z), speed, st.accel_mm_s2, st.decel_mm_s2),
-                   m.setting > config_.calibration.z_microstep_max_setting});
-    z = m.target_mm;
-  }
-  return out;
 }
 
 void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
@@ -339,11 +318,9 @@ void PlannedRefocus::warn_travel(const ScanObservation& obs, Output& out) {
           format("the surface at x = %.1f mm is %.1f mm beyond the Z travel: focus is given up "
                  "there (the camera reaches it in %.1f s)",
                  s, by_mm, (s - s_now) / x_speed_mm_s())));
-      out.diagnostics.push_back(
-          make_diagnostic("focus_given_up", obs.t, {{"x_from_mm", s}}));
+      out.diagnostics.push_back(make_diagnostic("focus_given_up", obs.t, {{"x_from_mm", s}}));
     } else if (!beyond && beyond_travel_) {
-      out.diagnostics.push_back(
-          make_diagnostic("focus_regained", obs.t, {{"x_mm", s}}));
+      out.diagnostics.push_back(make_diagnostic("focus_regained", obs.t, {{"x_mm", s}}));
     }
     beyond_travel_ = beyond;
     travel_checked_until_mm_ = s;

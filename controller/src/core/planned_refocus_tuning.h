@@ -37,7 +37,7 @@ constexpr double kAfterEdgeMm = 1.5;
 // mm^2 is, e.g., 0.1 mm less defocus over 30 lines of 0.1 mm. Without it the plan chases every
 // 0.1 mm, and the many small moves, a few tenths of a second apart, shake the camera visibly.
 constexpr double kMoveCostMm2 = 0.3;
-// Re-plans allowed per move to keep the forecast shake below max_vibration_px.
+// Re-plans allowed per plan to keep the forecast shake below max_vibration_px.
 constexpr int kMaxVibrationReplans = 3;
 // Without a move due, the plan is made again after this long: new readings extend the map by one
 // tick's travel each, and a step appears at its far end.

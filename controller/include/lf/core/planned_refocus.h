@@ -15,10 +15,11 @@
 // microstep range). Lightly damped and driven near its frequency, the rocking grows with the time
 // spent there, hence with the move's length at a given speed. The thesis saw artifacts (> 0.5 px)
 // for 5.4-7.1 mm full-step moves and none for shorter ones (5.6.6): the planner allows full-step
-// moves up to 5 mm * max_vibration_px / 0.5 px, and none with max_vibration_px = 0. Before each
-// move it forecasts the shake of the whole plan with the vibration belief
-// (ControllerConfig::vibration, vibration_forecast.h) driven by every move made so far, and plans
-// again with stricter rules while the forecast exceeds max_vibration_px.
+// moves up to 5 mm * max_vibration_px / 0.5 px, and none with max_vibration_px = 0. Every plan,
+// whether its first move is due or not, has its shake forecast with the vibration belief
+// (ControllerConfig::vibration, vibration_forecast.h) driven by every move made so far, and is made
+// again with stricter rules while the forecast exceeds max_vibration_px
+// (vibration_limited_plan.h).
 //
 // Travel: plans stay inside [z_low_counts, z_high_counts]; when the map shows a surface the focal
 // plane cannot reach within the depth of field, a warning names where, as soon as it is mapped.
@@ -49,7 +50,7 @@ class PlannedRefocus final : public RefocusPolicy {
   enum class Mode { kFollowing, kMoving, kStopping, kAdjusting };
   struct Horizon {
     std::vector<PlanLine> lines;
-    std::vector<double> s_mm;  ///< each line's scan position
+    std::vector<double> s_mm;      ///< each line's scan position
     std::size_t mapped_lines = 0;  ///< the first lines, whose surface the map gives; then a tail
   };
 
@@ -64,8 +65,6 @@ class PlannedRefocus final : public RefocusPolicy {
   void follow(const ScanObservation& obs, Output& out);
   bool move_done(const ScanObservation& obs);
   static bool starts_now(const ZPlan& plan, const PlanParams& params);
-  /// The plan's moves on the controller's clock (t0_s: the plan's time 0).
-  std::vector<TimedMove> timed_moves(const ZPlan& plan, const PlanStage& st, double t0_s) const;
   void send_move(const ScanObservation& obs, std::int64_t setting, double target_focal_mm,
                  Output& out);
   /// pause-and-adjust: the edge to stop before, from the first line the plan leaves out of focus.
@@ -91,9 +90,9 @@ class PlannedRefocus final : public RefocusPolicy {
   bool seen_moving_ = false;
   double expected_move_s_ = 0.0;
   // pause-and-adjust
-  std::optional<double> pause_at_mm_;   ///< camera line position at which X must stand
-  std::optional<double> edge_mm_;       ///< the edge it stops before
-  double last_edge_mm_ = -1e9;          ///< edges within a window of this one are done
+  std::optional<double> pause_at_mm_;  ///< camera line position at which X must stand
+  std::optional<double> edge_mm_;      ///< the edge it stops before
+  double last_edge_mm_ = -1e9;         ///< edges within a window of this one are done
   Time stop_sent_t_{};
   // warnings: the mapped stretch already checked against the travel, and so on
   double travel_checked_until_mm_ = -1e9;
