@@ -1,6 +1,8 @@
 // Ramps the laser spot blurs steps into, put back as steps; worked out by hand on short series.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "lf/core/step_sharpening.h"
@@ -38,6 +40,69 @@ TEST(StepSharpening, SlopesWideRampsAndSmallStepsStay) {
   EXPECT_EQ(slope, s0);
   EXPECT_EQ(wide, w0);
   EXPECT_EQ(small, m0);
+}
+
+// A shadowed rise as the tilted sensor reads it: with the beam at the top's height at u, the
+// share a of the Gaussian spot beyond the edge lights the top and the rest the floor; the reading
+// is the mix (equal reflectance), and the tilt tags it (top - h) * tan(tilt) nearer the camera.
+std::vector<HeightReading> rise_readings(double edge_mm, double low_mm, double top_mm,
+                                         double first_u_mm, double spacing_mm, double tan_tilt) {
+  const double sigma_mm = 0.57;  // a 2.2 mm spot (1/e^2) seen through a 15 deg tilt
+  std::vector<HeightReading> r;
+  for (double u = first_u_mm; u < edge_mm + 4.0; u += spacing_mm) {
+    const double a = 0.5 * std::erfc(-(u - edge_mm) / (sigma_mm * std::numbers::sqrt2));
+    const double h = low_mm + a * (top_mm - low_mm);
+    r.push_back({u - (top_mm - h) * tan_tilt, h});
+  }
+  return r;
+}
+
+// The map as sharpen_steps leaves a rise: low up to just before index `top_from`, then top.
+std::vector<double> sharpened(std::size_t n, std::size_t top_from, double low, double top) {
+  std::vector<double> f(n, low);
+  for (std::size_t i = top_from; i < n; ++i) f[i] = top;
+  return f;
+}
+
+TEST(StepSharpening, ARiseIsPlacedWhereTheBeamAtTheTopsHeightReadHalfTheStep) {
+  // Edge at 10.00 mm; map cells every 0.05 mm from 5 mm, the sharpened step 0.5 mm late (cell
+  // 110 = 10.50 mm). Readings every 0.21 mm (10 Hz at 2.1 mm/s), at an arbitrary phase: the
+  // first top cell must become the first at or past 10.00 mm (cell 100), give or take one.
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
+  for (const double phase : {0.0, 0.07, 0.14}) {
+    std::vector<double> f = sharpened(200, 110, 0.0, 5.0);
+    place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0 + phase, 0.21, tan15), tan15);
+    std::size_t first_top = 0;
+    while (f[first_top] < 5.0) ++first_top;
+    EXPECT_NEAR(static_cast<double>(first_top), 100.0, 1.0) << "phase " << phase;
+    EXPECT_EQ(f.front(), 0.0);
+    EXPECT_EQ(f.back(), 5.0);
+  }
+}
+
+TEST(StepSharpening, ARiseMovesOnlyWithinItsFlatSides) {
+  // Readings put the edge at 10 mm, but the map's low side only starts at 10.3 mm (a bump before
+  // it): the rise may come no earlier than the low side's second cell.
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
+  std::vector<double> f = sharpened(200, 110, 0.0, 5.0);
+  for (std::size_t i = 0; i < 106; ++i) f[i] = 0.3;
+  place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0, 0.21, tan15), tan15);
+  EXPECT_EQ(f[106], 0.0);
+  EXPECT_EQ(f[107], 5.0);
+  EXPECT_EQ(f[105], 0.3);
+}
+
+TEST(StepSharpening, ARiseWithoutReadingsOnItsRampAndAFallStayWhereTheyAre) {
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
+  const std::vector<double> rise = sharpened(200, 110, 0.0, 5.0);
+  std::vector<double> f = rise;
+  place_rises(f, 5.0, 0.05, {{4.0, 0.0}, {14.0, 5.0}}, tan15);  // none part-way up
+  EXPECT_EQ(f, rise);
+  std::vector<double> fall(200, 5.0);
+  for (std::size_t i = 110; i < fall.size(); ++i) fall[i] = 0.0;
+  const std::vector<double> fall0 = fall;
+  place_rises(fall, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0, 0.21, tan15), tan15);
+  EXPECT_EQ(fall, fall0);
 }
 
 }  // namespace

@@ -81,5 +81,22 @@ TEST(TrackHeightMap, MapsUpToHalfAWindowBeforeTheNewestReading) {
   EXPECT_FALSE(map.z_counts_at(2.5));
 }
 
+TEST(TrackHeightMap, ReadingsBetweenAreTheValidOnesInRangeByPositionWithHowTheyWereTaken) {
+  TrackHeightMap map(params());
+  map.add_valid(2.0, 1200.0);
+  map.add_valid(0.5, 1000.0);
+  map.add_invalid(1.0);
+  map.add_valid(1.5, 1100.0, true);
+  map.add_valid(3.5, 1300.0);
+  const auto r = map.readings_between(0.5, 2.0);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].s_mm, 0.5);
+  EXPECT_EQ(r[1].s_mm, 1.5);
+  EXPECT_TRUE(r[1].x_stood);
+  EXPECT_FALSE(r[0].x_stood);
+  EXPECT_EQ(r[2].z_counts, 1200.0);
+  EXPECT_TRUE(map.readings_between(2.1, 3.4).empty());
+}
+
 }  // namespace
 }  // namespace lf

@@ -66,6 +66,19 @@ std::int64_t PlannedRefocus::counts_of(double focal) const {
   return std::clamp<std::int64_t>(c, config_.z_low_counts, config_.z_high_counts);
 }
 
+void PlannedRefocus::place_rises_on(std::vector<double>& f, double from_mm) const {
+  if (f.empty()) return;
+  const double to_mm = from_mm + static_cast<double>(f.size()) * kEdgeGridMm;
+  std::vector<HeightReading> readings;
+  // Readings taken while X stood (in a pause, Z moving the tilted beam) swept no edge along the
+  // scan, and averaged over a moving Z their mix of heights is no guide to where it is.
+  for (const MapReading& r : map_.readings_between(from_mm - kRampMm, to_mm + kRampMm)) {
+    if (!r.x_stood) readings.push_back({r.s_mm, focal_mm(r.z_counts)});
+  }
+  place_rises(f, from_mm, kEdgeGridMm, readings,
+              sin_tilt_ / std::sqrt(1.0 - sin_tilt_ * sin_tilt_));
+}
+
 double PlannedRefocus::x_speed_mm_s() const {
   return prerun_.x_counts_per_s / config_.calibration.x_counts_per_mm;
 }
@@ -73,7 +86,7 @@ double PlannedRefocus::x_speed_mm_s() const {
 void PlannedRefocus::add_sample(const ScanObservation& obs) {
   if (obs.laser.valid()) {
     const SpotTarget t = spot_target(obs, prerun_, config_.calibration, sin_tilt_);
-    map_.add_valid(t.s_mm, t.z_counts);
+    map_.add_valid(t.s_mm, t.z_counts, !obs.x_moving);
   } else {
     map_.add_invalid(nominal_spot_mm(obs, prerun_, config_.calibration));
   }
@@ -110,6 +123,7 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
       grid.begin());
   std::vector<double> known(grid.begin() + static_cast<std::ptrdiff_t>(first_known), grid.end());
   sharpen_steps(known, kEdgeGridMm, until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
+  place_rises_on(known, grid_from_mm + static_cast<double>(first_known) * kEdgeGridMm);
   std::copy(known.begin(), known.end(), grid.begin() + static_cast<std::ptrdiff_t>(first_known));
   for (int i = 0;; ++i) {
     const double t = i * dt;

@@ -27,26 +27,36 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan&
     }
   }
   if (!first_miss_mm) return std::nullopt;
-  const auto edge = locate_edge(std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm),
-                                std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm));
+  const auto edge =
+      locate_edge(std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm),
+                  std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm));
   if (!edge || std::abs(*edge - last_edge_mm_) < kEdgeSearchMm) return std::nullopt;
   return edge;
 }
 
-std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
-  // The map on a fine grid, its steps sharpened: the edge is the largest single change. The grid
-  // starts a ramp's width earlier, so that a ramp ending in the window is sharpened whole.
-  std::vector<double> f, at_mm;
+PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm) const {
+  // The grid starts a ramp's width earlier, so that a ramp ending in the window is sharpened
+  // whole.
+  EdgeGrid g;
   for (double s = from_mm - kRampMm; s <= to_mm; s += kEdgeGridMm) {
     const auto z = map_.z_counts_at_edge(s);
     if (!z) {
       if (s < from_mm) continue;
       break;
     }
-    f.push_back(focal_mm(*z));
-    at_mm.push_back(s);
+    g.height_mm.push_back(focal_mm(*z));
+    g.at_mm.push_back(s);
   }
-  sharpen_steps(f, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
+  sharpen_steps(g.height_mm, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
+  if (!g.at_mm.empty()) place_rises_on(g.height_mm, g.at_mm.front());
+  return g;
+}
+
+std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
+  // The map on a fine grid, its steps sharpened: the edge is the largest single change.
+  const EdgeGrid g = edge_grid(from_mm, to_mm);
+  const std::vector<double>& f = g.height_mm;
+  const std::vector<double>& at_mm = g.at_mm;
   double best_jump = 0.0, best_s = from_mm;
   for (std::size_t i = 0; i + 1 < f.size(); ++i) {
     const double jump = std::abs(f[i + 1] - f[i]);
@@ -62,12 +72,14 @@ std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) 
 
 void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
   if (!pause_at_mm_ || mode_ == Mode::kStopping || mode_ == Mode::kAdjusting) return;
-  const double s = scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
+  const double s =
+      scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
   // The edge was first seen at the map's far end, where the spot-blurred ramp was not yet whole;
   // the laser has passed it since: place it again on the map as it is now.
   const auto mapped = map_.mapped_until_mm();
   if (mapped && *mapped > *edge_mm_ + kEdgeSearchMm) {
-    if (const auto edge = locate_edge(std::max(s, *edge_mm_ - kEdgeSearchMm), *edge_mm_ + kEdgeSearchMm)) {
+    if (const auto edge =
+            locate_edge(std::max(s, *edge_mm_ - kEdgeSearchMm), *edge_mm_ + kEdgeSearchMm)) {
       edge_mm_ = edge;
       pause_at_mm_ = *edge - kPauseMarginMm;
     }
@@ -82,9 +94,9 @@ void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
   }
   out.commands.push_back(stop_axis(AxisId::kX));
   stop_sent_t_ = obs.t;
-  out.diagnostics.push_back(
-      make_diagnostic("pause_start", obs.t, {{"x_mm", s}, {"edge_mm", *edge_mm_}},
-                      "X stopped before a step to adjust Z"));
+  out.diagnostics.push_back(make_diagnostic("pause_start", obs.t,
+                                            {{"x_mm", s}, {"edge_mm", *edge_mm_}},
+                                            "X stopped before a step to adjust Z"));
   // A Z move still running finishes first (adjust_in_pause waits for it).
   if (mode_ == Mode::kMoving) seen_moving_ = seen_moving_ || obs.z_moving;
   mode_ = Mode::kStopping;
@@ -93,11 +105,12 @@ void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
 void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
   if (obs.x_moving || obs.z_moving) return;
   if (to_seconds(obs.t - stop_sent_t_) < config_.calibration.z_latency_s) return;
+  // The map past the edge as the edge was found on it (the ramp before it sharpened whole).
+  const EdgeGrid g = edge_grid(*edge_mm_, *edge_mm_ + kAfterEdgeMm);
   std::vector<double> after;
-  for (double s = *edge_mm_ + kEdgeGridMm; s <= *edge_mm_ + kAfterEdgeMm; s += kEdgeGridMm) {
-    if (const auto z = map_.z_counts_at_edge(s)) after.push_back(focal_mm(*z));
+  for (std::size_t i = 0; i < g.at_mm.size(); ++i) {
+    if (g.at_mm[i] > *edge_mm_ + 1e-9) after.push_back(g.height_mm[i]);
   }
-  sharpen_steps(after, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
   if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));
   std::nth_element(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(after.size() / 2),
                    after.end());

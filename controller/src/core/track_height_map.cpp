@@ -21,10 +21,10 @@ double median_of(std::vector<double>& v) {
 
 }  // namespace
 
-void TrackHeightMap::add_valid(double s_mm, double z_counts) {
+void TrackHeightMap::add_valid(double s_mm, double z_counts, bool x_stood) {
   const auto at = std::upper_bound(valid_.begin(), valid_.end(), s_mm,
                                    [](double s, const Reading& r) { return s < r.s_mm; });
-  valid_.insert(at, Reading{s_mm, z_counts});
+  valid_.insert(at, Reading{s_mm, z_counts, x_stood});
   max_s_mm_ = any_ ? std::max(max_s_mm_, s_mm) : s_mm;
   any_ = true;
 }
@@ -41,9 +41,8 @@ std::optional<double> TrackHeightMap::mapped_until_mm() const {
 }
 
 std::optional<double> TrackHeightMap::robust_median(double s_mm, double half_window_mm) const {
-  const auto lo = std::lower_bound(
-      valid_.begin(), valid_.end(), s_mm - half_window_mm,
-      [](const Reading& r, double s) { return r.s_mm < s; });
+  const auto lo = std::lower_bound(valid_.begin(), valid_.end(), s_mm - half_window_mm,
+                                   [](const Reading& r, double s) { return r.s_mm < s; });
   std::vector<double> z;
   for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + half_window_mm; ++it) {
     z.push_back(it->z_counts);
@@ -91,6 +90,14 @@ std::optional<double> TrackHeightMap::at(double s_mm, double half_window_mm) con
   }
   const double f = (s_mm - left->s_mm) / (right->s_mm - left->s_mm);
   return left_z + f * (right_z - left_z);
+}
+
+std::vector<MapReading> TrackHeightMap::readings_between(double from_mm, double to_mm) const {
+  const auto lo = std::lower_bound(valid_.begin(), valid_.end(), from_mm,
+                                   [](const Reading& r, double s) { return r.s_mm < s; });
+  std::vector<MapReading> out;
+  for (auto it = lo; it != valid_.end() && it->s_mm <= to_mm; ++it) out.push_back(*it);
+  return out;
 }
 
 bool TrackHeightMap::in_gap(double s_mm) const {

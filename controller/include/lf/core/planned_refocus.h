@@ -58,6 +58,8 @@ class PlannedRefocus final : public RefocusPolicy {
   double focal_mm(double z_counts) const;
   std::int64_t counts_of(double focal_mm) const;
   double x_speed_mm_s() const;
+  /// f: map heights every kEdgeGridMm from from_mm, sharpened; its rises placed from the readings.
+  void place_rises_on(std::vector<double>& f, double from_mm) const;
   /// Camera lines from now on to the end of the map (or until_mm), their surface from the map.
   Horizon horizon(const ScanObservation& obs, std::optional<double> until_mm) const;
   PlanStage stage_from(double z0_mm) const;  ///< the calibrated Z stage at rest at z0_mm
@@ -69,6 +71,12 @@ class PlannedRefocus final : public RefocusPolicy {
                  Output& out);
   /// pause-and-adjust: the edge to stop before, from the first line the plan leaves out of focus.
   std::optional<double> edge_before(const Horizon& h, const ZPlan& plan, double z0_mm) const;
+  struct EdgeGrid {
+    std::vector<double> height_mm;  ///< the map, steps sharpened and rises placed
+    std::vector<double> at_mm;      ///< every kEdgeGridMm
+  };
+  /// The map from a ramp's width before from_mm to to_mm, as edges are located on it.
+  EdgeGrid edge_grid(double from_mm, double to_mm) const;
   /// The largest step in the map between from_mm and to_mm (sharpened), if it beats the DOF.
   std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);

@@ -22,4 +22,23 @@ enum class SharpenRamps { kRises, kRisesAndFalls };
 /// f: heights (mm, up positive) every ds_mm along the scan; sharpened in place.
 void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which);
 
+/// A laser reading as the map keeps it: where the tilt places the spot, and the height it read.
+struct HeightReading {
+  double s_mm = 0.0;
+  double height_mm = 0.0;
+};
+
+/// Moves every rise that sharpen_steps left in f (heights every ds_mm from from_mm) to where the
+/// readings say its edge is, within the flat sides sharpen_steps gave it. A rise's wall faces the
+/// camera and is in the beam's shadow: while the spot straddles the edge, part of it lights the
+/// top and the rest the floor height * tan(tilt) nearer the camera, and the reading is a mix of
+/// the two, half-way when the beam, at the top's height, is on the edge (block_edges.h places a
+/// block's shadowed end in calibration the same way). The tilt tags each mixed reading at a
+/// height between the two; moved back to where the beam crossed the top's height, the readings
+/// rise through half the step at the edge. sharpen_steps' fixed fraction of the ramp in tagged
+/// positions depends on the step's height instead (half a millimetre late for a 5 mm step).
+/// readings: sorted by s_mm.
+void place_rises(std::vector<double>& f, double from_mm, double ds_mm,
+                 const std::vector<HeightReading>& readings, double tan_tilt);
+
 }  // namespace lf

@@ -1,15 +1,15 @@
 #pragma once
 // The surface ahead of the camera line, as the laser has mapped it, made robust against the
-// readings the thesis trusted and should not have (RIG.md F6, F7): print edges that shift the spot's
-// centroid, specular patches and lamp light that blind the sensor, occluded valleys.
+// readings the thesis trusted and should not have (RIG.md F6, F7): print edges that shift the
+// spot's centroid, specular patches and lamp light that blind the sensor, occluded valleys.
 //
 // Readings are kept as (scan position of the spot, Z counts that focus there). An estimate at s is
 // the median of the valid readings within half_window_mm of s after a Hampel test (readings
 // more than kHampelSigmas robust standard deviations from the median are dropped): a centroid
 // shifted by black/white print swings both ways as the spot crosses it, so the median over a
-// period of the print ignores it where a single reading would be followed. A stretch without valid readings is
-// bridged by a straight line between its two sides when it is at most bridge_mm long; a longer one
-// is a gap: estimates there hold the last height before it, and the gap is reported.
+// period of the print ignores it where a single reading would be followed. A stretch without valid
+// readings is bridged by a straight line between its two sides when it is at most bridge_mm long; a
+// longer one is a gap: estimates there hold the last height before it, and the gap is reported.
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -31,6 +31,14 @@ struct TrackMapParams {
   double min_deviation_counts = 150.0;
 };
 
+/// One valid reading as the map keeps it.
+struct MapReading {
+  double s_mm = 0.0;
+  double z_counts = 0.0;
+  /// Taken while X stood (Z moving the spot, if at all): it swept no edge along the scan.
+  bool x_stood = false;
+};
+
 /// A stretch of the track without valid readings longer than bridge_mm.
 struct MapGap {
   double from_mm = 0.0;
@@ -41,7 +49,7 @@ class TrackHeightMap {
  public:
   explicit TrackHeightMap(const TrackMapParams& params) : params_(params) {}
 
-  void add_valid(double s_mm, double z_counts);
+  void add_valid(double s_mm, double z_counts, bool x_stood = false);
   /// A reading that gave no distance; s_mm is where the spot would be on the reference surface.
   void add_invalid(double s_mm);
 
@@ -53,6 +61,8 @@ class TrackHeightMap {
   std::optional<double> z_counts_at_edge(double s_mm) const {
     return at(s_mm, params_.edge_half_window_mm);
   }
+  /// The valid readings with from_mm <= s <= to_mm, by position, as they came (no filtering).
+  std::vector<MapReading> readings_between(double from_mm, double to_mm) const;
   /// Whether s_mm lies in a stretch without valid readings longer than bridge_mm.
   bool in_gap(double s_mm) const;
   /// The gaps so far, in order of position.
@@ -62,19 +72,16 @@ class TrackHeightMap {
   std::int64_t invalid_readings() const { return static_cast<std::int64_t>(invalid_s_.size()); }
 
  private:
-  struct Reading {
-    double s_mm;
-    double z_counts;
-  };
+  using Reading = MapReading;
   std::optional<double> at(double s_mm, double half_window_mm) const;
   std::optional<double> robust_median(double s_mm, double half_window_mm) const;
   /// Valid readings around s_mm: the last at or before it and the first after it (or null).
   std::pair<const Reading*, const Reading*> neighbours(double s_mm) const;
 
   TrackMapParams params_;
-  std::vector<Reading> valid_;      ///< sorted by s_mm
+  std::vector<Reading> valid_;     ///< sorted by s_mm
   std::vector<double> invalid_s_;  ///< in arrival order
-  double max_s_mm_ = 0.0;  ///< furthest reading, valid or not
+  double max_s_mm_ = 0.0;          ///< furthest reading, valid or not
   bool any_ = false;
 };
 
