@@ -105,5 +105,39 @@ TEST(StepSharpening, ARiseWithoutReadingsOnItsRampAndAFallStayWhereTheyAre) {
   EXPECT_EQ(fall, fall0);
 }
 
+// A 5 mm fall as the map's median blurs it: 5 mm down to 0 over cells 100..120 (0.05 mm each,
+// from 5 mm: 10.0..11.0 mm), flat either side.
+std::vector<double> blurred_fall() {
+  std::vector<double> f(200, 5.0);
+  for (std::size_t i = 100; i < f.size(); ++i) f[i] = i >= 120 ? 0.0 : 5.0 - 0.25 * (i - 100.0);
+  return f;
+}
+
+TEST(StepSharpening, AFallWhoseReadingsAllSitAtOnePlaceIsAVerticalFaceAndBecomesAStep) {
+  // The beam runs down a face at 10.52 mm: four readings part-way down, tagged within 0.04 mm.
+  std::vector<HeightReading> r{{9.0, 5.0},   {9.8, 5.0},   {10.50, 4.0}, {10.51, 3.0},
+                               {10.53, 2.0}, {10.54, 1.0}, {11.2, 0.0},  {12.0, 0.0}};
+  std::vector<double> f = blurred_fall();
+  sharpen_vertical_falls(f, 5.0, 0.05, r, 1.1);
+  // Cells before 10.52 mm (index 110.4) keep the top, the rest take the floor.
+  for (std::size_t i = 0; i <= 110; ++i) EXPECT_EQ(f[i], 5.0) << i;
+  for (std::size_t i = 111; i < f.size(); ++i) EXPECT_EQ(f[i], 0.0) << i;
+}
+
+TEST(StepSharpening, AFallWhoseReadingsSpreadAlongTheScanIsAFlankAndStays) {
+  // The same heights 0.25 mm apart along the scan (a 4 mm/mm flank, steeper than 45 deg but not a
+  // face): readings part-way down span 0.75 mm, more than a face's 0.5.
+  std::vector<HeightReading> r{{9.0, 5.0},   {10.25, 4.0}, {10.5, 3.0},
+                               {10.75, 2.0}, {11.0, 1.0},  {12.0, 0.0}};
+  const std::vector<double> f0 = blurred_fall();
+  std::vector<double> f = f0;
+  sharpen_vertical_falls(f, 5.0, 0.05, r, 1.1);
+  EXPECT_EQ(f, f0);
+  // One reading part-way down tells a face from a flank no better: left as it is too.
+  f = f0;
+  sharpen_vertical_falls(f, 5.0, 0.05, {{9.0, 5.0}, {10.5, 2.5}, {12.0, 0.0}}, 1.1);
+  EXPECT_EQ(f, f0);
+}
+
 }  // namespace
 }  // namespace lf

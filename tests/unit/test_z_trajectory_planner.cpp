@@ -50,8 +50,7 @@ struct Outcome {
 };
 
 // Scores the plan on the lines with planned_focal_mm, independently of the planner's own sums.
-Outcome score(const ZPlan& plan, const PlanStage& stage,
-              const std::vector<PlanLine>& lines) {
+Outcome score(const ZPlan& plan, const PlanStage& stage, const std::vector<PlanLine>& lines) {
   Outcome o;
   double sq = 0;
   for (const auto& l : lines) {
@@ -185,6 +184,43 @@ TEST(ZTrajectoryPlanner, DropTooCloseToTheEndIsNotChased) {
   EXPECT_EQ(o.out_lines, after_drop);
   EXPECT_EQ(o.first_out_s, lines[lines.size() - static_cast<std::size_t>(after_drop)].t_s);
   EXPECT_LT(planned_focal_mm(plan, stage, lines.back().t_s), -kDofMm);
+}
+
+TEST(ZTrajectoryPlanner, ACostPerMissedLineTradesALineForDefocusOnlyAtThatPrice) {
+  // A flat surface with one line on a 4.7 mm spike. Keeping that line in focus takes a detour to
+  // 2.2-2.5 mm and back, which defocuses the lines around it; staying put loses it, at a sum of
+  // squares of 4.7^2 and nothing else. The strict planner makes the detour; with a cost per miss
+  // the planner gives the line up when that cost plus 4.7^2 is below the detour's sum of squares,
+  // and otherwise makes the same detour.
+  const auto lines = lines_of([](double t) { return std::abs(t - 1.5) < 0.01 ? 4.7 : 0.0; }, 3.0);
+  const PlanStage stage = z_stage(0.0);
+  const auto sum_sq = [&](const ZPlan& plan) {
+    double sq = 0;
+    for (const auto& l : lines) {
+      const double d = planned_focal_mm(plan, stage, l.t_s) - l.surface_mm;
+      sq += d * d;
+    }
+    return sq;
+  };
+  const ZPlan strict = plan_z_trajectory(lines, stage, params());
+  ASSERT_EQ(score(strict, stage, lines).out_lines, 0);
+  const double detour_mm2 = sum_sq(strict);
+  const double stay_mm2 = 4.7 * 4.7;
+  ASSERT_GT(detour_mm2, stay_mm2);
+  for (const double miss_cost_mm2 : {0.5 * (detour_mm2 - stay_mm2), 2.0 * detour_mm2}) {
+    SCOPED_TRACE(miss_cost_mm2);
+    PlanParams weighted = params();
+    weighted.miss_cost_mm2 = miss_cost_mm2;
+    const ZPlan plan = plan_z_trajectory(lines, stage, weighted);
+    if (miss_cost_mm2 + stay_mm2 < detour_mm2) {
+      // Staying put is one plan with one miss: the best of them defocuses no more.
+      EXPECT_EQ(score(plan, stage, lines).out_lines, 1);
+      EXPECT_LE(sum_sq(plan), stay_mm2 + 1e-9);
+    } else {
+      EXPECT_EQ(score(plan, stage, lines).out_lines, 0);
+      EXPECT_NEAR(sum_sq(plan), detour_mm2, 1e-9);
+    }
+  }
 }
 
 TEST(ZTrajectoryPlanner, StaysInsideTheTravel) {

@@ -66,7 +66,7 @@ std::int64_t PlannedRefocus::counts_of(double focal) const {
   return std::clamp<std::int64_t>(c, config_.z_low_counts, config_.z_high_counts);
 }
 
-void PlannedRefocus::place_rises_on(std::vector<double>& f, double from_mm) const {
+void PlannedRefocus::place_steps_on(std::vector<double>& f, double from_mm) const {
   if (f.empty()) return;
   const double to_mm = from_mm + static_cast<double>(f.size()) * kEdgeGridMm;
   std::vector<HeightReading> readings;
@@ -77,6 +77,7 @@ void PlannedRefocus::place_rises_on(std::vector<double>& f, double from_mm) cons
   }
   place_rises(f, from_mm, kEdgeGridMm, readings,
               sin_tilt_ / std::sqrt(1.0 - sin_tilt_ * sin_tilt_));
+  sharpen_vertical_falls(f, from_mm, kEdgeGridMm, readings, TrackMapParams{}.half_window_mm);
 }
 
 double PlannedRefocus::x_speed_mm_s() const {
@@ -123,7 +124,7 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
       grid.begin());
   std::vector<double> known(grid.begin() + static_cast<std::ptrdiff_t>(first_known), grid.end());
   sharpen_steps(known, kEdgeGridMm, until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
-  place_rises_on(known, grid_from_mm + static_cast<double>(first_known) * kEdgeGridMm);
+  place_steps_on(known, grid_from_mm + static_cast<double>(first_known) * kEdgeGridMm);
   std::copy(known.begin(), known.end(), grid.begin() + static_cast<std::ptrdiff_t>(first_known));
   for (int i = 0;; ++i) {
     const double t = i * dt;
@@ -168,6 +169,7 @@ PlanParams PlannedRefocus::plan_params(double horizon_s, bool vibration_limit) c
   p.vibration_free_move_mm = kThesisFreeMoveMm * config_.max_vibration_px / kVisibleArtifactPx;
   p.start_height_always_allowed = true;
   p.move_cost_mm2 = kMoveCostMm2;
+  p.miss_cost_mm2 = kMissCostMm2;
   return p;
 }
 

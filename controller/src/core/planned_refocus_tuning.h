@@ -37,6 +37,13 @@ constexpr double kAfterEdgeMm = 1.5;
 // mm^2 is, e.g., 0.1 mm less defocus over 30 lines of 0.1 mm. Without it the plan chases every
 // 0.1 mm, and the many small moves, a few tenths of a second apart, shake the camera visibly.
 constexpr double kMoveCostMm2 = 0.3;
+// What a line out of the depth of field costs in the plan's sum of squares. A plan maximises the
+// lines in focus first, but not at any price: on lego's 18 mm drop, which Z can follow only
+// slowly, a plan that rises to the top of the depth of field before descending may keep a line
+// more on the top in focus than one that descends at once, and reach the table seconds later
+// (RMS defocus 3.0 mm against 2.1).
+// 200 mm^2 is, e.g., 1 mm more defocus on each of 200 lines (6 mm of scan at normal speed).
+constexpr double kMissCostMm2 = 200.0;
 // Re-plans allowed per plan to keep the forecast shake below max_vibration_px.
 constexpr int kMaxVibrationReplans = 3;
 // Without a move due, the plan is made again after this long: new readings extend the map by one

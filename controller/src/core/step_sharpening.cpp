@@ -22,32 +22,100 @@ constexpr double kFallFraction = 0.5;  // changes this small (sensor noise) do n
 constexpr double kRiseSearchMm = 2.5;
 constexpr double kRiseFitFrom = 0.2;
 constexpr std::size_t kMinRiseReadings = 2;
+// sharpen_vertical_falls: readings between this fraction of a fall and 1 minus it, at least
+// kMinFaceReadings of them, all within kFaceSpanMm along the scan, are a vertical face.
+constexpr double kFaceFrom = 0.2;
+constexpr std::size_t kMinFaceReadings = 2;
+constexpr double kFaceSpanMm = 0.5;
+
+struct Stretch {
+  std::size_t begin, end;  ///< f[begin] to f[end]: one monotonic run, without its flat end
+};
+
+// The monotonic stretch that starts at i, if f changes there; else {i, i}.
+Stretch stretch_at(const std::vector<double>& f, std::size_t i) {
+  const double d0 = f[i + 1] - f[i];
+  if (std::abs(d0) < kFlatMm) return {i, i};
+  std::size_t j = i + 1;
+  while (j + 1 < f.size() && (f[j + 1] - f[j]) * (d0 > 0 ? 1 : -1) > -kFlatMm) ++j;
+  while (j > i + 1 && std::abs(f[j] - f[j - 1]) < kFlatMm) --j;
+  return {i, j};
+}
+
+// A ramp narrow and steep enough to be a step seen through the spot.
+bool step_like(const std::vector<double>& f, Stretch st, double ds_mm) {
+  const double change = std::abs(f[st.end] - f[st.begin]);
+  const double width_mm = static_cast<double>(st.end - st.begin) * ds_mm;
+  return change >= kMinStepMm && width_mm <= kFootprintMm && change / width_mm > kSteepSlope;
+}
+
+// Calls visit(stretch) for every stretch along f, in order; visit may change the cells inside it.
+template <class Visit>
+void for_each_stretch(std::vector<double>& f, Visit&& visit) {
+  std::size_t i = 0;
+  while (i + 1 < f.size()) {
+    const Stretch st = stretch_at(f, i);
+    if (st.end == i) {
+      ++i;
+      continue;
+    }
+    visit(st);
+    i = st.end;
+  }
+}
+
+// Cells strictly inside the stretch become its lower or upper side, split where f crosses at.
+void split(std::vector<double>& f, Stretch st, double at) {
+  const double lower = std::min(f[st.begin], f[st.end]), upper = std::max(f[st.begin], f[st.end]);
+  for (std::size_t k = st.begin + 1; k < st.end; ++k) f[k] = f[k] >= at ? upper : lower;
+}
 
 }  // namespace
 
 void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which) {
-  std::size_t i = 0;
-  while (i + 1 < f.size()) {
-    const double d0 = f[i + 1] - f[i];
-    if (std::abs(d0) < kFlatMm) {
-      ++i;
-      continue;
-    }
-    std::size_t j = i + 1;  // the monotonic stretch runs from i to j
-    while (j + 1 < f.size() && (f[j + 1] - f[j]) * (d0 > 0 ? 1 : -1) > -kFlatMm) ++j;
-    while (j > i + 1 && std::abs(f[j] - f[j - 1]) < kFlatMm) --j;  // without its flat end
-    const double low = f[i], high = f[j];
-    const double width_mm = static_cast<double>(j - i) * ds_mm;
+  for_each_stretch(f, [&](Stretch st) {
+    const double low = f[st.begin], high = f[st.end];
     const bool wanted = high > low || which == SharpenRamps::kRisesAndFalls;
-    if (wanted && std::abs(high - low) >= kMinStepMm && width_mm <= kFootprintMm &&
-        std::abs(high - low) / width_mm > kSteepSlope) {
-      const double lower = std::min(low, high), upper = std::max(low, high);
+    if (wanted && step_like(f, st, ds_mm)) {
       const double fraction = high > low ? kRiseFraction : kFallFraction;
-      const double at = lower + fraction * (upper - lower);
-      for (std::size_t k = i + 1; k < j; ++k) f[k] = f[k] >= at ? upper : lower;
+      split(f, st, std::min(low, high) + fraction * std::abs(high - low));
     }
-    i = j;
-  }
+  });
+}
+
+void sharpen_vertical_falls(std::vector<double>& f, double from_mm, double ds_mm,
+                            const std::vector<HeightReading>& readings, double blur_mm) {
+  for_each_stretch(f, [&](Stretch st) {
+    const double high = f[st.begin], low = f[st.end];
+    if (!(low < high) || !step_like(f, st, ds_mm)) return;
+    const double s0 = from_mm + static_cast<double>(st.begin) * ds_mm;
+    const double s1 = from_mm + static_cast<double>(st.end) * ds_mm;
+    std::vector<double> face_s;
+    for (const HeightReading& r : readings) {
+      const double down = (high - r.height_mm) / (high - low);
+      if (r.s_mm >= s0 && r.s_mm <= s1 && down >= kFaceFrom && down <= 1.0 - kFaceFrom) {
+        face_s.push_back(r.s_mm);
+      }
+    }
+    if (face_s.size() < kMinFaceReadings) return;
+    const auto [first, last] = std::minmax_element(face_s.begin(), face_s.end());
+    if (*last - *first > kFaceSpanMm) return;
+    const auto mid = face_s.begin() + static_cast<std::ptrdiff_t>(face_s.size() / 2);
+    std::nth_element(face_s.begin(), mid, face_s.end());
+    const double face = *mid;
+    // Only the blur around the face is put back: the stretch may run on over other shapes (a
+    // stud before the fall) that are real.
+    const auto cell_at = [&](double s) {
+      const double k = std::round((s - from_mm) / ds_mm);
+      return static_cast<std::size_t>(
+          std::clamp(k, static_cast<double>(st.begin), static_cast<double>(st.end)));
+    };
+    const std::size_t before = cell_at(face - blur_mm), after = cell_at(face + blur_mm);
+    const double top = f[before], floor = f[after];
+    for (std::size_t k = before + 1; k < after; ++k) {
+      f[k] = from_mm + static_cast<double>(k) * ds_mm < face ? top : floor;
+    }
+  });
 }
 
 namespace {

@@ -11,7 +11,10 @@
 namespace lf {
 namespace {
 
-// Lexicographic: misses first, then the sum of squares.
+// Miss counts at or above this are unreachable states, compared as counts.
+constexpr std::int64_t kMaxMisses = std::numeric_limits<std::int64_t>::max() / 8;
+
+// Misses first, then the sum of squares; or, with a cost per miss, their weighted sum.
 struct Cost {
   std::int64_t misses = 0;
   double sq_mm2 = 0.0;
@@ -22,7 +25,11 @@ struct Cost {
   }
 };
 Cost operator+(Cost a, const Cost& b) { return a += b; }
-bool better(const Cost& a, const Cost& b) {
+bool better(const Cost& a, const Cost& b, double miss_cost_mm2) {
+  if (miss_cost_mm2 > 0.0 && a.misses != b.misses && a.misses < kMaxMisses &&
+      b.misses < kMaxMisses) {
+    return static_cast<double>(a.misses - b.misses) * miss_cost_mm2 < b.sq_mm2 - a.sq_mm2;
+  }
   return a.misses < b.misses || (a.misses == b.misses && a.sq_mm2 < b.sq_mm2);
 }
 constexpr Cost kUnreachable{std::numeric_limits<std::int64_t>::max() / 4, 0.0};
@@ -218,10 +225,10 @@ void Planner::solve_knot(int k) {
       const double sign = jb > j ? 1.0 : -1.0;
       Cost c;
       c.sq_mm2 = p_.move_cost_mm2;
-      for (std::size_t i = from; i < lines_.size() && better(c, best); ++i) {
+      for (std::size_t i = from; i < lines_.size() && better(c, best, p_.miss_cost_mm2); ++i) {
         c += line_cost(i, z + sign * move.position_mm(lines_[i].t_s - knot_s(k)));
       }
-      if (better(c, best)) {
+      if (better(c, best, p_.miss_cost_mm2)) {
         best = c;
         pick = {-1, jb, stage_.setting_min + idx};
       }
@@ -255,10 +262,10 @@ void Planner::solve_knot(int k) {
         const double start_s = knot_s(k);
         Cost c = value(kk, jb);
         c.sq_mm2 += p_.move_cost_mm2;
-        for (std::size_t i = from; i < begin_[kku] && better(c, best); ++i) {
+        for (std::size_t i = from; i < begin_[kku] && better(c, best, p_.miss_cost_mm2); ++i) {
           c += line_cost(i, z + sign * move.position_mm(lines_[i].t_s - start_s));
         }
-        if (better(c, best)) {
+        if (better(c, best, p_.miss_cost_mm2)) {
           best = c;
           pick = {kk, jb, stage_.setting_min + idx};
         }
@@ -293,12 +300,15 @@ ZPlan Planner::run() {
 }  // namespace
 
 ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
-                       const PlanParams& params) {
+                        const PlanParams& params) {
   if (stage.speed_mm_s.empty()) throw std::invalid_argument("plan_z_trajectory: no speed settings");
   if (!(params.knot_period_s > 0) || !(params.z_step_mm > 0) || !(params.dof_mm > 0) ||
       !(params.max_move_s >= params.knot_period_s) || !(stage.accel_mm_s2 > 0) ||
       !(stage.decel_mm_s2 > 0)) {
     throw std::invalid_argument("plan_z_trajectory: knot period, z step, dof, rates must be > 0");
+  }
+  if (!(params.miss_cost_mm2 >= 0)) {
+    throw std::invalid_argument("plan_z_trajectory: the cost per missed line must be >= 0");
   }
   if (lines.empty()) return {};
   return Planner(lines, stage, params).run();

@@ -58,8 +58,9 @@ class PlannedRefocus final : public RefocusPolicy {
   double focal_mm(double z_counts) const;
   std::int64_t counts_of(double focal_mm) const;
   double x_speed_mm_s() const;
-  /// f: map heights every kEdgeGridMm from from_mm, sharpened; its rises placed from the readings.
-  void place_rises_on(std::vector<double>& f, double from_mm) const;
+  /// f: map heights every kEdgeGridMm from from_mm, sharpened; its rises placed from the readings
+  /// and its vertical falls made steps (step_sharpening.h).
+  void place_steps_on(std::vector<double>& f, double from_mm) const;
   /// Camera lines from now on to the end of the map (or until_mm), their surface from the map.
   Horizon horizon(const ScanObservation& obs, std::optional<double> until_mm) const;
   PlanStage stage_from(double z0_mm) const;  ///< the calibrated Z stage at rest at z0_mm

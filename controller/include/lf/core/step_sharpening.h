@@ -41,4 +41,12 @@ struct HeightReading {
 void place_rises(std::vector<double>& f, double from_mm, double ds_mm,
                  const std::vector<HeightReading>& readings, double tan_tilt);
 
+/// Puts back as a step every fall in f that the readings show to be a vertical face: the beam
+/// runs down such a face and the tilt tags every reading on it at the face's x, so readings
+/// part-way down all lie within kFaceSpanMm of each other. The step goes at their median; the
+/// cells within blur_mm of it (the map's median window) take the heights just outside. A steep
+/// flank (a stone's) spreads its readings along the scan and stays a ramp.
+void sharpen_vertical_falls(std::vector<double>& f, double from_mm, double ds_mm,
+                            const std::vector<HeightReading>& readings, double blur_mm);
+
 }  // namespace lf

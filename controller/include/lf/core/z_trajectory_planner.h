@@ -88,6 +88,10 @@ struct PlanParams {
   /// camera mode, and kicks a few tenths of a second apart add up to visible shake; the oracle,
   /// whose plan is checked against the vibration model itself, leaves it at 0.
   double move_cost_mm2 = 0.0;
+  /// 0: a plan with fewer lines out of the depth of field is always better, whatever its sum of
+  /// squares. Above 0: a line out costs this much sum of squares, so a plan may leave one more
+  /// line out where that saves more defocus on the others than this.
+  double miss_cost_mm2 = 0.0;
 };
 
 /// A complete move: it starts from rest at start_s and ends at rest on target_mm.
@@ -98,7 +102,7 @@ struct PlannedMove {
 };
 
 struct ZPlan {
-  std::vector<PlannedMove> moves;      ///< in time order, each over before the next starts
+  std::vector<PlannedMove> moves;     ///< in time order, each over before the next starts
   std::int64_t out_of_dof_lines = 0;  ///< on the lines planned for
   double sum_sq_defocus_mm2 = 0.0;
 };
@@ -106,7 +110,7 @@ struct ZPlan {
 /// Lines must be in time order. Throws std::invalid_argument on an empty speed table or bad
 /// params.
 ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
-                       const PlanParams& params);
+                        const PlanParams& params);
 
 /// Focal height at t_s under a plan, from the same closed-form moves the planner scores.
 double planned_focal_mm(const ZPlan& plan, const PlanStage& stage, double t_s);
