@@ -109,7 +109,8 @@ TEST(StepSharpening, ARiseWithoutReadingsOnItsRampAndAFallStayWhereTheyAre) {
 // from 5 mm: 10.0..11.0 mm), flat either side.
 std::vector<double> blurred_fall() {
   std::vector<double> f(200, 5.0);
-  for (std::size_t i = 100; i < f.size(); ++i) f[i] = i >= 120 ? 0.0 : 5.0 - 0.25 * (i - 100.0);
+  for (std::size_t i = 100; i < f.size(); ++i)
+    f[i] = i >= 120 ? 0.0 : 5.0 - 0.25 * (static_cast<double>(i) - 100.0);
   return f;
 }
 

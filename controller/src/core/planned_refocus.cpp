@@ -77,7 +77,7 @@ void PlannedRefocus::place_steps_on(std::vector<double>& f, double from_mm) cons
   }
   place_rises(f, from_mm, kEdgeGridMm, readings,
               sin_tilt_ / std::sqrt(1.0 - sin_tilt_ * sin_tilt_));
-  sharpen_vertical_falls(f, from_mm, kEdgeGridMm, readings, TrackMapParams{}.half_window_mm);
+  sharpen_vertical_falls(f, from_mm, kEdgeGridMm, readings, map_.params().half_window_mm);
 }
 
 double PlannedRefocus::x_speed_mm_s() const {

@@ -64,6 +64,13 @@ void for_each_stretch(std::vector<double>& f, Visit&& visit) {
   }
 }
 
+// The first of the readings (sorted by position) at or past s_mm.
+std::vector<HeightReading>::const_iterator first_reading_from(
+    const std::vector<HeightReading>& readings, double s_mm) {
+  return std::lower_bound(readings.begin(), readings.end(), s_mm,
+                          [](const HeightReading& r, double s) { return r.s_mm < s; });
+}
+
 // Cells strictly inside the stretch become its lower or upper side, split where f crosses at.
 void split(std::vector<double>& f, Stretch st, double at) {
   const double lower = std::min(f[st.begin], f[st.end]), upper = std::max(f[st.begin], f[st.end]);
@@ -91,11 +98,9 @@ void sharpen_vertical_falls(std::vector<double>& f, double from_mm, double ds_mm
     const double s0 = from_mm + static_cast<double>(st.begin) * ds_mm;
     const double s1 = from_mm + static_cast<double>(st.end) * ds_mm;
     std::vector<double> face_s;
-    for (const HeightReading& r : readings) {
-      const double down = (high - r.height_mm) / (high - low);
-      if (r.s_mm >= s0 && r.s_mm <= s1 && down >= kFaceFrom && down <= 1.0 - kFaceFrom) {
-        face_s.push_back(r.s_mm);
-      }
+    for (auto r = first_reading_from(readings, s0); r != readings.end() && r->s_mm <= s1; ++r) {
+      const double down = (high - r->height_mm) / (high - low);
+      if (down >= kFaceFrom && down <= 1.0 - kFaceFrom) face_s.push_back(r->s_mm);
     }
     if (face_s.size() < kMinFaceReadings) return;
     const auto [first, last] = std::minmax_element(face_s.begin(), face_s.end());
@@ -124,10 +129,9 @@ std::optional<double> shadowed_edge_mm(double near_mm, double low_mm, double top
                                        const std::vector<HeightReading>& readings,
                                        double tan_tilt) {
   const double span_mm = kRiseSearchMm + (top_mm - low_mm) * tan_tilt;
-  const auto first = std::lower_bound(readings.begin(), readings.end(), near_mm - span_mm,
-                                      [](const HeightReading& r, double s) { return r.s_mm < s; });
   std::vector<double> u_mm, fraction;
-  for (auto r = first; r != readings.end() && r->s_mm <= near_mm + span_mm; ++r) {
+  for (auto r = first_reading_from(readings, near_mm - span_mm);
+       r != readings.end() && r->s_mm <= near_mm + span_mm; ++r) {
     const double f = (r->height_mm - low_mm) / (top_mm - low_mm);
     const double u = r->s_mm + (top_mm - r->height_mm) * tan_tilt;
     if (f < kRiseFitFrom || f > 1.0 - kRiseFitFrom || std::abs(u - near_mm) > kRiseSearchMm) {

@@ -41,8 +41,7 @@ std::optional<double> TrackHeightMap::mapped_until_mm() const {
 }
 
 std::optional<double> TrackHeightMap::robust_median(double s_mm, double half_window_mm) const {
-  const auto lo = std::lower_bound(valid_.begin(), valid_.end(), s_mm - half_window_mm,
-                                   [](const Reading& r, double s) { return r.s_mm < s; });
+  const auto lo = first_from(s_mm - half_window_mm);
   std::vector<double> z;
   for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + half_window_mm; ++it) {
     z.push_back(it->z_counts);
@@ -92,11 +91,16 @@ std::optional<double> TrackHeightMap::at(double s_mm, double half_window_mm) con
   return left_z + f * (right_z - left_z);
 }
 
+std::vector<TrackHeightMap::Reading>::const_iterator TrackHeightMap::first_from(double s_mm) const {
+  return std::lower_bound(valid_.begin(), valid_.end(), s_mm,
+                          [](const Reading& r, double s) { return r.s_mm < s; });
+}
+
 std::vector<MapReading> TrackHeightMap::readings_between(double from_mm, double to_mm) const {
-  const auto lo = std::lower_bound(valid_.begin(), valid_.end(), from_mm,
-                                   [](const Reading& r, double s) { return r.s_mm < s; });
   std::vector<MapReading> out;
-  for (auto it = lo; it != valid_.end() && it->s_mm <= to_mm; ++it) out.push_back(*it);
+  for (auto it = first_from(from_mm); it != valid_.end() && it->s_mm <= to_mm; ++it) {
+    out.push_back(*it);
+  }
   return out;
 }
 

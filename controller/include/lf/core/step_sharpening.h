@@ -45,7 +45,8 @@ void place_rises(std::vector<double>& f, double from_mm, double ds_mm,
 /// runs down such a face and the tilt tags every reading on it at the face's x, so readings
 /// part-way down all lie within kFaceSpanMm of each other. The step goes at their median; the
 /// cells within blur_mm of it (the map's median window) take the heights just outside. A steep
-/// flank (a stone's) spreads its readings along the scan and stays a ramp.
+/// flank (a stone's) spreads its readings along the scan and stays a ramp. readings: sorted by
+/// s_mm.
 void sharpen_vertical_falls(std::vector<double>& f, double from_mm, double ds_mm,
                             const std::vector<HeightReading>& readings, double blur_mm);
 

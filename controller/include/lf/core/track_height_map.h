@@ -48,6 +48,7 @@ struct MapGap {
 class TrackHeightMap {
  public:
   explicit TrackHeightMap(const TrackMapParams& params) : params_(params) {}
+  const TrackMapParams& params() const { return params_; }
 
   void add_valid(double s_mm, double z_counts, bool x_stood = false);
   /// A reading that gave no distance; s_mm is where the spot would be on the reference surface.
@@ -75,6 +76,8 @@ class TrackHeightMap {
   using Reading = MapReading;
   std::optional<double> at(double s_mm, double half_window_mm) const;
   std::optional<double> robust_median(double s_mm, double half_window_mm) const;
+  /// The first valid reading at or past s_mm.
+  std::vector<Reading>::const_iterator first_from(double s_mm) const;
   /// Valid readings around s_mm: the last at or before it and the first after it (or null).
   std::pair<const Reading*, const Reading*> neighbours(double s_mm) const;
 
