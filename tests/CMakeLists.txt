@@ -11,8 +11,9 @@ function(lf_add_test_area name dir)
   if(name STREQUAL "hw")
     target_link_libraries(${name} PRIVATE lf_hw GTest::gtest_main)
   elseif(name STREQUAL "rig")
-    # Drives the linefocus binary (the emulated rig needs both sim and hw, which only app/ links).
-    target_link_libraries(${name} PRIVATE lf_controller GTest::gtest_main)
+    # Drives the linefocus binary (the emulated rig needs both sim and hw, which only app/ links),
+    # and reads its run folders with the hardware library.
+    target_link_libraries(${name} PRIVATE lf_hw GTest::gtest_main)
     add_dependencies(${name} linefocus)
     target_compile_definitions(${name} PRIVATE LF_LINEFOCUS_BIN="$<TARGET_FILE:linefocus>"
       LF_WITH_ARAVIS=$<BOOL:${LF_WITH_ARAVIS}>)

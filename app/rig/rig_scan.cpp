@@ -14,10 +14,12 @@
 #include "lf/core/input_error.h"
 #include "lf/core/scan_controller.h"
 #include "lf/hw/camera_recorder.h"
+#include "lf/hw/cube_lines_csv.h"
 #if LF_WITH_ARAVIS
 #include "lf/hw/aravis_line_camera.h"
 #endif
 #include "lf/log/event_format.h"
+#include "lf/log/event_log_reader.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/sim/line_quality_probe.h"
 #include "rig_command.h"
@@ -72,11 +74,13 @@ struct RigCameraRecording {
   std::unique_ptr<hw::CameraRecorder> recorder;
 };
 
-RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder) {
+RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder,
+                                   const hw::RealtimeClock& clock) {
   RigCameraRecording r;
   if (c.type != "aravis") return r;
 #if !LF_WITH_ARAVIS
   (void)folder;
+  (void)clock;
   throw InputError("the rig file asks for camera type aravis, but this linefocus was built "
                    "without Aravis (install libaravis-dev and configure with -DLF_WITH_ARAVIS=ON)");
 #else
@@ -100,7 +104,8 @@ RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder) 
                                         wavelengths_nm,
                                         "linefocus rig scan, " + camera->description());
   r.source = std::move(camera);
-  r.recorder = std::make_unique<hw::CameraRecorder>(*r.source, *r.cube);
+  r.recorder =
+      std::make_unique<hw::CameraRecorder>(*r.source, *r.cube, [&clock] { return clock.now(); });
   return r;
 #endif
 }
@@ -168,6 +173,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   std::optional<EmulatorReport> report;
   std::int64_t lines = 0;
   std::optional<hw::CameraRecorderStats> camera_stats;
+  std::vector<hw::RecordedLine> recorded_lines;
   if (global.emulate && rig.camera.type != "none") {
     std::cerr << "linefocus: warning: --emulate records the twin's camera; the rig file's "
               << rig.camera.type << " camera is not opened\n";
@@ -190,7 +196,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
       ports = emulated->ports();
     }
     RigCameraRecording camera;
-    if (!global.emulate) camera = open_rig_camera(rig.camera, folder);
+    if (!global.emulate) camera = open_rig_camera(rig.camera, folder, clock);
     LineCamera* line_camera = camera.recorder ? camera.recorder.get() : nullptr;
     if (emulated) line_camera = &emulated->camera();
     {
@@ -205,6 +211,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
       // Stops acquisition (if the harness did not) and waits for the last line to be written.
       camera.recorder->command(CameraCommand{CameraCommand::Kind::kStop}, clock.now());
       camera_stats = camera.recorder->stats();
+      recorded_lines = camera.recorder->recorded_lines();
       camera.cube->finish();
     }
     double max_z_speed = 0.0;
@@ -222,6 +229,19 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     r.diagnostics = result.diagnostics;
     metrics = writer.finish(r);
   }  // the event log is flushed and closed here, whatever happened
+
+  // Which cube lines a real camera took while X stood, from the X positions in the log.
+  std::optional<std::int64_t> paused_cube_lines;
+  if (camera_stats) {
+    try {
+      const EventLog log = read_event_log(folder.file("events.jsonl").string());
+      paused_cube_lines =
+          hw::write_cube_lines(folder.file("cube_lines.csv"), recorded_lines, hw::x_states_in(log),
+                               cfg.controller.calibration.x_counts_per_mm);
+    } catch (const std::exception& e) {
+      std::cerr << "linefocus: warning: cube_lines.csv not written: " << e.what() << "\n";
+    }
+  }
 
   // What the harness saw besides the controller: the end and every warning, for the operator.
   {
@@ -242,6 +262,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     if (camera_stats) {
       text += "camera:\n  lines: " + std::to_string(camera_stats->lines) +
               "\n  bad_frames: " + std::to_string(camera_stats->bad_frames) +
+              (paused_cube_lines ? "\n  paused_lines: " + std::to_string(*paused_cube_lines) : "") +
               "\n  error: \"" + camera_stats->error.value_or("") + "\"\n";
     }
     std::ofstream h(folder.file("harness.yaml"));
@@ -284,7 +305,14 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     std::cout << "  defocus      RMS " << fmt("%.3f", metrics.rms_defocus_mm) << " mm, max "
               << fmt("%.3f", metrics.max_defocus_mm) << " mm (track)\n";
   }
-  if (camera_stats) std::cout << "  camera       " << camera_stats->lines << " lines in cube.raw\n";
+  if (camera_stats) {
+    std::cout << "  camera       " << camera_stats->lines << " lines in cube.raw";
+    if (paused_cube_lines && *paused_cube_lines > 0) {
+      std::cout << ", " << *paused_cube_lines
+                << " taken while X stood (cube_lines.csv 'paused': repeats, not the scan)";
+    }
+    std::cout << "\n";
+  }
   std::cout << "  refocus      " << metrics.adjustments << " adjustments\n";
   std::cout << "  time         " << fmt("%.1f", result.duration_s) << " s wall clock\n";
   std::cout << "  run folder   " << folder.final_path().string() << "\n";

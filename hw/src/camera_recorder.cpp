@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace lf::hw {
 namespace {
@@ -11,8 +12,8 @@ constexpr Duration kGrabSlice = std::chrono::milliseconds(50);
 
 }  // namespace
 
-CameraRecorder::CameraRecorder(LineSource& source, EnviWriter& cube)
-    : source_(source), cube_(cube) {
+CameraRecorder::CameraRecorder(LineSource& source, EnviWriter& cube, std::function<Time()> now)
+    : source_(source), cube_(cube), now_(std::move(now)) {
   if (source.pixels() != cube.pixels() || source.bands() != cube.bands()) {
     throw std::invalid_argument("camera recorder: the camera gives " +
                                 std::to_string(source.pixels()) + " pixels x " +
@@ -39,6 +40,19 @@ CameraRecorderStats CameraRecorder::stats() const {
   return stats_;
 }
 
+std::vector<RecordedLine> CameraRecorder::recorded_lines() const {
+  std::lock_guard lock(mutex_);
+  return recorded_;
+}
+
+void CameraRecorder::append(const CameraLine& line) {
+  const Time received = now_();
+  cube_.append_line(line.bil);
+  std::lock_guard lock(mutex_);
+  ++stats_.lines;
+  recorded_.push_back({line.frame_id, line.camera_time_ns, received});
+}
+
 void CameraRecorder::stop_thread() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
@@ -51,9 +65,7 @@ void CameraRecorder::run() {
     while (!stop_) {
       const GrabStatus status = source_.grab(kGrabSlice, line);
       if (status == GrabStatus::kLine) {
-        cube_.append_line(line.bil);
-        std::lock_guard lock(mutex_);
-        ++stats_.lines;
+        append(line);
       } else if (status == GrabStatus::kBadFrame) {
         std::lock_guard lock(mutex_);
         ++stats_.bad_frames;
@@ -61,11 +73,7 @@ void CameraRecorder::run() {
     }
     source_.stop();
     // Frames that arrived before the stop are part of the scan: drain them without waiting.
-    while (source_.grab(Duration::zero(), line) == GrabStatus::kLine) {
-      cube_.append_line(line.bil);
-      std::lock_guard lock(mutex_);
-      ++stats_.lines;
-    }
+    while (source_.grab(Duration::zero(), line) == GrabStatus::kLine) append(line);
   } catch (const std::exception& e) {
     {
       std::lock_guard lock(mutex_);

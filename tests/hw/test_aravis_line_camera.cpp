@@ -20,6 +20,7 @@
 #include "envi_read_back.h"
 #include "lf/hw/aravis_line_camera.h"
 #include "lf/hw/camera_recorder.h"
+#include "lf/hw/realtime_clock.h"
 #include "lf/log/envi_writer.h"
 
 namespace lf::hw {
@@ -145,9 +146,11 @@ TEST(AravisLineCamera, RecorderWritesConsecutiveFakeFramesToTheCube) {
   const fs::path dir = fresh_dir("recorder");
   AravisLineCamera camera(fake_config(CameraPixelFormat::kMono16));
   CameraRecorderStats stats;
+  std::vector<RecordedLine> recorded;
   {
     EnviWriter cube((dir / "cube").string(), kPixels, kBands, wavelengths_nm(), "recorder");
-    CameraRecorder recorder(camera, cube);
+    const RealtimeClock clock;
+    CameraRecorder recorder(camera, cube, [&clock] { return clock.now(); });
     recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
     // Waits for a handful of lines; a guard against a hang, not a timing requirement.
     for (int i = 0; i < 2000 && recorder.stats().lines < 10; ++i) {
@@ -155,10 +158,12 @@ TEST(AravisLineCamera, RecorderWritesConsecutiveFakeFramesToTheCube) {
     }
     recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
     stats = recorder.stats();
+    recorded = recorder.recorded_lines();
     cube.finish();
   }
   ASSERT_FALSE(stats.error) << *stats.error;
   ASSERT_GE(stats.lines, 10);
+  ASSERT_EQ(recorded.size(), static_cast<std::size_t>(stats.lines));
   EXPECT_EQ(stats.bad_frames, 0);
   const auto header = test::read_envi_header(dir / "cube.hdr");
   EXPECT_EQ(header.at("lines"), std::to_string(stats.lines));
@@ -181,7 +186,12 @@ TEST(AravisLineCamera, RecorderWritesConsecutiveFakeFramesToTheCube) {
     // 256 * id mod 65535 repeats every 65535 / gcd(256, 65535) = 65535 ids: the id is unique.
     if (l > 0) {
       EXPECT_EQ(id, next_frame_id(previous)) << "line " << l;
+      // Stamped as they arrived, in the cube's order.
+      EXPECT_GE(recorded[static_cast<std::size_t>(l)].received,
+                recorded[static_cast<std::size_t>(l) - 1].received)
+          << "line " << l;
     }
+    EXPECT_EQ(recorded[static_cast<std::size_t>(l)].frame_id, id) << "line " << l;
     previous = id;
     for (int b = 0; b < kBands; ++b) {
       for (int p = 0; p < kPixels; ++p) {

@@ -91,6 +91,19 @@ class ScriptedSource final : public LineSource {
   int starts_ = 0, stops_ = 0;
 };
 
+// A clock that moves 10 ms on at every reading: the stamps tell which reading each line got.
+class SteppingClock {
+ public:
+  Time now() {
+    std::lock_guard lock(mutex_);
+    return Time(std::chrono::milliseconds(10 * ++readings_));
+  }
+
+ private:
+  std::mutex mutex_;
+  int readings_ = 0;
+};
+
 // Waits for the recorder's thread to reach the end of the script; a guard against a hang, not
 // a timing requirement.
 void wait_until_exhausted(const ScriptedSource& source) {
@@ -110,17 +123,26 @@ TEST(CameraRecorder, RecordsEveryLineInOrderAndCountsDroppedFrames) {
   }
   ScriptedSource source(script);
   CameraRecorderStats stats;
+  std::vector<RecordedLine> recorded;
+  SteppingClock clock;
   {
     EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "recorder");
-    CameraRecorder recorder(source, cube);
+    CameraRecorder recorder(source, cube, [&clock] { return clock.now(); });
     recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
     recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});  // ignored
     wait_until_exhausted(source);
     recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
     stats = recorder.stats();
+    recorded = recorder.recorded_lines();
     cube.finish();
   }
   EXPECT_EQ(stats.lines, 7);
+  // One stamp per line, read as it arrived (the dropped frame and the timeout take none).
+  ASSERT_EQ(recorded.size(), 7u);
+  for (std::size_t l = 0; l < recorded.size(); ++l) {
+    EXPECT_EQ(recorded[l].frame_id, l);
+    EXPECT_EQ(recorded[l].received, Time(std::chrono::milliseconds(10 * (l + 1))));
+  }
   EXPECT_EQ(stats.bad_frames, 1);
   EXPECT_FALSE(stats.error);
   EXPECT_EQ(source.starts(), 1);
@@ -146,7 +168,7 @@ TEST(CameraRecorder, AFailingCameraEndsTheRecordingWithItsReason) {
   const fs::path dir = fresh_dir("fail");
   ScriptedSource source({GrabStatus::kLine, GrabStatus::kLine}, /*throw_at_end=*/true);
   EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "");
-  CameraRecorder recorder(source, cube);
+  CameraRecorder recorder(source, cube, [] { return Time{}; });
   recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
   wait_until_exhausted(source);
   recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
@@ -162,7 +184,7 @@ TEST(CameraRecorder, RejectsACubeOfAnotherSize) {
   const fs::path dir = fresh_dir("size");
   ScriptedSource source({});
   EnviWriter cube((dir / "cube").string(), kPixels + 1, kBands, {500, 600, 700}, "");
-  EXPECT_THROW(CameraRecorder(source, cube), std::invalid_argument);
+  EXPECT_THROW(CameraRecorder(source, cube, [] { return Time{}; }), std::invalid_argument);
 }
 
 }  // namespace

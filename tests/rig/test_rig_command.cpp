@@ -9,7 +9,11 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "lf/hw/cube_line_positions.h"
+#include "lf/hw/cube_lines_csv.h"
 #include "lf/log/event_log_reader.h"
 
 namespace {
@@ -112,6 +116,45 @@ TEST(RigEmulate, UnpluggedLaserMidScanStopsZAndKeepsEverythingBefore) {
   ASSERT_GT(bands, 0);
   const auto line_bytes = static_cast<std::uintmax_t>(samples) * static_cast<std::uintmax_t>(bands) * 2;
   EXPECT_EQ(fs::file_size(partial / "cube.raw"), line_bytes * static_cast<std::uintmax_t>(rows));
+}
+
+TEST(RigEmulate, TheLinesTakenWhileXStoodAreTheOnesTheLoggedXPositionsFlag) {
+  // On real ports the camera's cube has no ground truth: cube_lines.csv flags the lines taken
+  // while X stood from the X positions in events.jsonl and each line's arrival time. Here the
+  // twin's own record of when X stood (lines.csv 'paused') checks that rule on a pause before
+  // the first lego step.
+  const fs::path dir = work("pause");
+  const Ran r = run("rig --emulate scan " + scene("lego.yaml") + kShort +
+                        " --no-cube --controller pause-and-adjust"
+                        " --set controller.scan_length_mm=22 --out run",
+                    dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<lf::Time> times;
+  std::vector<bool> twin_paused;
+  std::istringstream csv(slurp(dir / "run" / "lines.csv"));
+  std::string row;
+  std::getline(csv, row);
+  ASSERT_EQ(row.substr(0, 5), "line,");
+  ASSERT_EQ(row.substr(row.size() - 7), ",paused");
+  while (std::getline(csv, row)) {
+    const std::size_t t0 = row.find(',') + 1;
+    times.push_back(lf::time_from_seconds(std::stod(row.substr(t0, row.find(',', t0) - t0))));
+    twin_paused.push_back(row.back() == '1');
+  }
+  const lf::EventLog log = lf::read_event_log((dir / "run" / "events.jsonl").string());
+  const auto flagged = lf::hw::cube_line_positions(times, lf::hw::x_states_in(log));
+  ASSERT_EQ(flagged.size(), times.size());
+  std::int64_t twin = 0, found = 0, wrong = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    twin += twin_paused[i] ? 1 : 0;
+    found += flagged[i].x_stood ? 1 : 0;
+    wrong += flagged[i].x_stood && !twin_paused[i] ? 1 : 0;
+  }
+  ASSERT_GT(twin, 100) << "no pause in this scan";
+  EXPECT_EQ(wrong, 0);
+  // X is sampled every 100 ms tick and lines come every 10 ms: the tick around the stop and the
+  // one around the start are not flagged, at most 20 lines.
+  EXPECT_GE(found, twin - 20) << found << " of " << twin;
 }
 
 TEST(RigEmulate, StageLimitSwitchStopsTheScan) {

@@ -1,0 +1,39 @@
+#include "lf/hw/cube_line_positions.h"
+
+#include <algorithm>
+
+namespace lf::hw {
+
+std::vector<CubeLinePosition> cube_line_positions(const std::vector<Time>& line_times,
+                                                  const std::vector<AxisState>& x_states) {
+  std::vector<CubeLinePosition> out(line_times.size());
+  if (x_states.empty()) return out;
+  const auto after = [&](Time t) {
+    return std::upper_bound(x_states.begin(), x_states.end(), t,
+                            [](Time v, const AxisState& s) { return v < s.t_sample; });
+  };
+  for (std::size_t i = 0; i < line_times.size(); ++i) {
+    const Time t = line_times[i];
+    const auto b = after(t);
+    if (b == x_states.begin()) {
+      out[i].x_counts = static_cast<double>(b->position_counts);
+      continue;
+    }
+    const AxisState& a = *(b - 1);
+    if (b == x_states.end()) {
+      out[i].x_counts = static_cast<double>(a.position_counts);
+      continue;
+    }
+    const double span_s = to_seconds(b->t_sample - a.t_sample);
+    const double w = span_s > 0.0 ? to_seconds(t - a.t_sample) / span_s : 0.0;
+    out[i].x_counts = static_cast<double>(a.position_counts) +
+                      w * static_cast<double>(b->position_counts - a.position_counts);
+    out[i].x_stood = !a.moving && !b->moving && a.position_counts == b->position_counts;
+  }
+  // Standing where the first line was taken is the scan's start, not a stop.
+  const double start_counts = out.empty() ? 0.0 : out.front().x_counts;
+  for (CubeLinePosition& p : out) p.x_stood = p.x_stood && p.x_counts != start_counts;
+  return out;
+}
+
+}  // namespace lf::hw

@@ -1,0 +1,46 @@
+#include "lf/hw/cube_lines_csv.h"
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <variant>
+
+#include "lf/hw/cube_line_positions.h"
+#include "lf/log/event_format.h"
+
+namespace lf::hw {
+
+std::vector<AxisState> x_states_in(const EventLog& log) {
+  std::vector<AxisState> x;
+  for (const EventRecord& r : log.records) {
+    if (const auto* a = std::get_if<AxisState>(&r.input); a && a->axis == AxisId::kX) {
+      x.push_back(*a);
+    }
+  }
+  return x;
+}
+
+std::int64_t write_cube_lines(const std::filesystem::path& path,
+                              const std::vector<RecordedLine>& lines,
+                              const std::vector<AxisState>& x_states, double x_counts_per_mm) {
+  std::vector<Time> times;
+  times.reserve(lines.size());
+  for (const RecordedLine& l : lines) times.push_back(l.received);
+  const std::vector<CubeLinePosition> at = cube_line_positions(times, x_states);
+  std::ofstream out(path);
+  out << "line,frame_id,camera_time_ns,t_s,x_counts,x_mm,paused\n";
+  std::int64_t paused = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    // Counts fall along the scan (scan_position_mm in spot_target.h).
+    const double x_mm = (at[0].x_counts - at[i].x_counts) / x_counts_per_mm;
+    out << i << ',' << lines[i].frame_id << ',' << lines[i].camera_time_ns << ','
+        << format_number(to_seconds(lines[i].received)) << ',' << format_number(at[i].x_counts)
+        << ',' << format_number(x_mm) << ',' << (at[i].x_stood ? 1 : 0) << '\n';
+    paused += at[i].x_stood ? 1 : 0;
+  }
+  out.flush();
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+  return paused;
+}
+
+}  // namespace lf::hw
