@@ -91,8 +91,9 @@ options:
                                        controller.max_vibration_px, warns before the surface
                                        leaves the Z travel
                         pause-and-adjust  planned, and X stops before a step Z cannot follow
-                                       while scanning; the lines taken while X stands are
-                                       marked (lines.csv 'paused') and left out of the cube
+                                       while scanning, backs up for a run-up once Z is there
+                                       and resumes; the lines over ground already scanned
+                                       are marked (lines.csv 'paused') and left out of the cube
                         oracle         the physical limit (sim only): Z planned from the exact
                                        surface under the stage's real limits; defines 100 %
   --speed SPEED       normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s,
@@ -257,9 +258,10 @@ int run_scan_command(const std::vector<std::string>& args) {
   std::cout << "  refocus      " << m.adjustments << " adjustments, Z up to "
             << fmt("%.2f", m.max_z_speed_mm_s) << " mm/s\n";
   if (m.paused_lines > 0 || m.pause_time_s > 0) {
-    std::cout << "  pauses       X stood " << fmt("%.1f", m.pause_time_s) << " s for Z at steps; "
-              << m.paused_lines << " lines taken meanwhile (marked in lines.csv, not in the cube "
-              << "or the figures above)\n";
+    std::cout << "  pauses       " << fmt("%.1f", m.pause_time_s)
+              << " s stopped for Z at steps and backing up; " << m.paused_lines
+              << " lines over ground already scanned (marked in lines.csv, not in the cube or the "
+              << "figures above)\n";
   }
   std::cout << "  time         " << fmt("%.1f", result.sim_time_s) << " s simulated in "
             << fmt("%.2f", wall_s) << " s\n";

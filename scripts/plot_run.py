@@ -207,7 +207,7 @@ def show_excerpt(ax, image, lines, gsd_mm, vmin, vmax):
     """Draws the centre half of the line, scan downwards, axes in mm; marks out-of-DOF lines."""
     crop, first = centre_half(image)
     half_mm = crop.shape[1] * gsd_mm / 2
-    if "paused" in lines:  # lines taken while X stood still are not in the cube
+    if "paused" in lines:  # lines over ground already scanned are not in the cube
         kept = lines["paused"] < 0.5
         lines = {k: v[kept] for k, v in lines.items()}
     x = lines["x_mm"][: crop.shape[0]]

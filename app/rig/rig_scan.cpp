@@ -230,7 +230,8 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     metrics = writer.finish(r);
   }  // the event log is flushed and closed here, whatever happened
 
-  // Which cube lines a real camera took while X stood, from the X positions in the log.
+  // Which cube lines a real camera took over ground already scanned, from the X positions in the
+  // log.
   std::optional<std::int64_t> paused_cube_lines;
   if (camera_stats) {
     try {
@@ -309,7 +310,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     std::cout << "  camera       " << camera_stats->lines << " lines in cube.raw";
     if (paused_cube_lines && *paused_cube_lines > 0) {
       std::cout << ", " << *paused_cube_lines
-                << " taken while X stood (cube_lines.csv 'paused': repeats, not the scan)";
+                << " over ground already scanned (cube_lines.csv 'paused': not the scan)";
     }
     std::cout << "\n";
   }

@@ -3,6 +3,13 @@
 #include <algorithm>
 
 namespace lf::hw {
+namespace {
+
+// Interpolated positions of lines taken forward can come out a fraction of a count behind the
+// line before when the stage speeds up between two samples; a line this far behind went back.
+constexpr double kBehindCounts = 1.0;
+
+}  // namespace
 
 std::vector<CubeLinePosition> cube_line_positions(const std::vector<Time>& line_times,
                                                   const std::vector<AxisState>& x_states) {
@@ -28,11 +35,18 @@ std::vector<CubeLinePosition> cube_line_positions(const std::vector<Time>& line_
     const double w = span_s > 0.0 ? to_seconds(t - a.t_sample) / span_s : 0.0;
     out[i].x_counts = static_cast<double>(a.position_counts) +
                       w * static_cast<double>(b->position_counts - a.position_counts);
-    out[i].x_stood = !a.moving && !b->moving && a.position_counts == b->position_counts;
+    out[i].repeat = !a.moving && !b->moving && a.position_counts == b->position_counts;
   }
-  // Standing where the first line was taken is the scan's start, not a stop.
+  // Standing where the first line was taken is the scan's start, not a stop; a line behind the
+  // furthest any line has been so far (counts fall along the scan) is X backing up or running up
+  // again.
   const double start_counts = out.empty() ? 0.0 : out.front().x_counts;
-  for (CubeLinePosition& p : out) p.x_stood = p.x_stood && p.x_counts != start_counts;
+  double furthest_counts = start_counts;
+  for (CubeLinePosition& p : out) {
+    p.repeat =
+        (p.repeat && p.x_counts != start_counts) || p.x_counts > furthest_counts + kBehindCounts;
+    furthest_counts = std::min(furthest_counts, p.x_counts);
+  }
   return out;
 }
 

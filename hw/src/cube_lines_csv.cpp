@@ -35,8 +35,8 @@ std::int64_t write_cube_lines(const std::filesystem::path& path,
     const double x_mm = (at[0].x_counts - at[i].x_counts) / x_counts_per_mm;
     out << i << ',' << lines[i].frame_id << ',' << lines[i].camera_time_ns << ','
         << format_number(to_seconds(lines[i].received)) << ',' << format_number(at[i].x_counts)
-        << ',' << format_number(x_mm) << ',' << (at[i].x_stood ? 1 : 0) << '\n';
-    paused += at[i].x_stood ? 1 : 0;
+        << ',' << format_number(x_mm) << ',' << (at[i].repeat ? 1 : 0) << '\n';
+    paused += at[i].repeat ? 1 : 0;
   }
   out.flush();
   if (!out) throw std::runtime_error(path.string() + ": write failed");

@@ -1,5 +1,6 @@
 #include "lf/sim/twin_world.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lf/sim/line_defocus.h"
@@ -48,6 +49,7 @@ void TwinWorld::start_capture(double t_s) {
   capturing_ = true;
   capture_start_s_ = t_s;
   capture_start_x_mm_ = x_fov_mm();
+  furthest_line_x_mm_ = capture_start_x_mm_;
   next_frame_ = 0;
 }
 
@@ -103,7 +105,12 @@ void TwinWorld::capture_line() {
   rec.laser_mm = laser_now.valid() ? laser_now.distance_mm : std::nan("");
   rec.laser_true_mm = laser_.centre_distance_mm(x_fov_mm(), z_focal).value_or(std::nan(""));
   rec.z_stage_mm = z_focal - z_focal_start_mm_;
-  rec.paused = !x_.moving() && x_fov_mm() != capture_start_x_mm_;
+  // A line over ground already scanned (X standing for a Z adjustment, or backing up and running
+  // up again over it: behind the furthest line so far, stood ones included) repeats one before
+  // it.
+  const double x_now_mm = x_fov_mm();
+  rec.paused = (!x_.moving() && x_now_mm != capture_start_x_mm_) || x_now_mm < furthest_line_x_mm_;
+  furthest_line_x_mm_ = std::max(furthest_line_x_mm_, x_now_mm);
   if (sim_.render_cube) renderer_.render(x_world, z_focal, surface_, camera_rng_, bil_);
   if (lines_sink_) lines_sink_->on_line(rec, bil_);
   ++lines_;

@@ -1,5 +1,6 @@
 // cube_line_positions: each cube line's X position between the logged X samples, and which lines
-// were taken while X stood (a stop away from the scan's start), on a hand-made timeline.
+// were taken over ground already scanned (X standing away from the scan's start, backing up,
+// running up again), on hand-made timelines.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -41,11 +42,31 @@ TEST(CubeLinePositions, LinesBetweenTwoStillSamplesAwayFromTheStartAreFlagged) {
   // Half-way between samples: the mean of the two positions.
   const double expected_counts[] = {1000, 1000, 995, 985, 977.5, 975, 975, 972.5, 965, 960};
   // Only between two samples still at 975: a line next to a moving sample may have moved.
-  const bool expected_stood[] = {false, false, false, false, false,
-                                 true,  true,  false, false, false};
+  const bool expected_repeat[] = {false, false, false, false, false,
+                                  true,  true,  false, false, false};
   for (std::size_t i = 0; i < lines.size(); ++i) {
     EXPECT_DOUBLE_EQ(p[i].x_counts, expected_counts[i]) << "line " << i;
-    EXPECT_EQ(p[i].x_stood, expected_stood[i]) << "line " << i;
+    EXPECT_EQ(p[i].repeat, expected_repeat[i]) << "line " << i;
+  }
+}
+
+TEST(CubeLinePositions, LinesWhileXBacksUpAndRunsUpAgainAreFlaggedUntilItPassesTheStop) {
+  // Forward to a stop at 975 (counts fall along the scan), back up to 985, forward again.
+  const std::vector<AxisState> x{x_sample(1000, 1000, true), x_sample(1100, 975, false),
+                                 x_sample(1200, 975, false), x_sample(1300, 985, true),
+                                 x_sample(1400, 985, false), x_sample(1500, 985, false),
+                                 x_sample(1600, 975, true),  x_sample(1700, 965, true)};
+  const std::vector<Time> lines{at_ms(1050), at_ms(1090), at_ms(1150), at_ms(1250),
+                                at_ms(1350), at_ms(1450), at_ms(1550), at_ms(1650)};
+  const auto p = cube_line_positions(lines, x);
+  ASSERT_EQ(p.size(), lines.size());
+  const double expected_counts[] = {987.5, 977.5, 975, 980, 985, 985, 980, 970};
+  // Forward to 977.5; 975 stood; going back (980), standing behind (985), running up over it
+  // (980); then past the furthest line.
+  const bool expected_repeat[] = {false, false, true, true, true, true, true, false};
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    EXPECT_DOUBLE_EQ(p[i].x_counts, expected_counts[i]) << "line " << i;
+    EXPECT_EQ(p[i].repeat, expected_repeat[i]) << "line " << i;
   }
 }
 
@@ -57,13 +78,13 @@ TEST(CubeLinePositions, InterpolatesByTimeAndHoldsTheEndsOutsideTheSamples) {
   EXPECT_DOUBLE_EQ(p[1].x_counts, 475);  // a quarter of the way
   EXPECT_DOUBLE_EQ(p[2].x_counts, 410);
   EXPECT_DOUBLE_EQ(p[3].x_counts, 400);  // after the last
-  for (const auto& l : p) EXPECT_FALSE(l.x_stood);
+  for (const auto& l : p) EXPECT_FALSE(l.repeat);
 }
 
 TEST(CubeLinePositions, WithoutXSamplesNoLineStood) {
   const auto p = cube_line_positions({at_ms(0), at_ms(10)}, {});
   ASSERT_EQ(p.size(), 2u);
-  EXPECT_FALSE(p[0].x_stood || p[1].x_stood);
+  EXPECT_FALSE(p[0].repeat || p[1].repeat);
   EXPECT_EQ(p[0].x_counts, 0.0);
 }
 

@@ -58,7 +58,8 @@ TEST(PlannedRefocus, PauseAndAdjustStopsXAtTheLegoStepsAndMarksTheLines) {
   }
   EXPECT_GE(pauses, 2);  // at least the step up to 18 mm and the drop
   EXPECT_DOUBLE_EQ(paused.metrics.pause_time_s, pause_s);
-  // Every line taken while X stood is marked and left out of the figures.
+  // Every line over ground already scanned (X standing, backing up) is marked and left out of
+  // the figures.
   std::int64_t marked = 0;
   for (const auto& l : paused.lines) marked += l.paused;
   EXPECT_GT(marked, 0);
@@ -66,6 +67,43 @@ TEST(PlannedRefocus, PauseAndAdjustStopsXAtTheLegoStepsAndMarksTheLines) {
   EXPECT_EQ(paused.metrics.lines + marked, static_cast<std::int64_t>(paused.lines.size()));
   EXPECT_GT(paused.metrics.in_dof_track, planned.metrics.in_dof_track);
   EXPECT_GT(paused.result.sim_time_s, planned.result.sim_time_s);  // the pauses cost time
+}
+
+TEST(PlannedRefocus, PauseAndAdjustPassesEachStopAtScanSpeedWithTheCubeInScanOrder) {
+  // At high speed X needs v^2 / 2a = 6.3^2 / (2 * 50) = 0.4 mm to reach the scan speed: resuming
+  // from the stop, the camera would crowd lines onto the edge (12 over the first 0.37 mm). Backed
+  // up first, X passes the stop at speed, and the lines over ground already scanned are marked.
+  const sim::Scene scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
+  ControllerConfig controller;
+  controller.policy = FocusPolicy::kPauseAndAdjust;
+  sim::RigConfig rig;
+  sim::apply_scan_speed(true, controller, rig);
+  const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{}, true);
+  // The scan pitch: setting 450 at the stage's counts/s per setting, one line per frame period.
+  const double pitch_mm =
+      rig.x.speed_gain_counts_per_s * 450.0 / rig.x.counts_per_mm * rig.camera.frame_period_s;
+  int pauses = 0;
+  double furthest_mm = -1e9;
+  bool after_pause = false;
+  for (std::size_t i = 0; i + 1 < run.lines.size(); ++i) {
+    const auto& l = run.lines[i];
+    if (l.paused) {
+      after_pause = true;
+      continue;
+    }
+    EXPECT_GT(l.x_mm, furthest_mm) << "line " << i << " repeats ground already in the cube";
+    furthest_mm = l.x_mm;
+    if (!after_pause) continue;
+    after_pause = false;
+    ++pauses;
+    // The first scan lines after the stop, one pitch apart.
+    for (std::size_t k = i; k < i + 3 && k + 1 < run.lines.size(); ++k) {
+      EXPECT_FALSE(run.lines[k + 1].paused);
+      EXPECT_NEAR(run.lines[k + 1].x_mm - run.lines[k].x_mm, pitch_mm, 0.05 * pitch_mm)
+          << "line " << k;
+    }
+  }
+  EXPECT_GE(pauses, 2);
 }
 
 TEST(PlannedRefocus, WarnsBeforeTheSurfaceLeavesTheZTravelAndNeverCommandsBeyondIt) {

@@ -118,11 +118,11 @@ TEST(RigEmulate, UnpluggedLaserMidScanStopsZAndKeepsEverythingBefore) {
   EXPECT_EQ(fs::file_size(partial / "cube.raw"), line_bytes * static_cast<std::uintmax_t>(rows));
 }
 
-TEST(RigEmulate, TheLinesTakenWhileXStoodAreTheOnesTheLoggedXPositionsFlag) {
-  // On real ports the camera's cube has no ground truth: cube_lines.csv flags the lines taken
-  // while X stood from the X positions in events.jsonl and each line's arrival time. Here the
-  // twin's own record of when X stood (lines.csv 'paused') checks that rule on a pause before
-  // the first lego step.
+TEST(RigEmulate, TheLinesOverGroundAlreadyScannedAreTheOnesTheLoggedXPositionsFlag) {
+  // On real ports the camera's cube has no ground truth: cube_lines.csv flags the lines over
+  // ground already scanned (X standing, backing up, running up again) from the X positions in
+  // events.jsonl and each line's arrival time. Here the twin's own record (lines.csv 'paused')
+  // checks that rule on a pause before the first lego step.
   const fs::path dir = work("pause");
   const Ran r = run("rig --emulate scan " + scene("lego.yaml") + kShort +
                         " --no-cube --controller pause-and-adjust"
@@ -147,8 +147,8 @@ TEST(RigEmulate, TheLinesTakenWhileXStoodAreTheOnesTheLoggedXPositionsFlag) {
   std::int64_t twin = 0, found = 0, wrong = 0;
   for (std::size_t i = 0; i < times.size(); ++i) {
     twin += twin_paused[i] ? 1 : 0;
-    found += flagged[i].x_stood ? 1 : 0;
-    wrong += flagged[i].x_stood && !twin_paused[i] ? 1 : 0;
+    found += flagged[i].repeat ? 1 : 0;
+    wrong += flagged[i].repeat && !twin_paused[i] ? 1 : 0;
   }
   ASSERT_GT(twin, 100) << "no pause in this scan";
   EXPECT_EQ(wrong, 0);

@@ -70,8 +70,9 @@ void PlannedRefocus::place_steps_on(std::vector<double>& f, double from_mm) cons
   if (f.empty()) return;
   const double to_mm = from_mm + static_cast<double>(f.size()) * kEdgeGridMm;
   std::vector<HeightReading> readings;
-  // Readings taken while X stood (in a pause, Z moving the tilted beam) swept no edge along the
-  // scan, and averaged over a moving Z their mix of heights is no guide to where it is.
+  // Readings taken while X stood (in a pause, Z moving the tilted beam) or backed up swept no edge
+  // along the scan's way, and averaged over a moving Z their mix of heights is no guide to where
+  // it is.
   for (const MapReading& r : map_.readings_between(from_mm - kRampMm, to_mm + kRampMm)) {
     if (!r.x_stood) readings.push_back({r.s_mm, focal_mm(r.z_counts)});
   }
@@ -87,7 +88,8 @@ double PlannedRefocus::x_speed_mm_s() const {
 void PlannedRefocus::add_sample(const ScanObservation& obs) {
   if (obs.laser.valid()) {
     const SpotTarget t = spot_target(obs, prerun_, config_.calibration, sin_tilt_);
-    map_.add_valid(t.s_mm, t.z_counts, !obs.x_moving);
+    // Backing up, the spot goes back over the map, its moving average mixing positions.
+    map_.add_valid(t.s_mm, t.z_counts, !obs.x_moving || mode_ == Mode::kBackingUp);
   } else {
     map_.add_invalid(nominal_spot_mm(obs, prerun_, config_.calibration));
   }
@@ -197,19 +199,10 @@ void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
       return;
     case Mode::kAdjusting:
       if (!move_done(obs)) return;
-      out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
-      out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
-      out.diagnostics.push_back(make_diagnostic(
-          "pause", obs.t,
-          {{"x_mm",
-            scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
-           {"edge_mm", *edge_mm_},
-           {"duration_s", to_seconds(obs.t - stop_sent_t_)}},
-          "X resumed after adjusting Z at a step"));
-      last_edge_mm_ = *edge_mm_;
-      edge_mm_.reset();
-      pause_at_mm_.reset();
-      mode_ = Mode::kFollowing;
+      back_up_in_pause(obs, out);
+      return;
+    case Mode::kBackingUp:
+      back_up_in_pause(obs, out);
       return;
   }
 }

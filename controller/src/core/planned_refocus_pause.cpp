@@ -1,5 +1,6 @@
 // pause-and-adjust: where the plan leaves lines out of focus at a step, find the edge in the map,
-// stop X just before it, adjust Z for the other side, resume (planned_refocus.h).
+// stop X just before it, adjust Z for the other side, back X up for a run-up, resume
+// (planned_refocus.h).
 #include "lf/core/planned_refocus.h"
 
 #include <algorithm>
@@ -129,6 +130,42 @@ void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
     target_counts_ = obs.z_counts;
     seen_moving_ = true;
   }
+}
+
+void PlannedRefocus::back_up_in_pause(const ScanObservation& obs, Output& out) {
+  if (mode_ == Mode::kAdjusting) {
+    // X reaches the scan speed v within v^2 / 2a of a start; backing up twice that leaves room
+    // for the stage's pause on a new command and an acceleration a little below the belief.
+    const double v = x_speed_mm_s();
+    const double run_up_mm = kRunUpFactor * 0.5 * v * v / config_.calibration.x_decel_mm_s2;
+    // X counts fall along the scan: backing up raises them.
+    back_up_to_counts_ =
+        obs.x_counts + std::llround(run_up_mm * config_.calibration.x_counts_per_mm);
+    backing_seen_ = false;
+    out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
+    out.commands.push_back(move_absolute(AxisId::kX, back_up_to_counts_));
+    mode_ = Mode::kBackingUp;
+    return;
+  }
+  // Back once X, having moved (or being where it was sent: a short move can fall between two
+  // samples), stands again; until the command takes effect it still stands where it stopped.
+  backing_seen_ = backing_seen_ || obs.x_moving || obs.x_counts >= back_up_to_counts_ - 1;
+  if (backing_seen_ && !obs.x_moving) resume_after_pause(obs, out);
+}
+
+void PlannedRefocus::resume_after_pause(const ScanObservation& obs, Output& out) {
+  out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
+  out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
+  out.diagnostics.push_back(make_diagnostic(
+      "pause", obs.t,
+      {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
+       {"edge_mm", *edge_mm_},
+       {"duration_s", to_seconds(obs.t - stop_sent_t_)}},
+      "X resumed after adjusting Z at a step"));
+  last_edge_mm_ = *edge_mm_;
+  edge_mm_.reset();
+  pause_at_mm_.reset();
+  mode_ = Mode::kFollowing;
 }
 
 }  // namespace lf

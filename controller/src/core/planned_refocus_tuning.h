@@ -26,6 +26,8 @@ constexpr double kMaxHorizonS = 10.0;
 // pause-and-adjust: the camera line stops this far before an edge; edges are looked for this far
 // around the first line the plan leaves out of focus, on a grid this fine.
 constexpr double kPauseMarginMm = 0.05;
+// pause-and-adjust backs X up by this many times the distance it needs to reach the scan speed.
+constexpr double kRunUpFactor = 2.0;
 constexpr double kEdgeSearchMm = 3.0;
 constexpr double kEdgeGridMm = 0.05;
 constexpr double kRampMm = 6.0;  // the widest ramp a step becomes (step_sharpening.h)

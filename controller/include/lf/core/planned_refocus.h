@@ -26,8 +26,12 @@
 //
 // pause-and-adjust: when the plan leaves camera lines out of focus (a step higher than the stage
 // can climb in the time the scan gives it), the policy finds the edge in the map, plans up to it,
-// stops X with the camera line just before it, moves Z to the height after it, and resumes. The
-// lines captured while X stands still show the same strip of the object; the harness marks them.
+// stops X with the camera line just before it, moves Z to the height after it, backs X up by
+// twice the distance it needs to reach the scan speed, and resumes: the camera passes the stop at
+// full speed, one line per pitch, instead of crowding lines onto the edge while X gathers speed
+// (at high speed 12 lines over the first 0.37 mm). The lines captured while X stands still or
+// goes back over ground already scanned show strips of the object already in the scan; the
+// harness marks them.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -47,7 +51,7 @@ class PlannedRefocus final : public RefocusPolicy {
   void refocus(const ScanObservation& obs, Output& out) override;
 
  private:
-  enum class Mode { kFollowing, kMoving, kStopping, kAdjusting };
+  enum class Mode { kFollowing, kMoving, kStopping, kAdjusting, kBackingUp };
   struct Horizon {
     std::vector<PlanLine> lines;
     std::vector<double> s_mm;      ///< each line's scan position
@@ -82,6 +86,9 @@ class PlannedRefocus final : public RefocusPolicy {
   std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);
   void adjust_in_pause(const ScanObservation& obs, Output& out);
+  /// Z is at the height after the edge: back X up for a run-up, or resume if it is back.
+  void back_up_in_pause(const ScanObservation& obs, Output& out);
+  void resume_after_pause(const ScanObservation& obs, Output& out);
   void warn_travel(const ScanObservation& obs, Output& out);
 
   ControllerConfig config_;
@@ -103,6 +110,8 @@ class PlannedRefocus final : public RefocusPolicy {
   std::optional<double> edge_mm_;      ///< the edge it stops before
   double last_edge_mm_ = -1e9;         ///< edges within a window of this one are done
   Time stop_sent_t_{};
+  std::int64_t back_up_to_counts_ = 0;  ///< where X backs up to before resuming
+  bool backing_seen_ = false;
   // warnings: the mapped stretch already checked against the travel, and so on
   double travel_checked_until_mm_ = -1e9;
   bool beyond_travel_ = false;

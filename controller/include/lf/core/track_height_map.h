@@ -35,7 +35,8 @@ struct TrackMapParams {
 struct MapReading {
   double s_mm = 0.0;
   double z_counts = 0.0;
-  /// Taken while X stood (Z moving the spot, if at all): it swept no edge along the scan.
+  /// Taken while X stood (Z moving the spot, if at all) or backed up for a run-up: it swept no
+  /// edge along the scan's way.
   bool x_stood = false;
 };
 

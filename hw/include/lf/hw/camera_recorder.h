@@ -3,8 +3,8 @@
 // LineSource's acquisition on and off, and a thread of its own appends every line to an ENVI
 // cube. Focus control does not depend on it (the controller needs no image), so a camera that
 // fails ends the recording, not the run; the failure is kept for the run report. Each line is
-// stamped on the run's clock as it arrives, so that the lines taken while X stood (a pause before
-// a step) can be told from the scan afterwards (cube_line_positions.h).
+// stamped on the run's clock as it arrives, so that the lines taken over ground already scanned
+// (a pause before a step) can be told from the scan afterwards (cube_line_positions.h).
 #include <atomic>
 #include <cstdint>
 #include <functional>

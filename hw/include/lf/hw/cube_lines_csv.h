@@ -4,8 +4,9 @@
 //   line,frame_id,camera_time_ns,t_s,x_counts,x_mm,paused
 // t_s: arrival on the run's clock (events.jsonl's); x_counts: the X stage there, interpolated
 // between its logged samples; x_mm: along the scan from the first line, by the calibrated counts
-// per mm; paused = 1 for a line taken while X stood (a pause-and-adjust stop), which repeats one
-// before it and belongs out of the image (cube_line_positions.h).
+// per mm; paused = 1 for a line taken while X stood (a pause-and-adjust stop) or behind the
+// furthest line so far (X backing up for a run-up), which repeats one before it and belongs out
+// of the image (cube_line_positions.h).
 #include <cstdint>
 #include <filesystem>
 #include <vector>

@@ -30,8 +30,9 @@ struct LineRecord {
   double laser_mm = 0.0;
   double laser_true_mm = 0.0;
   double z_stage_mm = 0.0;  ///< camera height change since the start (true, up positive)
-  /// Taken while the X stage stood still after the scan had started (pause-and-adjust): the same
-  /// strip of the object again, not part of the scan. Left out of the cube and the metrics.
+  /// Taken while the X stage stood still after the scan had started, or behind the furthest line
+  /// taken so far (pause-and-adjust backs X up for a run-up): a strip of the object already in
+  /// the scan. Left out of the cube and the metrics.
   bool paused = false;
 };
 

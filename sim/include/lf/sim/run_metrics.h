@@ -32,8 +32,8 @@ struct RunMetrics {
   std::int64_t adjustments = 0;
   double max_z_speed_mm_s = 0.0;
   std::int64_t lines = 0;  ///< lines of the scan (the paused ones not counted)
-  std::int64_t paused_lines = 0;  ///< taken while X stood still (LineRecord::paused)
-  double pause_time_s = 0.0;      ///< X stopped for Z to adjust (the controller's pause records)
+  std::int64_t paused_lines = 0;  ///< over ground already scanned (LineRecord::paused)
+  double pause_time_s = 0.0;  ///< X stopped for Z and backing up (the controller's pause records)
 };
 
 /// Accumulates lines one at a time, in capture order (the cube is never held).

@@ -70,6 +70,7 @@ class TwinWorld {
   bool capturing_ = false;
   double capture_start_s_ = 0.0;
   double capture_start_x_mm_ = 0.0;
+  double furthest_line_x_mm_ = 0.0;  ///< the furthest any line has been taken so far
   std::int64_t next_frame_ = 0;
   std::int64_t lines_ = 0;
   double max_z_speed_mm_s_ = 0.0;
