@@ -105,6 +105,40 @@ TEST(StepSharpening, ARiseWithoutReadingsOnItsRampAndAFallStayWhereTheyAre) {
   EXPECT_EQ(fall, fall0);
 }
 
+TEST(StepSharpening, TwoRisesWithALedgeNarrowerThanTheSpotAreOneStep) {
+  // One 9 mm rise at 10.00 mm read every 0.62 mm (high speed): the median map can show it as a
+  // rise to 7 mm, a ledge, and a rise to 9 mm. A ledge of 0.8 mm (16 cells), narrower than the
+  // 2.1 mm spot, is not the sensor's to resolve: one step, to the top, placed by the readings
+  // at the edge, or where the first rise was when a single reading lies part-way up (phase 0.4).
+  // The ledge dips a little, as the map's medians do.
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
+  for (const double phase : {0.0, 0.2, 0.4}) {
+    std::vector<double> f = sharpened(200, 104, 0.0, 7.0);
+    for (std::size_t i = 112; i < 120; ++i) f[i] = 6.95;
+    for (std::size_t i = 120; i < f.size(); ++i) f[i] = 9.0;
+    place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 9.0, 4.0 + phase, 0.62, tan15), tan15);
+    std::size_t first_top = 0;
+    while (f[first_top] < 9.0) ++first_top;
+    EXPECT_NEAR(static_cast<double>(first_top), phase < 0.3 ? 100.0 : 104.0, 2.0)
+        << "phase " << phase;
+    for (std::size_t i = 0; i < first_top; ++i) ASSERT_EQ(f[i], 0.0) << "cell " << i;
+  }
+  // A ledge of 3.2 mm, wider than the spot: a staircase, two rises, each placed on its own.
+  std::vector<HeightReading> stairs;
+  for (const auto& r : rise_readings(10.0, 0.0, 7.0, 4.0, 0.62, tan15)) {
+    if (r.s_mm < 11.6) stairs.push_back(r);
+  }
+  for (const auto& r : rise_readings(13.2, 7.0, 9.0, 4.0, 0.62, tan15)) {
+    if (r.s_mm >= 11.6) stairs.push_back(r);
+  }
+  std::vector<double> wide = sharpened(300, 104, 0.0, 7.0);
+  for (std::size_t i = 166; i < wide.size(); ++i) wide[i] = 9.0;
+  place_rises(wide, 5.0, 0.05, stairs, tan15);
+  EXPECT_EQ(wide[90], 0.0);
+  EXPECT_EQ(wide[130], 7.0);  // on the ledge
+  EXPECT_EQ(wide[200], 9.0);
+}
+
 // A 5 mm fall as the map's median blurs it: 5 mm down to 0 over cells 100..120 (0.05 mm each,
 // from 5 mm: 10.0..11.0 mm), flat either side.
 std::vector<double> blurred_fall() {

@@ -22,6 +22,8 @@ constexpr double kFallFraction = 0.5;  // changes this small (sensor noise) do n
 constexpr double kRiseSearchMm = 2.5;
 constexpr double kRiseFitFrom = 0.2;
 constexpr std::size_t kMinRiseReadings = 2;
+// The spot's 1/e^2 diameter at the start of the range (ILD1302-200: 2.1 mm, growing to 2.3).
+constexpr double kSpotDiameterMm = 2.1;
 // sharpen_vertical_falls: readings between this fraction of a fall and 1 minus it, at least
 // kMinFaceReadings of them, all within kFaceSpanMm along the scan, are a vertical face.
 constexpr double kFaceFrom = 0.2;
@@ -157,14 +159,31 @@ void place_rises(std::vector<double>& f, double from_mm, double ds_mm,
     std::size_t lo = k, hi = k + 1;
     while (lo > 0 && f[lo - 1] == low) --lo;
     while (hi + 1 < f.size() && f[hi + 1] == high) ++hi;
+    // A ledge narrower than the spot is not resolved by it: readings on it are mixes with the
+    // sides, and the map's median can show one ramp as two rises with a ledge between (sparse
+    // readings at high speed). The rises are one step for the readings to place.
+    double top = high;
+    const auto within_spot = [&](std::size_t i) {
+      return static_cast<double>(i - k) * ds_mm < kSpotDiameterMm;
+    };
+    for (;;) {
+      std::size_t next = hi + 1;  // past the ledge: cells within a step of its height
+      while (next < f.size() && within_spot(next) && std::abs(f[next] - top) < kMinStepMm) ++next;
+      if (next >= f.size() || !within_spot(next) || f[next] - top < kMinStepMm) break;
+      top = f[next];
+      hi = next;
+      while (hi + 1 < f.size() && f[hi + 1] == top) ++hi;
+    }
     const double edge_s = from_mm + (static_cast<double>(k) + 0.5) * ds_mm;
-    const auto placed = shadowed_edge_mm(edge_s, low, high, readings, tan_tilt);
-    if (!placed) continue;
-    // The first cell on the top: the first whose centre lies past the edge.
-    const double cell = std::ceil((*placed - from_mm) / ds_mm - 1e-9);
-    const auto first_top = static_cast<std::size_t>(
-        std::clamp(cell, static_cast<double>(lo + 1), static_cast<double>(hi)));
-    for (std::size_t i = lo; i <= hi; ++i) f[i] = i < first_top ? low : high;
+    // The first cell on the top: the first whose centre lies past the edge the readings give;
+    // without enough of them part-way up, where sharpen_steps put it.
+    std::size_t first_top = k + 1;
+    if (const auto placed = shadowed_edge_mm(edge_s, low, top, readings, tan_tilt)) {
+      const double cell = std::ceil((*placed - from_mm) / ds_mm - 1e-9);
+      first_top = static_cast<std::size_t>(
+          std::clamp(cell, static_cast<double>(lo + 1), static_cast<double>(hi)));
+    }
+    for (std::size_t i = lo; i <= hi; ++i) f[i] = i < first_top ? low : top;
     k = hi - 1;
   }
 }
