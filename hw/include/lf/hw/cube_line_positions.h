@@ -2,14 +2,12 @@
 // Where the X stage was for each line a real camera put in the cube, from the X positions the
 // harness logged (events.jsonl) and the time each line arrived (camera_recorder.h). A line
 // between two X samples that both say X stood at the same position, away from where the first
-// line was taken, was taken while X stood (a pause-and-adjust stop before a step); so was a line
-// behind the furthest one so far (X backing up after the stop and running up again). Either
+// line was taken, was taken while X stood (a pause-and-adjust stop before a step); a line behind
+// the furthest one so far was taken while X backed up after the stop or ran up again. Either
 // repeats a line already in the cube, and cube_lines.csv flags it, as lines.csv does in the
 // simulator. X is sampled every control tick (100 ms), so a line within one tick of a stop or a
 // start is not flagged: X was still moving, if slowly. The arrival time includes the camera's
 // transfer delay (a few ms on GigE Vision), small against the tick.
-#include <cstdint>
-#include <string>
 #include <vector>
 
 #include "lf/io/samples.h"
