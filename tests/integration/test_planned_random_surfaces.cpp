@@ -14,12 +14,12 @@
 
 #include "lf/core/scan_controller.h"
 #include "lf/runtime/session.h"
-#include "lf/sim/calibration_truth.h"
 #include "lf/sim/line_quality_probe.h"
 #include "lf/sim/oracle_driver.h"
 #include "lf/sim/run_metrics.h"
 #include "lf/sim/scan_run.h"
 #include "lf/sim/sim_harness.h"
+#include "sim_run.h"
 
 namespace lf {
 namespace {
@@ -77,23 +77,6 @@ sim::Scene scene_of(std::uint64_t seed) {
   return sim::load_scene_from_string(yaml, "random.yaml");
 }
 
-ControllerConfig believing_the_twin(const sim::RigConfig& rig) {
-  const sim::CalibrationTruth t = sim::calibration_truth(rig);
-  ControllerConfig c;
-  CalibrationBelief& b = c.calibration;
-  b.x_counts_per_mm = t.x_counts_per_mm;
-  b.laser_offset_mm = t.laser_offset_mm;
-  b.laser_tilt_deg = t.laser_tilt_deg;
-  b.laser_delay_s = t.laser_delay_s;
-  b.z_speed_counts_per_s = t.z_speed_counts_per_s;
-  b.z_accel_counts_per_s2 = t.z_accel_counts_per_s2;
-  b.z_decel_counts_per_s2 = t.z_decel_counts_per_s2;
-  b.z_latency_s = t.z_latency_s;
-  b.z_pause_s = t.z_pause_s;
-  c.scan_length_mm = kScanMm;
-  return c;
-}
-
 sim::RunMetrics oracle_run(const sim::Scene& scene, ControllerConfig controller,
                            const sim::RigConfig& rig, const sim::SimParams& params) {
   controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
@@ -127,7 +110,8 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
     const sim::Scene scene = scene_of(static_cast<std::uint64_t>(seed));
     const bool high = seed % 2 == 0;
     sim::RigConfig rig;
-    ControllerConfig controller = believing_the_twin(rig);
+    ControllerConfig controller = test::believing_the_twin(rig);
+    controller.scan_length_mm = kScanMm;
     sim::apply_scan_speed(high, controller, rig);
     sim::SimParams params;
     params.seed = static_cast<std::uint64_t>(seed);

@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "lf/core/controller_config.h"
 #include "sim_run.h"
@@ -104,6 +108,35 @@ TEST(PlannedRefocus, PauseAndAdjustPassesEachStopAtScanSpeedWithTheCubeInScanOrd
     }
   }
   EXPECT_GE(pauses, 2);
+}
+
+TEST(PlannedRefocus, PauseAndAdjustStopsAtAStepFarBeyondTheFirstLineThePlanLosesToIt) {
+  // A 14 mm step at high speed: Z may cross it only with microsteps (the vibration limit), so
+  // slowly that the plan would leave the table 6 mm before the step, not only just before it. The
+  // stop still goes where the step is, and the camera keeps the lines on both sides of it.
+  std::ifstream in(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto set = [&](const std::string& from, const std::string& to) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  set("  start_x_mm: 19", "  start_x_mm: 25");  // flat table under the laser for the pre-run
+  set("first_step_height_mm: 9", "first_step_height_mm: 14");
+  set("second_step_height_mm: 18", "second_step_height_mm: 23");
+  const sim::Scene scene = sim::load_scene_from_string(yaml, "lego with a 14 mm first step");
+  sim::RigConfig rig;
+  ControllerConfig controller = test::believing_the_twin(rig);
+  controller.policy = FocusPolicy::kPauseAndAdjust;
+  sim::apply_scan_speed(true, controller, rig);
+  const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  std::vector<double> stops_mm;
+  for (const auto& d : run.result.diagnostics) {
+    if (d.name == "pause_start") stops_mm.push_back(*d.value("edge_mm"));
+  }
+  ASSERT_FALSE(stops_mm.empty());
+  EXPECT_NEAR(stops_mm.front(), 25.0, 0.75);  // the step, not where the plan first lost a line
+  EXPECT_GT(run.metrics.in_dof_track, 0.95);
 }
 
 TEST(PlannedRefocus, WarnsBeforeTheSurfaceLeavesTheZTravelAndNeverCommandsBeyondIt) {

@@ -19,20 +19,33 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan&
                                                   double z0_mm) const {
   // The plan's focal height, from the same closed-form moves the planner scored.
   const PlanStage st = stage_from(z0_mm);
-  std::optional<double> first_miss_mm;
+  std::optional<double> first_miss_mm, last_miss_mm;
   for (std::size_t i = 0; i < h.mapped_lines; ++i) {
     const double f = planned_focal_mm(plan, st, h.lines[i].t_s);
     if (std::abs(f - h.lines[i].surface_mm) > config_.dof_mm) {
-      first_miss_mm = h.s_mm[i];
-      break;
+      if (!first_miss_mm) first_miss_mm = h.s_mm[i];
+      last_miss_mm = h.s_mm[i];
     }
   }
   if (!first_miss_mm) return std::nullopt;
-  const auto edge =
-      locate_edge(std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm),
-                  std::min(h.s_mm[h.mapped_lines - 1], *first_miss_mm + kEdgeSearchMm));
-  if (!edge || std::abs(*edge - last_edge_mm_) < kEdgeSearchMm) return std::nullopt;
-  return edge;
+  // The lines a plan leaves out of focus at a step may lie well before it: where Z may climb only
+  // slowly (the vibration limit) the plan leaves the lower side seconds early. The step to stop
+  // before is the first one from just before the first miss on, and not further than just after
+  // the last, other than the one X last stopped at.
+  const double from_mm = std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm);
+  const double to_mm = std::min(h.s_mm[h.mapped_lines - 1], *last_miss_mm + kEdgeSearchMm);
+  const EdgeGrid g = edge_grid(from_mm, to_mm);
+  double next_mm = from_mm;
+  for (std::size_t i = 0; i + 1 < g.height_mm.size(); ++i) {
+    if (g.at_mm[i] < next_mm - 1e-9 ||
+        std::abs(g.height_mm[i + 1] - g.height_mm[i]) < config_.dof_mm) {
+      continue;
+    }
+    const auto edge = largest_step(g, g.at_mm[i], g.at_mm[i] + kStepPartsMm);
+    if (edge && std::abs(*edge - last_edge_mm_) >= kEdgeSearchMm) return edge;
+    next_mm = g.at_mm[i] + kStepPartsMm;
+  }
+  return std::nullopt;
 }
 
 PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm) const {
@@ -53,22 +66,25 @@ PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm)
   return g;
 }
 
-std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
-  // The map on a fine grid, its steps sharpened: the edge is the largest single change.
-  const EdgeGrid g = edge_grid(from_mm, to_mm);
-  const std::vector<double>& f = g.height_mm;
-  const std::vector<double>& at_mm = g.at_mm;
+std::optional<double> PlannedRefocus::largest_step(const EdgeGrid& g, double from_mm,
+                                                   double to_mm) const {
+  // The edge is the largest single change: a step the sharpening left as two cells is placed at
+  // its larger part.
   double best_jump = 0.0, best_s = from_mm;
-  for (std::size_t i = 0; i + 1 < f.size(); ++i) {
-    const double jump = std::abs(f[i + 1] - f[i]);
-    if (at_mm[i] >= from_mm - 1e-9 && jump > best_jump) {
+  for (std::size_t i = 0; i + 1 < g.height_mm.size(); ++i) {
+    const double jump = std::abs(g.height_mm[i + 1] - g.height_mm[i]);
+    if (g.at_mm[i] >= from_mm - 1e-9 && g.at_mm[i] <= to_mm + 1e-9 && jump > best_jump) {
       best_jump = jump;
-      best_s = at_mm[i];
+      best_s = g.at_mm[i];
     }
   }
   // Only a step is worth a stop: on a slope too steep to follow, stopping gains nothing.
   if (best_jump < config_.dof_mm) return std::nullopt;
   return best_s;
+}
+
+std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
+  return largest_step(edge_grid(from_mm, to_mm), from_mm, to_mm);
 }
 
 void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {

@@ -23,13 +23,16 @@ constexpr double kZStepMm = 0.1;
 constexpr int kKnotTicks = 2;
 // Planning looks no further ahead than this (the laser's lead is 6.5 s at the slowest scan).
 constexpr double kMaxHorizonS = 10.0;
-// pause-and-adjust: the camera line stops this far before an edge; edges are looked for this far
-// around the first line the plan leaves out of focus, on a grid this fine.
+// pause-and-adjust: the camera line stops this far before an edge; edges are looked for from this
+// far before the first line the plan leaves out of focus to this far after the last, and placed
+// again this far around where they were found, on a grid this fine.
 constexpr double kPauseMarginMm = 0.05;
 // pause-and-adjust backs X up by this many times the distance it needs to reach the scan speed.
 constexpr double kRunUpFactor = 2.0;
 constexpr double kEdgeSearchMm = 3.0;
 constexpr double kEdgeGridMm = 0.05;
+// Changes closer than the laser spot's diameter are parts of one step (step_sharpening.cpp).
+constexpr double kStepPartsMm = 2.1;
 constexpr double kRampMm = 6.0;  // the widest ramp a step becomes (step_sharpening.h)
 // Where the narrow median differs from the wide one by more than this, the wide one blurs an edge.
 constexpr double kEdgeDisagreementMm = 1.0;

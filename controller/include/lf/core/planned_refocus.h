@@ -74,7 +74,7 @@ class PlannedRefocus final : public RefocusPolicy {
   static bool starts_now(const ZPlan& plan, const PlanParams& params);
   void send_move(const ScanObservation& obs, std::int64_t setting, double target_focal_mm,
                  Output& out);
-  /// pause-and-adjust: the edge to stop before, from the first line the plan leaves out of focus.
+  /// pause-and-adjust: the edge to stop before, from the lines the plan leaves out of focus.
   std::optional<double> edge_before(const Horizon& h, const ZPlan& plan, double z0_mm) const;
   struct EdgeGrid {
     std::vector<double> height_mm;  ///< the map, steps sharpened and rises placed
@@ -82,6 +82,8 @@ class PlannedRefocus final : public RefocusPolicy {
   };
   /// The map from a ramp's width before from_mm to to_mm, as edges are located on it.
   EdgeGrid edge_grid(double from_mm, double to_mm) const;
+  /// The largest step on g between from_mm and to_mm, if it beats the DOF.
+  std::optional<double> largest_step(const EdgeGrid& g, double from_mm, double to_mm) const;
   /// The largest step in the map between from_mm and to_mm (sharpened), if it beats the DOF.
   std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);
