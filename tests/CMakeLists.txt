@@ -23,8 +23,15 @@ function(lf_add_test_area name dir)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The emulated rig runs on the wall clock, its stages answering in real time: those tests run
+  # alone, so that another test's load does not change what the controller saw and did.
+  set(serial FALSE)
+  if(name STREQUAL "rig")
+    set(serial TRUE)
+  endif()
   # Names start with the area ("fidelity.Fidelity.F1..."), so "ctest -R fidelity" selects one.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}." PROPERTIES LABELS ${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}."
+    PROPERTIES LABELS ${name} RUN_SERIAL ${serial})
 endfunction()
 file(GLOB LF_TEST_SUPPORT CONFIGURE_DEPENDS support/*.cpp)
 lf_add_test_area(unit unit ${LF_TEST_SUPPORT})

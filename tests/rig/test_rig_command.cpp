@@ -4,6 +4,7 @@
 // take seconds of wall clock.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -144,14 +145,28 @@ TEST(RigEmulate, TheLinesOverGroundAlreadyScannedAreTheOnesTheLoggedXPositionsFl
   const lf::EventLog log = lf::read_event_log((dir / "run" / "events.jsonl").string());
   const auto flagged = lf::hw::cube_line_positions(times, lf::hw::x_states_in(log));
   ASSERT_EQ(flagged.size(), times.size());
-  std::int64_t twin = 0, found = 0, wrong = 0;
+  // X's samples and the lines' arrival are stamped on the host's clock, which lags by a
+  // millisecond or so on a busy machine, and at high speed X moves 40 counts a line: the line
+  // next to where the twin's marks begin or end may go either way, once at each end of the stop.
+  // Any other line flagged is a fault of the rule.
+  const auto next_to_twin_mark = [&](std::size_t i) {
+    return (i > 0 && twin_paused[i - 1]) || (i + 1 < times.size() && twin_paused[i + 1]);
+  };
+  std::int64_t twin = 0, found = 0, wrong = 0, at_mark_ends = 0;
+  std::ostringstream wrong_lines;
   for (std::size_t i = 0; i < times.size(); ++i) {
     twin += twin_paused[i] ? 1 : 0;
     found += flagged[i].repeat ? 1 : 0;
-    wrong += flagged[i].repeat && !twin_paused[i] ? 1 : 0;
+    if (!flagged[i].repeat || twin_paused[i]) continue;
+    ++(next_to_twin_mark(i) ? at_mark_ends : wrong);
+    wrong_lines << " line " << i << " at " << lf::to_seconds(times[i]) << " s, x "
+                << flagged[i].x_counts << " counts, twin/rule flags around it:";
+    for (std::size_t k = i > 2 ? i - 2 : 0; k < std::min(times.size(), i + 3); ++k)
+      wrong_lines << ' ' << twin_paused[k] << '/' << flagged[k].repeat;
   }
   ASSERT_GT(twin, 100) << "no pause in this scan";
-  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(wrong, 0) << wrong_lines.str();
+  EXPECT_LE(at_mark_ends, 2) << wrong_lines.str();
   // X is sampled every 100 ms tick and lines come every 10 ms: the tick around the stop and the
   // one around the start are not flagged, at most 20 lines.
   EXPECT_GE(found, twin - 20) << found << " of " << twin;
