@@ -168,6 +168,10 @@ void calibrate_tilt(CalibrationRun& s) {
   s.file.laser_tilt_deg = CalibrationEntry{
       e.tilt_deg, s.provenance("block edge swept at two camera heights " +
                                std::to_string(c.raise_z_counts) + " counts apart")};
+  s.file.z_counts_per_mm = CalibrationEntry{
+      e.z_counts_per_mm, s.provenance("camera raised " + std::to_string(c.raise_z_counts) +
+                                      " counts over a block, the reading's change through the "
+                                      "tilted beam")};
   print_value("laser tilt   ", e.tilt_deg, "deg", "%.3f", s.truth.laser_tilt_deg, "%+.3f", false);
   print_value("Z counts/mm  ", e.z_counts_per_mm, "counts/mm", "%.1f", s.truth.z_counts_per_mm,
               "%+.2f", true);

@@ -164,12 +164,14 @@ CalibrationFile read_calibration_file(const std::string& path) {
       f.laser_delay_s = read_entry(path, kv.second, key);
     } else if (key == "laser_tilt_deg") {
       f.laser_tilt_deg = read_entry(path, kv.second, key);
+    } else if (key == "z_counts_per_mm") {
+      f.z_counts_per_mm = read_entry(path, kv.second, key);
     } else if (key == "z_velocity") {
       f.z_velocity = read_z_velocity(path, kv.second);
     } else {
       fail(path, kv.first, key,
            "unknown key (expected x_counts_per_mm, laser_offset_mm, laser_delay_s, "
-           "laser_tilt_deg, z_velocity)");
+           "laser_tilt_deg, z_counts_per_mm, z_velocity)");
     }
   }
   return f;
@@ -185,6 +187,7 @@ void write_calibration_file(const std::string& path, const CalibrationFile& f) {
   emit_entry(out, "laser_offset_mm", f.laser_offset_mm);
   emit_entry(out, "laser_delay_s", f.laser_delay_s);
   emit_entry(out, "laser_tilt_deg", f.laser_tilt_deg);
+  emit_entry(out, "z_counts_per_mm", f.z_counts_per_mm);
   if (f.z_velocity) {
     const ZVelocityEntry& z = *f.z_velocity;
     out << YAML::Key << "z_velocity" << YAML::Value << YAML::BeginMap;
@@ -225,6 +228,7 @@ void apply_calibration(const CalibrationFile& f, CalibrationBelief& b) {
   if (f.laser_offset_mm) b.laser_offset_mm = f.laser_offset_mm->estimate.value;
   if (f.laser_delay_s) b.laser_delay_s = f.laser_delay_s->estimate.value;
   if (f.laser_tilt_deg) b.laser_tilt_deg = f.laser_tilt_deg->estimate.value;
+  if (f.z_counts_per_mm) b.z_counts_per_mm = f.z_counts_per_mm->estimate.value;
   if (f.z_velocity) {
     const ZVelocityEntry& z = *f.z_velocity;
     for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
@@ -263,6 +267,7 @@ std::vector<std::string> stale_entries(const CalibrationFile& f, const std::stri
   if (f.laser_offset_mm) check("laser_offset_mm", f.laser_offset_mm->provenance);
   if (f.laser_delay_s) check("laser_delay_s", f.laser_delay_s->provenance);
   if (f.laser_tilt_deg) check("laser_tilt_deg", f.laser_tilt_deg->provenance);
+  if (f.z_counts_per_mm) check("z_counts_per_mm", f.z_counts_per_mm->provenance);
   if (f.z_velocity) check("z_velocity", f.z_velocity->provenance);
   return out;
 }

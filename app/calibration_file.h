@@ -7,6 +7,7 @@
 //   x_counts_per_mm: {value: 631.8, uncertainty: 0.06, method: "...", date: "2026-12-12T23:30:00Z",
 //                     rig: "sim twin 1a2b..."}
 //   laser_offset_mm: {...}    laser_delay_s: {...}    laser_tilt_deg: {...}
+//   z_counts_per_mm: {...}
 //   z_velocity: {method: ..., date: ..., rig: ..., microstep_max_setting: 600,
 //                speed_counts_per_s: {100: {value: 1088.5, uncertainty: 0.04}, ..., 1000: {...}},
 //                accel_counts_per_s2: {value, uncertainty}, decel_counts_per_s2: {...},
@@ -41,10 +42,12 @@ struct ZVelocityEntry {
 };
 
 struct CalibrationFile {
-  std::optional<CalibrationEntry> x_counts_per_mm, laser_offset_mm, laser_delay_s, laser_tilt_deg;
+  std::optional<CalibrationEntry> x_counts_per_mm, laser_offset_mm, laser_delay_s, laser_tilt_deg,
+      z_counts_per_mm;
   std::optional<ZVelocityEntry> z_velocity;
   bool empty() const {
-    return !x_counts_per_mm && !laser_offset_mm && !laser_delay_s && !laser_tilt_deg && !z_velocity;
+    return !x_counts_per_mm && !laser_offset_mm && !laser_delay_s && !laser_tilt_deg &&
+           !z_counts_per_mm && !z_velocity;
   }
 };
 

@@ -42,9 +42,9 @@ TEST(CalibrateCli, AllWritesTheFileAScanLoadsRecordsAndReplays) {
     EXPECT_TRUE(has(cal.stdout_text, line)) << line << "\n" << cal.stdout_text;
   }
   const std::string text = slurp(file);
-  for (const char* key :
-       {"x_counts_per_mm:", "laser_offset_mm:", "laser_delay_s:", "laser_tilt_deg:", "z_velocity:",
-        "uncertainty:", "method:", "date:", "rig: \"sim twin "}) {
+  for (const char* key : {"x_counts_per_mm:", "laser_offset_mm:", "laser_delay_s:",
+                          "laser_tilt_deg:", "z_counts_per_mm:", "z_velocity:", "uncertainty:",
+                          "method:", "date:", "rig: \"sim twin "}) {
     EXPECT_TRUE(has(text, key)) << key;
   }
 
@@ -56,6 +56,8 @@ TEST(CalibrateCli, AllWritesTheFileAScanLoadsRecordsAndReplays) {
   EXPECT_TRUE(has(config, "calibration_file: " + file)) << config;
   EXPECT_TRUE(has(config, "calibration_status: loaded"));
   EXPECT_TRUE(has(config, "laser_tilt_deg: 15.")) << "the calibrated tilt is recorded";
+  // The twin's Z: 1561 counts per mm (RIG.md), found to within 0.5 %.
+  EXPECT_TRUE(has(config, "z_counts_per_mm: 156")) << config;
   EXPECT_TRUE(has(config, "setting_1000_counts_per_s: 9108."));
 
   const auto replay = test::run_linefocus("replay run", dir.string());

@@ -14,6 +14,7 @@
 #include "lf/sim/calibration_truth.h"
 #include "lf/sim/scan_run.h"
 #include "lf/sim/scene.h"
+#include "sim_run.h"
 
 namespace lf {
 namespace {
@@ -64,6 +65,7 @@ Chain calibrate(const sim::RigConfig& rig) {
   b.laser_offset_mm = c.offset.offset_mm.value;
   b.laser_delay_s = c.offset.residual_delay_s.value;
   b.laser_tilt_deg = c.tilt.tilt_deg.value;
+  b.z_counts_per_mm = c.tilt.z_counts_per_mm.value;
   for (std::size_t i = 0; i < c.z.speeds.size(); ++i) {
     b.z_speed_counts_per_s[i] = c.z.speeds[i].counts_per_s.value;
   }
@@ -166,6 +168,36 @@ TEST(CalibratedPrerun, ZCountsPerMmOnFlatArmAndStone) {
 
 TEST(CalibratedPrerun, ZCountsPerMmFollowATenDegreeTilt) {
   expect_tilt_corrected_prerun(calibrate(rig_with(631.0, 13.65, 10.0)));
+}
+
+TEST(CalibratedPrerun, ASpotOnAStepWhileZMovesIsNotBelievedTheCalibrationIsUsed) {
+  // Lego with a 14 mm first step where the stock one is: the tilted beam meets its top 3.5 mm
+  // before the edge, and while Z moves in the pre-run the spot runs onto it: the readings change
+  // 13.7 mm for 5.1 mm of Z. The pre-run warns and uses the calibrated counts/mm, and the scan is
+  // in focus as often as with the structure 6 mm further on, where the spot stays on the table.
+  const Chain& c = default_chain();
+  ControllerConfig controller;
+  controller.calibration = c.belief;
+  controller.policy = FocusPolicy::kPlanned;
+  const auto near =
+      sim::run_scan(test::lego_with_steps(14.0, 23.0), controller, c.rig, sim::SimParams{}, false);
+  const Diagnostic* warning = nullptr;
+  double used = 0.0;
+  for (const auto& d : near.result.diagnostics) {
+    if (d.name == "warning" && d.value("z_steps_per_mm_measured")) warning = &d;
+    if (d.name == "prerun") used = d.value("z_steps_per_mm").value_or(0.0);
+  }
+  ASSERT_NE(warning, nullptr);
+  EXPECT_LT(*warning->value("z_steps_per_mm_measured"), 0.5 * used);
+  const double truth = sim::calibration_truth(c.rig).z_counts_per_laser_mm_flat;
+  EXPECT_NEAR(used, truth, 0.01 * truth);
+  const auto further = sim::run_scan(test::lego_with_steps(14.0, 23.0, 25.0), controller, c.rig,
+                                     sim::SimParams{}, false);
+  EXPECT_NEAR(near.metrics.in_dof_track, further.metrics.in_dof_track, 0.03);
+  // Where the spot stays on flat ground the pre-run's own value stands.
+  for (const auto& d : further.result.diagnostics) {
+    EXPECT_FALSE(d.name == "warning" && d.value("z_steps_per_mm_measured")) << d.text;
+  }
 }
 
 /// Adjustments that arrive more than a camera line after the camera reaches the aim point,

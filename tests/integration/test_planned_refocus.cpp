@@ -4,9 +4,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
-#include <iterator>
-#include <string>
 #include <vector>
 
 #include "lf/core/controller_config.h"
@@ -114,17 +111,8 @@ TEST(PlannedRefocus, PauseAndAdjustStopsAtAStepFarBeyondTheFirstLineThePlanLoses
   // A 14 mm step at high speed: Z may cross it only with microsteps (the vibration limit), so
   // slowly that the plan would leave the table 6 mm before the step, not only just before it. The
   // stop still goes where the step is, and the camera keeps the lines on both sides of it.
-  std::ifstream in(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
-  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto set = [&](const std::string& from, const std::string& to) {
-    const auto at = yaml.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    yaml.replace(at, from.size(), to);
-  };
-  set("  start_x_mm: 19", "  start_x_mm: 25");  // flat table under the laser for the pre-run
-  set("first_step_height_mm: 9", "first_step_height_mm: 14");
-  set("second_step_height_mm: 18", "second_step_height_mm: 23");
-  const sim::Scene scene = sim::load_scene_from_string(yaml, "lego with a 14 mm first step");
+  // The structure starts at 25 mm, not 19: flat table under the laser for the pre-run.
+  const sim::Scene scene = test::lego_with_steps(14.0, 23.0, 25.0);
   sim::RigConfig rig;
   ControllerConfig controller = test::believing_the_twin(rig);
   controller.policy = FocusPolicy::kPauseAndAdjust;

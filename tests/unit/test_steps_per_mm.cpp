@@ -45,6 +45,13 @@ TEST(ThesisCompatStepsPerMm, ReproducesThePrintedValuesOfTheLogs) {
   }
 }
 
+TEST(FlatCountsPerLaserMm, TheCalibratedCountsThroughTheTiltedBeamElseTheThesisTable) {
+  // One mm of height is 1 / cos(15 deg) = 1.03528 mm of reading: 1561 / 1.03528 = 1507.8.
+  EXPECT_NEAR(flat_counts_per_laser_mm(1561.0, 15.0), 1507.8, 0.05);
+  EXPECT_DOUBLE_EQ(flat_counts_per_laser_mm(1561.0, 0.0), 1561.0);
+  EXPECT_DOUBLE_EQ(flat_counts_per_laser_mm(0.0, 15.0), 1555.0);  // thesis table 7, flat table
+}
+
 TEST(FitCountsPerMm, ExactLine) {
   std::vector<DistancePositionPair> pairs;
   for (int i = 0; i < 20; ++i) {

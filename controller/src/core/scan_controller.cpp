@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <type_traits>
@@ -211,6 +212,7 @@ void ScanController::on_tick(Time t, Output& out) {
       // mInitialDisp = getDisplacement(): 0 when invalid in the thesis code.
       prerun_.reference_distance_mm = obs.laser.valid() ? obs.laser.distance_mm : 0.0;
       correct_for_tilt(obs.t, out);
+      check_z_counts_per_mm(obs.t, out);
       x_last_refocus_counts_ = obs.x_counts;
       out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
       out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_initial_counts));
@@ -295,6 +297,31 @@ void ScanController::correct_for_tilt(Time t, Output& out) {
        {"z_steps_per_mm_uncorrected", raw},
        {"z_steps_per_mm", prerun_.z_steps_per_mm},
        {"readings", static_cast<double>(c->surface_readings)}}));
+}
+
+void ScanController::check_z_counts_per_mm(Time t, Output& out) {
+  if (compat()) return;
+  const CalibrationBelief& cal = config_.calibration;
+  const double flat = flat_counts_per_laser_mm(cal.z_counts_per_mm, cal.laser_tilt_deg);
+  const double measured = prerun_.z_steps_per_mm;
+  const double off = measured / flat - 1.0;
+  if (std::abs(off) <= kPrerunCountsTolerance) return;
+  // The laser's spot on a step's edge or wall while Z moved (an object too near the start): the
+  // readings follow the spot across the edge, not Z. Left so, every refocus would be off by the
+  // same factor, the whole scan out of focus.
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "pre-run: Z moved %.0f counts per mm of laser reading, %+.0f %% off the %.0f that "
+                "flat ground gives (%s): the laser's spot was on an edge or a step; the scan uses "
+                "%.0f (leave flat ground under the spot, %.1f mm ahead of the camera line, at the "
+                "start)",
+                measured, 100.0 * off, flat,
+                cal.z_counts_per_mm > 0 ? "calibrated" : "the thesis's rig", flat,
+                cal.laser_offset_mm);
+  out.diagnostics.push_back(make_diagnostic(
+      "warning", t, {{"z_steps_per_mm_measured", measured}, {"z_steps_per_mm", flat}}, text));
+  prerun_.z_steps_per_mm = flat;
+  prerun_.z_steps_per_mm_stderr = 0.0;  // the calibration's, in the calibration file
 }
 
 void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {

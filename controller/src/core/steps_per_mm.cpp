@@ -31,6 +31,11 @@ int thesis_compat_steps_per_mm(const std::vector<DistancePositionPair>& stored_p
   return std::abs(value);
 }
 
+double flat_counts_per_laser_mm(double z_counts_per_mm, double tilt_deg) {
+  if (!(z_counts_per_mm > 0)) return kThesisFlatCountsPerLaserMm;
+  return z_counts_per_mm * std::cos(tilt_deg * std::acos(-1.0) / 180.0);
+}
+
 std::optional<LinearFit> fit_counts_per_mm(const std::vector<DistancePositionPair>& pairs) {
   const std::size_t n = pairs.size();
   if (n < 3) return std::nullopt;

@@ -39,6 +39,19 @@ struct LinearFit {
   std::size_t n = 0;
 };
 
+/// The thesis's pre-run on its flat table: 1555 Z counts per mm of laser reading (table 7).
+inline constexpr double kThesisFlatCountsPerLaserMm = 1555.0;
+/// How far the pre-run's Z counts per laser mm may lie from what flat ground gives and still be
+/// believed: a slope under the spot moves it 7-11 % in the thesis (table 7, RIG.md F1: up to
+/// 15 %), a few % after the tilt correction. A spot on an edge or a step while Z moves gives
+/// anything.
+inline constexpr double kPrerunCountsTolerance = 0.2;
+
+/// What the pre-run reads on flat ground: z_counts_per_mm per mm of height (0: not calibrated,
+/// the thesis's flat-table value) seen through a beam tilted by tilt_deg, whose reading grows by
+/// 1 / cos(tilt) mm per mm of height.
+double flat_counts_per_laser_mm(double z_counts_per_mm, double tilt_deg);
+
 /// Least squares of z counts against distance over every pair; |slope| is counts per laser mm.
 /// nullopt with fewer than 3 pairs or no spread in distance.
 std::optional<LinearFit> fit_counts_per_mm(const std::vector<DistancePositionPair>& pairs);
