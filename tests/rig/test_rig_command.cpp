@@ -82,6 +82,10 @@ TEST(RigEmulate, ScanCompletesWritesTheRunFolderAndReplays) {
   }
   EXPECT_EQ(emulator_value(dir / "run" / "harness.yaml", "z_moves_outside_safe_range"), "0");
   EXPECT_EQ(emulator_value(dir / "run" / "harness.yaml", "z_moving_at_end"), "false");
+  // A scan within the X travel commands nothing the safe range has to clamp (the thesis's
+  // 400000-count scan move would be clamped, with a warning, at every scan).
+  EXPECT_EQ(r.err.find("outside the safe range"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir / "run" / "harness.yaml").find("outside the safe range"), std::string::npos);
   // The run replays through a fresh controller with identical outputs.
   const Ran replay = run("replay run", dir);
   EXPECT_EQ(replay.code, 0) << replay.err;

@@ -14,8 +14,14 @@
 namespace lf {
 namespace {
 
-// The thesis starts the scan with startBackward: a move 400000 counts away (7.8.4).
+// The thesis starts the scan with startBackward: a move 400000 counts away (7.8.4), 630 mm,
+// beyond either end of its X travel.
 constexpr std::int64_t kScanMoveCounts = 400000;
+// The other policies move X this far past the scan's end: the scan ends at the first tick past
+// its length, at most 0.7 mm further at high speed, with X still at full speed (it decelerates
+// in the last 0.4 mm before its target). A rig's safe range then clamps, and warns about, only a
+// scan longer than its X travel.
+constexpr double kScanOverrunMm = 5.0;
 // A valid reference distance is waited for this many ticks before the pre-run gives up.
 constexpr int kReferenceWaitTicks = 20;
 
@@ -349,7 +355,10 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
                        {"x_counts_per_s", prerun_.x_counts_per_s},
                        {"reference_distance_mm", prerun_.reference_distance_mm}}));
   out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
-  prerun_.x_scan_target_counts = obs.x_counts - kScanMoveCounts;
+  prerun_.x_scan_target_counts =
+      compat() ? obs.x_counts - kScanMoveCounts
+               : prerun_.x_initial_counts - std::llround((config_.scan_length_mm + kScanOverrunMm) *
+                                                         config_.calibration.x_counts_per_mm);
   out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
   out.commands.push_back(CameraCommand{CameraCommand::Kind::kStart});
   phase_ = Phase::kScanning;
