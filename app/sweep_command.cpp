@@ -43,7 +43,8 @@ margin over the defaults. SPEC is a:b:step (inclusive) or a comma list, e.g.
 Any config key works ('linefocus scan --help-keys'). The same command gives the same files.
 
 options:
-  --controller NAME   none | thesis | thesis-compat                         (default thesis)
+  --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust
+                      ('linefocus scan --help' says what each does)         (default thesis)
   --speeds LIST       normal,high                                           (default normal)
   --seeds N           seeds 1..N per point: mean and spread                 (default 1)
   --metric NAME       metric the best settings are chosen by                (default in_dof_track)
