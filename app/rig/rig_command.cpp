@@ -39,6 +39,10 @@ commands:
   jog x|z (--by N | --to N) [--mm]
                       move one axis by N or to N counts (mm with --mm) inside its limits (Z:
                       the safe range), wait until it stops and print the position
+  cube-lines RUN      cube_lines.csv again for a run folder a real camera recorded into, from
+                      the camera's journal (cube_line_times.csv) and events.jsonl: for the
+                      folder a run left when the program died (a scan that ends, even stopped,
+                      writes it itself)
   calibrate, focus    not supported in rig mode yet (use them on the twin: 'linefocus
                       calibrate', 'linefocus focus')
 
@@ -46,9 +50,9 @@ safety: every Z target is clamped to the safe range before a byte is sent (a war
 a lost connection, a stage that stops answering, reports a fault or closes a limit switch, or a
 laser silent or without a valid reading for longer than the rig file's limits stops X and Z,
 ends the scan with one message and exit code 1, and keeps everything written so far in
-<run folder>.partial (events.jsonl, lines.csv, refocus.csv, the cube's lines). Ctrl-C does the
-same with exit code 130. harness.yaml in the run folder records the end, its reason and every
-warning.
+<run folder>.partial (events.jsonl, lines.csv, refocus.csv, the cube's lines and their times).
+Ctrl-C does the same with exit code 130. harness.yaml in the run folder records the end, its
+reason and every warning.
 
 exit codes: 0 success, 1 runtime failure or stopped run, 2 bad usage or bad input, 130 Ctrl-C.
 )";
@@ -71,7 +75,9 @@ int run_rig_command(const std::vector<std::string>& args) {
       break;
     }
   }
-  if (i >= args.size()) throw InputError("rig: missing command: scan, jog (see 'linefocus rig --help')");
+  if (i >= args.size()) {
+    throw InputError("rig: missing command: scan, jog, cube-lines (see 'linefocus rig --help')");
+  }
   const std::string command = args[i];
   const std::vector<std::string> rest(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
   for (const auto& a : rest) {
@@ -80,6 +86,7 @@ int run_rig_command(const std::vector<std::string>& args) {
       return 0;
     }
   }
+  if (command == "cube-lines") return run_rig_cube_lines(rest);
   if (!global.emulate && global.config.empty()) {
     throw InputError("rig: give --config RIG.yaml for real ports, or --emulate");
   }

@@ -16,5 +16,7 @@ struct RigGlobalOptions {
 
 int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>& args);
 int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& args);
+/// Needs no rig: reads and writes a run folder only.
+int run_rig_cube_lines(const std::vector<std::string>& args);
 
 }  // namespace lf::app

@@ -8,25 +8,25 @@
 #include <vector>
 
 #include "cli_args.h"
-#include "emulated_rig.h"
 #include "embedded_scene.h"
+#include "emulated_rig.h"
 #include "interrupt_flag.h"
 #include "lf/core/input_error.h"
 #include "lf/core/scan_controller.h"
 #include "lf/hw/camera_recorder.h"
+#include "lf/hw/cube_line_times.h"
 #include "lf/hw/cube_lines_csv.h"
 #if LF_WITH_ARAVIS
 #include "lf/hw/aravis_line_camera.h"
 #endif
 #include "lf/log/event_format.h"
-#include "lf/log/event_log_reader.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/sim/line_quality_probe.h"
 #include "rig_command.h"
 #include "rig_devices.h"
 #include "run_config.h"
-#include "run_options.h"
 #include "run_folder.h"
+#include "run_options.h"
 #include "run_writer.h"
 
 namespace lf::app {
@@ -71,6 +71,7 @@ std::string end_name(hw::RealtimeResult::End e) {
 struct RigCameraRecording {
   std::unique_ptr<hw::LineSource> source;
   std::unique_ptr<EnviWriter> cube;
+  std::unique_ptr<hw::CubeLineTimesJournal> journal;  ///< declared before the recorder using it
   std::unique_ptr<hw::CameraRecorder> recorder;
 };
 
@@ -104,8 +105,9 @@ RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder,
                                         wavelengths_nm,
                                         "linefocus rig scan, " + camera->description());
   r.source = std::move(camera);
-  r.recorder =
-      std::make_unique<hw::CameraRecorder>(*r.source, *r.cube, [&clock] { return clock.now(); });
+  r.journal = std::make_unique<hw::CubeLineTimesJournal>(folder.file("cube_line_times.csv"));
+  r.recorder = std::make_unique<hw::CameraRecorder>(*r.source, *r.cube, *r.journal,
+                                                    [&clock] { return clock.now(); });
   return r;
 #endif
 }
@@ -173,7 +175,6 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   std::optional<EmulatorReport> report;
   std::int64_t lines = 0;
   std::optional<hw::CameraRecorderStats> camera_stats;
-  std::vector<hw::RecordedLine> recorded_lines;
   if (global.emulate && rig.camera.type != "none") {
     std::cerr << "linefocus: warning: --emulate records the twin's camera; the rig file's "
               << rig.camera.type << " camera is not opened\n";
@@ -211,7 +212,6 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
       // Stops acquisition (if the harness did not) and waits for the last line to be written.
       camera.recorder->command(CameraCommand{CameraCommand::Kind::kStop}, clock.now());
       camera_stats = camera.recorder->stats();
-      recorded_lines = camera.recorder->recorded_lines();
       camera.cube->finish();
     }
     double max_z_speed = 0.0;
@@ -231,14 +231,13 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   }  // the event log is flushed and closed here, whatever happened
 
   // Which cube lines a real camera took over ground already scanned, from the X positions in the
-  // log.
+  // log (the same as 'linefocus rig cube-lines' does on a folder a run left when it died).
   std::optional<std::int64_t> paused_cube_lines;
   if (camera_stats) {
     try {
-      const EventLog log = read_event_log(folder.file("events.jsonl").string());
-      paused_cube_lines =
-          hw::write_cube_lines(folder.file("cube_lines.csv"), recorded_lines, hw::x_states_in(log),
-                               cfg.controller.calibration.x_counts_per_mm);
+      paused_cube_lines = hw::write_cube_lines_of_run(folder.work_path(),
+                                                      cfg.controller.calibration.x_counts_per_mm)
+                              .paused;
     } catch (const std::exception& e) {
       std::cerr << "linefocus: warning: cube_lines.csv not written: " << e.what() << "\n";
     }

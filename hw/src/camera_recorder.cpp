@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lf/hw/cube_line_times.h"
+
 namespace lf::hw {
 namespace {
 
@@ -12,8 +14,9 @@ constexpr Duration kGrabSlice = std::chrono::milliseconds(50);
 
 }  // namespace
 
-CameraRecorder::CameraRecorder(LineSource& source, EnviWriter& cube, std::function<Time()> now)
-    : source_(source), cube_(cube), now_(std::move(now)) {
+CameraRecorder::CameraRecorder(LineSource& source, EnviWriter& cube, CubeLineTimesJournal& journal,
+                               std::function<Time()> now)
+    : source_(source), cube_(cube), journal_(journal), now_(std::move(now)) {
   if (source.pixels() != cube.pixels() || source.bands() != cube.bands()) {
     throw std::invalid_argument("camera recorder: the camera gives " +
                                 std::to_string(source.pixels()) + " pixels x " +
@@ -40,17 +43,14 @@ CameraRecorderStats CameraRecorder::stats() const {
   return stats_;
 }
 
-std::vector<RecordedLine> CameraRecorder::recorded_lines() const {
-  std::lock_guard lock(mutex_);
-  return recorded_;
-}
-
 void CameraRecorder::append(const CameraLine& line) {
-  const Time received = now_();
+  const RecordedLine recorded{line.frame_id, line.camera_time_ns, now_()};
   cube_.append_line(line.bil);
+  journal_.append(recorded);
+  // Durable as often as the cube's header: the journal covers every line the cube says it has.
+  if (cube_.lines() % EnviWriter::kHeaderEveryLines == 0) journal_.flush();
   std::lock_guard lock(mutex_);
   ++stats_.lines;
-  recorded_.push_back({line.frame_id, line.camera_time_ns, received});
 }
 
 void CameraRecorder::stop_thread() {
@@ -74,15 +74,20 @@ void CameraRecorder::run() {
     source_.stop();
     // Frames that arrived before the stop are part of the scan: drain them without waiting.
     while (source_.grab(Duration::zero(), line) == GrabStatus::kLine) append(line);
+    journal_.flush();
   } catch (const std::exception& e) {
     {
       std::lock_guard lock(mutex_);
       stats_.error = e.what();
     }
+    // The first error is the one worth reporting; the camera or the disk is already unusable.
     try {
       source_.stop();
     } catch (const std::exception&) {
-      // The first error is the one worth reporting; the camera is already unusable.
+    }
+    try {
+      journal_.flush();  // the stamps of what the cube holds, if the disk still takes them
+    } catch (const std::exception&) {
     }
   }
 }

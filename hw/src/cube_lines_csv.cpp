@@ -5,7 +5,9 @@
 #include <string>
 #include <variant>
 
+#include "lf/core/input_error.h"
 #include "lf/hw/cube_line_positions.h"
+#include "lf/hw/cube_line_times.h"
 #include "lf/log/event_format.h"
 
 namespace lf::hw {
@@ -41,6 +43,37 @@ std::int64_t write_cube_lines(const std::filesystem::path& path,
   out.flush();
   if (!out) throw std::runtime_error(path.string() + ": write failed");
   return paused;
+}
+
+CubeLinesOfRun write_cube_lines_of_run(const std::filesystem::path& run_dir,
+                                       double x_counts_per_mm) {
+  const std::filesystem::path header = run_dir / "cube.hdr";
+  std::ifstream hdr(header);
+  if (!hdr) throw InputError(header.string() + ": cannot open the cube's header");
+  CubeLinesOfRun out;
+  bool counted = false;
+  for (std::string row; std::getline(hdr, row);) {
+    const auto eq = row.find('=');
+    if (eq == std::string::npos || row.compare(0, 5, "lines") != 0 ||
+        row.find_first_not_of(' ', 5) != eq) {
+      continue;
+    }
+    try {
+      out.cube_lines = std::stoll(row.substr(eq + 1));
+      counted = out.cube_lines >= 0;
+    } catch (const std::exception&) {
+    }
+  }
+  if (!counted) throw InputError(header.string() + ": no 'lines = N' in the cube's header");
+  std::vector<RecordedLine> lines = read_cube_line_times(run_dir / "cube_line_times.csv");
+  if (static_cast<std::int64_t>(lines.size()) > out.cube_lines) {
+    lines.resize(static_cast<std::size_t>(out.cube_lines));
+  }
+  const EventLog log = read_event_log((run_dir / "events.jsonl").string());
+  out.lines = static_cast<std::int64_t>(lines.size());
+  out.paused =
+      write_cube_lines(run_dir / "cube_lines.csv", lines, x_states_in(log), x_counts_per_mm);
+  return out;
 }
 
 }  // namespace lf::hw

@@ -20,6 +20,7 @@
 #include "envi_read_back.h"
 #include "lf/hw/aravis_line_camera.h"
 #include "lf/hw/camera_recorder.h"
+#include "lf/hw/cube_line_times.h"
 #include "lf/hw/realtime_clock.h"
 #include "lf/log/envi_writer.h"
 
@@ -150,7 +151,8 @@ TEST(AravisLineCamera, RecorderWritesConsecutiveFakeFramesToTheCube) {
   {
     EnviWriter cube((dir / "cube").string(), kPixels, kBands, wavelengths_nm(), "recorder");
     const RealtimeClock clock;
-    CameraRecorder recorder(camera, cube, [&clock] { return clock.now(); });
+    CubeLineTimesJournal journal(dir / "cube_line_times.csv");
+    CameraRecorder recorder(camera, cube, journal, [&clock] { return clock.now(); });
     recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
     // Waits for a handful of lines; a guard against a hang, not a timing requirement.
     for (int i = 0; i < 2000 && recorder.stats().lines < 10; ++i) {
@@ -158,9 +160,9 @@ TEST(AravisLineCamera, RecorderWritesConsecutiveFakeFramesToTheCube) {
     }
     recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
     stats = recorder.stats();
-    recorded = recorder.recorded_lines();
     cube.finish();
   }
+  recorded = read_cube_line_times(dir / "cube_line_times.csv");
   ASSERT_FALSE(stats.error) << *stats.error;
   ASSERT_GE(stats.lines, 10);
   ASSERT_EQ(recorded.size(), static_cast<std::size_t>(stats.lines));

@@ -6,12 +6,15 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #include "envi_read_back.h"
+#include "lf/core/input_error.h"
 #include "lf/hw/camera_recorder.h"
+#include "lf/hw/cube_line_times.h"
 
 namespace lf::hw {
 namespace {
@@ -127,17 +130,19 @@ TEST(CameraRecorder, RecordsEveryLineInOrderAndCountsDroppedFrames) {
   SteppingClock clock;
   {
     EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "recorder");
-    CameraRecorder recorder(source, cube, [&clock] { return clock.now(); });
+    CubeLineTimesJournal journal(dir / "cube_line_times.csv");
+    CameraRecorder recorder(source, cube, journal, [&clock] { return clock.now(); });
     recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
     recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});  // ignored
     wait_until_exhausted(source);
     recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
     stats = recorder.stats();
-    recorded = recorder.recorded_lines();
     cube.finish();
   }
+  recorded = read_cube_line_times(dir / "cube_line_times.csv");
   EXPECT_EQ(stats.lines, 7);
-  // One stamp per line, read as it arrived (the dropped frame and the timeout take none).
+  // The journal: one stamp per line, read as it arrived (the dropped frame and the timeout take
+  // none).
   ASSERT_EQ(recorded.size(), 7u);
   for (std::size_t l = 0; l < recorded.size(); ++l) {
     EXPECT_EQ(recorded[l].frame_id, l);
@@ -168,7 +173,8 @@ TEST(CameraRecorder, AFailingCameraEndsTheRecordingWithItsReason) {
   const fs::path dir = fresh_dir("fail");
   ScriptedSource source({GrabStatus::kLine, GrabStatus::kLine}, /*throw_at_end=*/true);
   EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "");
-  CameraRecorder recorder(source, cube, [] { return Time{}; });
+  CubeLineTimesJournal journal(dir / "cube_line_times.csv");
+  CameraRecorder recorder(source, cube, journal, [] { return Time{}; });
   recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
   wait_until_exhausted(source);
   recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
@@ -178,13 +184,71 @@ TEST(CameraRecorder, AFailingCameraEndsTheRecordingWithItsReason) {
   EXPECT_EQ(*stats.error, "camera unplugged");
   EXPECT_EQ(source.stops(), 1);  // acquisition is switched off even after the failure
   EXPECT_EQ(cube.lines(), 2);
+  EXPECT_EQ(read_cube_line_times(dir / "cube_line_times.csv").size(), 2u);
+}
+
+TEST(CameraRecorder, TheJournalOnDiskCoversEveryLineTheCubesHeaderCounts) {
+  // A program that dies mid-scan leaves the cube's header as last rewritten (every 64 lines)
+  // and the journal as last flushed: read while the recorder still runs, the journal must hold
+  // at least as many lines as the header says.
+  const fs::path dir = fresh_dir("journal");
+  ScriptedSource source(std::deque<GrabStatus>(70, GrabStatus::kLine));
+  EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "");
+  CubeLineTimesJournal journal(dir / "cube_line_times.csv");
+  SteppingClock clock;
+  CameraRecorder recorder(source, cube, journal, [&clock] { return clock.now(); });
+  recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
+  wait_until_exhausted(source);
+  const auto header_lines = std::stoll(test::read_envi_header(dir / "cube.hdr").at("lines"));
+  EXPECT_EQ(header_lines, 64);
+  const auto on_disk = read_cube_line_times(dir / "cube_line_times.csv");
+  EXPECT_GE(static_cast<std::int64_t>(on_disk.size()), header_lines);
+  for (std::size_t l = 0; l < on_disk.size(); ++l) {
+    EXPECT_EQ(on_disk[l].received, Time(std::chrono::milliseconds(10 * (l + 1)))) << l;
+  }
+  recorder.command(CameraCommand{CameraCommand::Kind::kStop}, Time{});
+  EXPECT_EQ(read_cube_line_times(dir / "cube_line_times.csv").size(), 70u);
+}
+
+TEST(CubeLineTimes, ReadsBackWhatWasWrittenAndDropsARowCutShort) {
+  const fs::path dir = fresh_dir("times");
+  const fs::path path = dir / "cube_line_times.csv";
+  {
+    CubeLineTimesJournal journal(path);
+    journal.append({7, 1000, Time(std::chrono::nanoseconds(123456789012))});
+    journal.append({8, 2000, Time(std::chrono::nanoseconds(123466789013))});
+    journal.flush();
+  }
+  std::ofstream(path, std::ios::app) << "2,9,30";  // the program died writing this row
+  const auto lines = read_cube_line_times(path);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1].frame_id, 8u);
+  EXPECT_EQ(lines[1].camera_time_ns, 2000u);
+  EXPECT_EQ(lines[1].received, Time(std::chrono::nanoseconds(123466789013)));
+}
+
+TEST(CubeLineTimes, AMalformedRowIsNamedByFileLineAndField) {
+  const fs::path dir = fresh_dir("times-bad");
+  const fs::path path = dir / "cube_line_times.csv";
+  std::ofstream(path) << "line,frame_id,camera_time_ns,t_s\n0,1,2,0.5\n1,x,3,0.6\n";
+  try {
+    read_cube_line_times(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path.string() + ":3: frame_id: expected a whole number, read 'x'");
+  }
+  std::ofstream(path) << "line,t_s\n";
+  EXPECT_THROW(read_cube_line_times(path), InputError);
+  EXPECT_THROW(read_cube_line_times(dir / "missing.csv"), InputError);
 }
 
 TEST(CameraRecorder, RejectsACubeOfAnotherSize) {
   const fs::path dir = fresh_dir("size");
   ScriptedSource source({});
   EnviWriter cube((dir / "cube").string(), kPixels + 1, kBands, {500, 600, 700}, "");
-  EXPECT_THROW(CameraRecorder(source, cube, [] { return Time{}; }), std::invalid_argument);
+  CubeLineTimesJournal journal(dir / "cube_line_times.csv");
+  EXPECT_THROW(CameraRecorder(source, cube, journal, [] { return Time{}; }), std::invalid_argument);
 }
 
 }  // namespace

@@ -13,8 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "lf/hw/cube_line_positions.h"
-#include "lf/hw/cube_lines_csv.h"
+#include "lf/hw/cube_line_times.h"
 #include "lf/log/event_log_reader.h"
 
 namespace {
@@ -126,8 +125,9 @@ TEST(RigEmulate, UnpluggedLaserMidScanStopsZAndKeepsEverythingBefore) {
 TEST(RigEmulate, TheLinesOverGroundAlreadyScannedAreTheOnesTheLoggedXPositionsFlag) {
   // On real ports the camera's cube has no ground truth: cube_lines.csv flags the lines over
   // ground already scanned (X standing, backing up, running up again) from the X positions in
-  // events.jsonl and each line's arrival time. Here the twin's own record (lines.csv 'paused')
-  // checks that rule on a pause before the first lego step.
+  // events.jsonl and each line's arrival time in the camera's journal. Here the twin's own record
+  // (lines.csv 'paused') checks that rule on a pause before the first lego step: its line times
+  // become the journal of a camera that recorded every line, and 'rig cube-lines' flags them.
   const fs::path dir = work("pause");
   const Ran r = run("rig --emulate scan " + scene("lego.yaml") + kShort +
                         " --no-cube --controller pause-and-adjust"
@@ -146,8 +146,31 @@ TEST(RigEmulate, TheLinesOverGroundAlreadyScannedAreTheOnesTheLoggedXPositionsFl
     times.push_back(lf::time_from_seconds(std::stod(row.substr(t0, row.find(',', t0) - t0))));
     twin_paused.push_back(row.back() == '1');
   }
-  const lf::EventLog log = lf::read_event_log((dir / "run" / "events.jsonl").string());
-  const auto flagged = lf::hw::cube_line_positions(times, lf::hw::x_states_in(log));
+  {
+    lf::hw::CubeLineTimesJournal journal(dir / "run" / "cube_line_times.csv");
+    for (std::size_t i = 0; i < times.size(); ++i) journal.append({i, 0, times[i]});
+    journal.flush();
+    std::ofstream(dir / "run" / "cube.hdr") << "ENVI\nlines = " << times.size() << "\n";
+  }
+  const Ran rebuilt = run("rig cube-lines run", dir);
+  ASSERT_EQ(rebuilt.code, 0) << rebuilt.err;
+  EXPECT_NE(rebuilt.out.find(std::to_string(times.size()) + " lines"), std::string::npos)
+      << rebuilt.out;
+  struct Flag {
+    double x_counts = 0.0;
+    bool repeat = false;
+  };
+  std::vector<Flag> flagged;
+  std::istringstream cube_lines(slurp(dir / "run" / "cube_lines.csv"));
+  std::getline(cube_lines, row);
+  ASSERT_EQ(row, "line,frame_id,camera_time_ns,t_s,x_counts,x_mm,paused");
+  while (std::getline(cube_lines, row)) {
+    std::vector<std::string> f;
+    std::istringstream fields(row);
+    for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
+    ASSERT_EQ(f.size(), 7u) << row;
+    flagged.push_back({std::stod(f[4]), f[6] == "1"});
+  }
   ASSERT_EQ(flagged.size(), times.size());
   // X's samples and the lines' arrival are stamped on the host's clock, which lags by a
   // millisecond or so on a busy machine, and at high speed X moves 40 counts a line: the line
@@ -174,6 +197,23 @@ TEST(RigEmulate, TheLinesOverGroundAlreadyScannedAreTheOnesTheLoggedXPositionsFl
   // X is sampled every 100 ms tick and lines come every 10 ms: the tick around the stop and the
   // one around the start are not flagged, at most 20 lines.
   EXPECT_GE(found, twin - 20) << found << " of " << twin;
+  // A run the program did not survive: the log's last record cut short, the cube's header as
+  // last rewritten, fewer lines than the journal has.
+  const std::string events = slurp(dir / "run" / "events.jsonl");
+  std::ofstream(dir / "run" / "events.jsonl", std::ios::trunc)
+      << events.substr(0, events.size() - 30);
+  std::ofstream(dir / "run" / "cube.hdr") << "ENVI\nlines = " << times.size() - 5 << "\n";
+  const Ran died = run("rig cube-lines run", dir);
+  ASSERT_EQ(died.code, 0) << died.err;
+  EXPECT_NE(died.out.find(std::to_string(times.size() - 5) + " lines"), std::string::npos)
+      << died.out;
+  const std::string rows = slurp(dir / "run" / "cube_lines.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), static_cast<long>(times.size() - 5 + 1));
+  // Without a folder, or with one that is not a run's: a one-line error, exit code 2.
+  EXPECT_EQ(run("rig cube-lines", dir).code, 2);
+  const Ran missing = run("rig cube-lines no-such-run", dir);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("no-such-run: no such run folder"), std::string::npos) << missing.err;
 }
 
 TEST(RigEmulate, StageLimitSwitchStopsTheScan) {

@@ -4,7 +4,8 @@
 // cube. Focus control does not depend on it (the controller needs no image), so a camera that
 // fails ends the recording, not the run; the failure is kept for the run report. Each line is
 // stamped on the run's clock as it arrives, so that the lines taken over ground already scanned
-// (a pause before a step) can be told from the scan afterwards (cube_line_positions.h).
+// (a pause before a step) can be told from the scan afterwards (cube_line_positions.h); a
+// journal of those stamps, kept on disk as the cube is, outlives the program (cube_line_times.h).
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -19,6 +20,8 @@
 #include "lf/log/envi_writer.h"
 
 namespace lf::hw {
+
+class CubeLineTimesJournal;
 
 struct CameraRecorderStats {
   std::int64_t lines = 0;       ///< appended to the cube
@@ -37,8 +40,10 @@ struct RecordedLine {
 class CameraRecorder final : public LineCamera {
  public:
   /// `source` and `cube` must outlive the recorder; the cube's pixels and bands must be the
-  /// source's (std::invalid_argument otherwise). `now` stamps each line as it arrives.
-  CameraRecorder(LineSource& source, EnviWriter& cube, std::function<Time()> now);
+  /// source's (std::invalid_argument otherwise). `now` stamps each line as it arrives, and the
+  /// journal (which must outlive the recorder too) gets the stamps as the cube gets the line.
+  CameraRecorder(LineSource& source, EnviWriter& cube, CubeLineTimesJournal& journal,
+                 std::function<Time()> now);
   ~CameraRecorder() override;
   CameraRecorder(const CameraRecorder&) = delete;
   CameraRecorder& operator=(const CameraRecorder&) = delete;
@@ -47,8 +52,6 @@ class CameraRecorder final : public LineCamera {
   /// returns once the last received line is in the cube.
   void command(const CameraCommand& command, Time now) override;
   CameraRecorderStats stats() const;
-  /// Every line in the cube so far, in cube order.
-  std::vector<RecordedLine> recorded_lines() const;
 
  private:
   void run();
@@ -57,12 +60,12 @@ class CameraRecorder final : public LineCamera {
 
   LineSource& source_;
   EnviWriter& cube_;
+  CubeLineTimesJournal& journal_;
   std::function<Time()> now_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
   mutable std::mutex mutex_;
   CameraRecorderStats stats_;
-  std::vector<RecordedLine> recorded_;
 };
 
 }  // namespace lf::hw

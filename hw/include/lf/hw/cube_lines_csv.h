@@ -26,4 +26,17 @@ std::int64_t write_cube_lines(const std::filesystem::path& path,
                               const std::vector<RecordedLine>& lines,
                               const std::vector<AxisState>& x_states, double x_counts_per_mm);
 
+struct CubeLinesOfRun {
+  std::int64_t lines = 0;       ///< rows written: the cube's lines with a journal row
+  std::int64_t paused = 0;      ///< of those, flagged paused
+  std::int64_t cube_lines = 0;  ///< the cube's lines by its header
+};
+
+/// cube_lines.csv in a rig run folder, from the camera's journal (cube_line_times.csv) and the X
+/// samples in events.jsonl: one row per cube line (cube.hdr's count) the journal has. Works on a
+/// folder a run left when it died (events.jsonl's cut final record is ignored). lf::InputError
+/// naming the file for a missing or malformed input.
+CubeLinesOfRun write_cube_lines_of_run(const std::filesystem::path& run_dir,
+                                       double x_counts_per_mm);
+
 }  // namespace lf::hw
