@@ -160,8 +160,9 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   k.push_back({"calibration.laser_tilt_deg", &cal.laser_tilt_deg, 0, 60, false,
                "believed beam tilt (0: no tilt correction, the thesis)"});
   k.push_back({"calibration.z_counts_per_mm", &cal.z_counts_per_mm, 0, 1e6, false,
-               "believed Z counts per mm of height, which checks the pre-run's (0: the thesis's "
-               "flat-table 1555 per laser mm checks it)"});
+               "believed Z counts per mm of height, which checks the pre-run's and replaces it "
+               "when far off (0: the thesis's flat-table 1555 per laser mm checks it, warning "
+               "only)"});
   k.push_back({"calibration.laser_delay_s", &cal.laser_delay_s, 0, 1, false,
                "laser reading measured this long before its sample time (0: none)"});
   for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {

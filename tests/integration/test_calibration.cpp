@@ -198,6 +198,20 @@ TEST(CalibratedPrerun, ASpotOnAStepWhileZMovesIsNotBelievedTheCalibrationIsUsed)
   for (const auto& d : further.result.diagnostics) {
     EXPECT_FALSE(d.name == "warning" && d.value("z_steps_per_mm_measured")) << d.text;
   }
+  // Without a calibrated Z counts/mm the thesis's 1555 only checks: a warning, the measured value
+  // kept (another rig's value would be a guess).
+  controller.calibration.z_counts_per_mm = 0.0;
+  const auto unchecked =
+      sim::run_scan(test::lego_with_steps(14.0, 23.0), controller, c.rig, sim::SimParams{}, false);
+  const Diagnostic* warned = nullptr;
+  double kept = 0.0;
+  for (const auto& d : unchecked.result.diagnostics) {
+    if (d.name == "warning" && d.value("z_steps_per_mm_measured")) warned = &d;
+    if (d.name == "prerun") kept = d.value("z_steps_per_mm").value_or(0.0);
+  }
+  ASSERT_NE(warned, nullptr);
+  EXPECT_DOUBLE_EQ(kept, *warned->value("z_steps_per_mm_measured"));
+  EXPECT_NE(warned->text.find("calibrate tilt"), std::string::npos) << warned->text;
 }
 
 /// Adjustments that arrive more than a camera line after the camera reaches the aim point,

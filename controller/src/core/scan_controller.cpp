@@ -314,18 +314,31 @@ void ScanController::check_z_counts_per_mm(Time t, Output& out) {
   if (std::abs(off) <= kPrerunCountsTolerance) return;
   // The laser's spot on a step's edge or wall while Z moved (an object too near the start): the
   // readings follow the spot across the edge, not Z. Left so, every refocus would be off by the
-  // same factor, the whole scan out of focus.
+  // same factor, the whole scan out of focus. A calibrated value is this rig's and replaces it;
+  // the thesis's is only another rig's, and a warning is all it gives.
+  const bool calibrated = cal.z_counts_per_mm > 0;
   char text[400];
-  std::snprintf(text, sizeof text,
-                "pre-run: Z moved %.0f counts per mm of laser reading, %+.0f %% off the %.0f that "
-                "flat ground gives (%s): the laser's spot was on an edge or a step; the scan uses "
-                "%.0f (leave flat ground under the spot, %.1f mm ahead of the camera line, at the "
-                "start)",
-                measured, 100.0 * off, flat,
-                cal.z_counts_per_mm > 0 ? "calibrated" : "the thesis's rig", flat,
-                cal.laser_offset_mm);
+  if (calibrated) {
+    std::snprintf(text, sizeof text,
+                  "pre-run: Z moved %.0f counts per mm of laser reading, %+.0f %% off the "
+                  "calibrated %.0f of flat ground: the laser's spot was on an edge or a step; the "
+                  "scan uses %.0f (leave flat ground under the spot, %.1f mm ahead of the camera "
+                  "line, at the start)",
+                  measured, 100.0 * off, flat, flat, cal.laser_offset_mm);
+  } else {
+    std::snprintf(text, sizeof text,
+                  "pre-run: Z moved %.0f counts per mm of laser reading, %+.0f %% off the %.0f "
+                  "of the thesis's rig on flat ground: the laser's spot was probably on an edge "
+                  "or a step, and every refocus will be off by that much (leave flat ground under "
+                  "the spot, %.1f mm ahead of the camera line, at the start; with 'linefocus "
+                  "calibrate tilt' the scan uses the calibrated value instead)",
+                  measured, 100.0 * off, flat, cal.laser_offset_mm);
+  }
   out.diagnostics.push_back(make_diagnostic(
-      "warning", t, {{"z_steps_per_mm_measured", measured}, {"z_steps_per_mm", flat}}, text));
+      "warning", t,
+      {{"z_steps_per_mm_measured", measured}, {"z_steps_per_mm", calibrated ? flat : measured}},
+      text));
+  if (!calibrated) return;
   prerun_.z_steps_per_mm = flat;
   prerun_.z_steps_per_mm_stderr = 0.0;  // the calibration's, in the calibration file
 }

@@ -30,7 +30,8 @@ struct CalibrationBelief {
   /// Z counts per mm of height (the tilt calibration raises the camera over a block). The
   /// pre-run measures Z counts per mm of laser reading before every scan; far from what this
   /// gives through the tilted beam, the spot was on an edge, and this is used instead
-  /// (steps_per_mm.h). 0: not calibrated, the thesis's flat-table pre-run value checks.
+  /// (steps_per_mm.h). 0: not calibrated, the thesis's flat-table pre-run value checks the
+  /// pre-run, with a warning only.
   double z_counts_per_mm = 0.0;
   /// How long before its t_sample a reading was measured (the sensor's moving average). 0: a
   /// reading is tagged with the stage positions polled with it.

@@ -45,7 +45,8 @@ class ScanController final : public Controller {
   void finish_x_speed(const ScanObservation& obs, Output& out);
   /// Corrects the pre-run's Z counts per mm for the surface's slope under the tilted beam.
   void correct_for_tilt(Time t, Output& out);
-  /// Falls back to the calibrated Z counts per mm where the pre-run's is not believable.
+  /// Warns where the pre-run's Z counts per mm is not believable, and falls back to the
+  /// calibrated one if there is one.
   void check_z_counts_per_mm(Time t, Output& out);
   bool compat() const { return config_.policy == FocusPolicy::kThesisCompat; }
   std::int64_t blind_area_counts() const;
