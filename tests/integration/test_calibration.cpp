@@ -170,6 +170,22 @@ TEST(CalibratedPrerun, ZCountsPerMmFollowATenDegreeTilt) {
   expect_tilt_corrected_prerun(calibrate(rig_with(631.0, 13.65, 10.0)));
 }
 
+/// What a scan's pre-run made of its Z counts/mm: the warning that it was not believable, if
+/// given, and the value the scan used.
+struct PrerunCheck {
+  const Diagnostic* warning = nullptr;
+  double used = 0.0;
+};
+
+PrerunCheck prerun_check(const sim::ScanRun& run) {
+  PrerunCheck c;
+  for (const auto& d : run.result.diagnostics) {
+    if (d.name == "warning" && d.value("z_steps_per_mm_measured")) c.warning = &d;
+    if (d.name == "prerun") c.used = d.value("z_steps_per_mm").value_or(0.0);
+  }
+  return c;
+}
+
 TEST(CalibratedPrerun, ASpotOnAStepWhileZMovesIsNotBelievedTheCalibrationIsUsed) {
   // Lego with a 14 mm first step where the stock one is: the tilted beam meets its top 3.5 mm
   // before the edge, and while Z moves in the pre-run the spot runs onto it: the readings change
@@ -181,12 +197,7 @@ TEST(CalibratedPrerun, ASpotOnAStepWhileZMovesIsNotBelievedTheCalibrationIsUsed)
   controller.policy = FocusPolicy::kPlanned;
   const auto near =
       sim::run_scan(test::lego_with_steps(14.0, 23.0), controller, c.rig, sim::SimParams{}, false);
-  const Diagnostic* warning = nullptr;
-  double used = 0.0;
-  for (const auto& d : near.result.diagnostics) {
-    if (d.name == "warning" && d.value("z_steps_per_mm_measured")) warning = &d;
-    if (d.name == "prerun") used = d.value("z_steps_per_mm").value_or(0.0);
-  }
+  const auto [warning, used] = prerun_check(near);
   ASSERT_NE(warning, nullptr);
   EXPECT_LT(*warning->value("z_steps_per_mm_measured"), 0.5 * used);
   const double truth = sim::calibration_truth(c.rig).z_counts_per_laser_mm_flat;
@@ -195,20 +206,14 @@ TEST(CalibratedPrerun, ASpotOnAStepWhileZMovesIsNotBelievedTheCalibrationIsUsed)
                                      sim::SimParams{}, false);
   EXPECT_NEAR(near.metrics.in_dof_track, further.metrics.in_dof_track, 0.03);
   // Where the spot stays on flat ground the pre-run's own value stands.
-  for (const auto& d : further.result.diagnostics) {
-    EXPECT_FALSE(d.name == "warning" && d.value("z_steps_per_mm_measured")) << d.text;
-  }
+  const Diagnostic* flat_warning = prerun_check(further).warning;
+  EXPECT_EQ(flat_warning, nullptr) << (flat_warning ? flat_warning->text : "");
   // Without a calibrated Z counts/mm the thesis's 1555 only checks: a warning, the measured value
   // kept (another rig's value would be a guess).
   controller.calibration.z_counts_per_mm = 0.0;
   const auto unchecked =
       sim::run_scan(test::lego_with_steps(14.0, 23.0), controller, c.rig, sim::SimParams{}, false);
-  const Diagnostic* warned = nullptr;
-  double kept = 0.0;
-  for (const auto& d : unchecked.result.diagnostics) {
-    if (d.name == "warning" && d.value("z_steps_per_mm_measured")) warned = &d;
-    if (d.name == "prerun") kept = d.value("z_steps_per_mm").value_or(0.0);
-  }
+  const auto [warned, kept] = prerun_check(unchecked);
   ASSERT_NE(warned, nullptr);
   EXPECT_DOUBLE_EQ(kept, *warned->value("z_steps_per_mm_measured"));
   EXPECT_NE(warned->text.find("calibrate tilt"), std::string::npos) << warned->text;

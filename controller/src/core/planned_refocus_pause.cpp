@@ -31,7 +31,7 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan&
   // The lines a plan leaves out of focus at a step may lie well before it: where Z may climb only
   // slowly (the vibration limit) the plan leaves the lower side seconds early. The step to stop
   // before is the first one from just before the first miss on, and not further than just after
-  // the last, other than the one X last stopped at.
+  // the last, other than the one X last stopped at; changes closer than the spot are one step.
   const double from_mm = std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm);
   const double to_mm = std::min(h.s_mm[h.mapped_lines - 1], *last_miss_mm + kEdgeSearchMm);
   const EdgeGrid g = edge_grid(from_mm, to_mm);
@@ -41,9 +41,9 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan&
         std::abs(g.height_mm[i + 1] - g.height_mm[i]) < config_.dof_mm) {
       continue;
     }
-    const auto edge = largest_step(g, g.at_mm[i], g.at_mm[i] + kStepPartsMm);
+    const auto edge = largest_step(g, g.at_mm[i], g.at_mm[i] + kSpotDiameterMm);
     if (edge && std::abs(*edge - last_edge_mm_) >= kEdgeSearchMm) return edge;
-    next_mm = g.at_mm[i] + kStepPartsMm;
+    next_mm = g.at_mm[i] + kSpotDiameterMm;
   }
   return std::nullopt;
 }

@@ -31,8 +31,6 @@ constexpr double kPauseMarginMm = 0.05;
 constexpr double kRunUpFactor = 2.0;
 constexpr double kEdgeSearchMm = 3.0;
 constexpr double kEdgeGridMm = 0.05;
-// Changes closer than the laser spot's diameter are parts of one step (step_sharpening.cpp).
-constexpr double kStepPartsMm = 2.1;
 constexpr double kRampMm = 6.0;  // the widest ramp a step becomes (step_sharpening.h)
 // Where the narrow median differs from the wide one by more than this, the wide one blurs an edge.
 constexpr double kEdgeDisagreementMm = 1.0;

@@ -22,8 +22,6 @@ constexpr double kFallFraction = 0.5;  // changes this small (sensor noise) do n
 constexpr double kRiseSearchMm = 2.5;
 constexpr double kRiseFitFrom = 0.2;
 constexpr std::size_t kMinRiseReadings = 2;
-// The spot's 1/e^2 diameter at the start of the range (ILD1302-200: 2.1 mm, growing to 2.3).
-constexpr double kSpotDiameterMm = 2.1;
 // sharpen_vertical_falls: readings between this fraction of a fall and 1 minus it, at least
 // kMinFaceReadings of them, all within kFaceSpanMm along the scan, are a vertical face.
 constexpr double kFaceFrom = 0.2;

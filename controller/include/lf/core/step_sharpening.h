@@ -13,6 +13,10 @@
 
 namespace lf {
 
+/// The laser spot's 1/e^2 diameter at the start of the range (ILD1302-200: 2.1 mm, growing to
+/// 2.3): changes in the map closer than this are parts of one step.
+inline constexpr double kSpotDiameterMm = 2.1;
+
 /// Which ramps to put back as steps. A rise's ramp is always an artefact of the spot and the
 /// shadow; a fall's is the face itself, which may be a real steep flank (a stone's) as well as a
 /// vertical drop: only where a step is already assumed (to place a stop before it) are falls
