@@ -80,7 +80,12 @@ void XimcAxis::command(const AxisCommand& command, Time /*now*/) {
       break;
     }
     case AxisCommand::Kind::kStop:
-      expect_ack(encode_ximc_simple("stop"), "stop");
+      // The soft stop, at the deceleration set with smov: the controller places a pause's stop
+      // and measures the Z deceleration (z-velocity calibration) from the run-on of a stop, as
+      // the twin's stages stop. XIMC `stop` would halt the motor at once (libximc API:
+      // command_stop "immediately stop the engine", command_sstp "soft stop engine, the motor
+      // stops with deceleration speed"): no run-on, a kick to the 25 kg camera on Z.
+      expect_ack(encode_ximc_simple("sstp"), "sstp");
       break;
   }
 }

@@ -112,7 +112,7 @@ std::vector<XimcSentRequest> requests(const XimcEmulator& emu) {
 }
 bool got_stop(const XimcEmulator& emu) {
   for (const auto& r : requests(emu)) {
-    if (r.name == "stop") return true;
+    if (r.name == "sstp") return true;
   }
   return false;
 }

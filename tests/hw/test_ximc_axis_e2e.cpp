@@ -66,6 +66,15 @@ TEST(XimcAxisEndToEnd, MoveInsideTheRangeSendsTheExactFrame) {
   EXPECT_EQ(state.axis, AxisId::kZ);
 }
 
+TEST(XimcAxisEndToEnd, AStopIsTheSoftStopThatDeceleratesAsTheControllerExpects) {
+  // The frame by hand: the 4-byte command name alone (libximc protocol.xi: sstp, like stop, is
+  // written without data or CRC and answered by a 4-byte echo).
+  Rig rig;
+  rig.axis.command(stop_axis(AxisId::kZ), Time{});
+  EXPECT_EQ(rig.axis.link_status(), XimcLinkStatus::kOk);
+  EXPECT_EQ(rig.emulator.received(), (Bytes{'s', 's', 't', 'p'}));
+}
+
 TEST(XimcAxisEndToEnd, TargetsOutsideTheSafeRangeAreClampedOnTheWire) {
   Rig rig;
   rig.axis.command(move_absolute(AxisId::kZ, 250000), Time{});
