@@ -145,12 +145,13 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
   RecordProperty("worst_ratio", std::to_string(worst));
   RecordProperty("median_ratio", std::to_string(median(ratio)));
   // A guard on what the policy achieves today, below the target it is measured against (0.99 for
-  // the worst too): the median within 1 % of the physical limit, the worst within 4 % (seed 7 at
-  // normal speed, 0.927 against the oracle's 0.957; seed 2 at high speed, a drop and a step close
-  // together, 0.830 against 0.849: the oracle sees the whole scan where the laser sees 13.65 mm
-  // ahead, less on the way down), and never shaking the camera where the limit does not.
+  // the worst too): the median within 1 % of the physical limit, the worst within 3 % (seed 4 at
+  // high speed, 0.974 against the oracle's 0.998, and seed 2, a drop and a step close together,
+  // 0.830 against 0.849: the oracle sees the whole scan where the laser sees 13.65 mm ahead, less
+  // on the way down; seed 7 at normal speed, 0.937 against 0.957), and never shaking the camera
+  // where the limit does not.
   EXPECT_GE(median(ratio), 0.99);
-  EXPECT_GE(worst, 0.96);
+  EXPECT_GE(worst, 0.97);
   EXPECT_EQ(jitter_where_oracle_has_none, 0);
 }
 

@@ -42,6 +42,26 @@ TEST(StepSharpening, SlopesWideRampsAndSmallStepsStay) {
   EXPECT_EQ(small, m0);
 }
 
+TEST(StepSharpening, ARiseAtTheEndOfAGentleSlopeIsStillAStep) {
+  // On the map's 0.05 mm grid: a 0.2 mm/mm slope as sparse readings leave it, 0.1 mm steps every
+  // 10 cells (cells 0-119, 0 to 1.1); a flat 2 mm at 1.2 (120-159); the spot's ramp up to 8.4
+  // over 2.4 mm (160-208, 0.15 per cell); the top. Changes under 0.05 mm do not end a monotonic
+  // run, so the run from the first stair (cell 9) to the top is 10 mm wide, wider than a step's
+  // ramp can be. Its steep part, judged over 0.5 mm (10 cells) against 0.5 mm/mm (0.25 mm): from
+  // cell 152 (f[162] - f[152] = 0.3) to 208. That is a step, 7.2 mm over 2.8 mm, split at
+  // 1.2 + 0.9 * 7.2 = 7.68, first reached at cell 160 + 44 = 204 (7.8).
+  std::vector<double> f;
+  for (int i = 0; i < 120; ++i) f.push_back(0.1 * (i / 10));
+  for (int i = 120; i < 160; ++i) f.push_back(1.2);
+  for (int k = 0; k <= 48; ++k) f.push_back(1.2 + 0.15 * k);
+  for (int i = 0; i < 20; ++i) f.push_back(8.4);
+  std::vector<double> expected = f;
+  for (std::size_t i = 160; i < 204; ++i) expected[i] = 1.2;
+  for (std::size_t i = 204; i < 208; ++i) expected[i] = f[208];  // the ramp's end is the top
+  sharpen_steps(f, 0.05, SharpenRamps::kRises);
+  EXPECT_EQ(f, expected);
+}
+
 // A shadowed rise as the tilted sensor reads it: with the beam at the top's height at u, the
 // share a of the Gaussian spot beyond the edge lights the top and the rest the floor; the reading
 // is the mix (equal reflectance), and the tilt tags it (top - h) * tan(tilt) nearer the camera.

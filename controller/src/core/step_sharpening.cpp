@@ -13,6 +13,11 @@ constexpr double kSteepSlope = 1.0;  // mm of height per mm of scan (45 deg)
 constexpr double kFootprintMm = 6.0;
 constexpr double kMinStepMm = 1.0;
 constexpr double kFlatMm = 0.05;
+// steep_part: the window over which a run's slope is judged, and the slope below which its ends
+// are a slope of the surface rather than the spot-blurred step (the random surfaces' and the
+// arm's slopes are at most 0.3).
+constexpr double kSlopeWindowMm = 0.5;
+constexpr double kGentleSlope = 0.5;
 // Where in the ramp the step is, as a fraction of its height (see the header).
 constexpr double kRiseFraction = 0.9;
 constexpr double kFallFraction = 0.5;  // changes this small (sensor noise) do not break a stretch
@@ -49,6 +54,22 @@ bool step_like(const std::vector<double>& f, Stretch st, double ds_mm) {
   return change >= kMinStepMm && width_mm <= kFootprintMm && change / width_mm > kSteepSlope;
 }
 
+// A monotonic run may start on a gentle slope or a flat (changes below kFlatMm do not end it) and
+// end in a rise: a slope leading up to a step is one run, too wide to be step_like. The step is
+// its steep part: from where the run first climbs faster than kGentleSlope over kSlopeWindowMm
+// to where it last does.
+Stretch steep_part(const std::vector<double>& f, Stretch st, double ds_mm) {
+  const auto w = static_cast<std::size_t>(std::max(1.0, std::round(kSlopeWindowMm / ds_mm)));
+  const double min_change = kGentleSlope * static_cast<double>(w) * ds_mm;
+  const auto steep = [&](std::size_t from) { return std::abs(f[from + w] - f[from]) > min_change; };
+  if (st.end - st.begin < w) return st;
+  std::size_t b = st.begin;
+  while (b + w < st.end && !steep(b)) ++b;
+  std::size_t e = st.end;
+  while (e - w > b && !steep(e - w)) --e;
+  return {b, e};
+}
+
 // Calls visit(stretch) for every stretch along f, in order; visit may change the cells inside it.
 template <class Visit>
 void for_each_stretch(std::vector<double>& f, Visit&& visit) {
@@ -81,6 +102,8 @@ void split(std::vector<double>& f, Stretch st, double at) {
 
 void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which) {
   for_each_stretch(f, [&](Stretch st) {
+    // A rise at the end of a gentle slope: the slope is real, the rise is the step.
+    if (f[st.end] > f[st.begin] && !step_like(f, st, ds_mm)) st = steep_part(f, st, ds_mm);
     const double low = f[st.begin], high = f[st.end];
     const bool wanted = high > low || which == SharpenRamps::kRisesAndFalls;
     if (wanted && step_like(f, st, ds_mm)) {
