@@ -12,7 +12,7 @@ namespace {
 constexpr double kSteepSlope = 1.0;  // mm of height per mm of scan (45 deg)
 constexpr double kFootprintMm = 6.0;
 constexpr double kMinStepMm = 1.0;
-constexpr double kFlatMm = 0.05;
+constexpr double kFlatMm = 0.05;  // changes this small (sensor noise) do not break a stretch
 // steep_part: the window over which a run's slope is judged, and the slope below which its ends
 // are a slope of the surface rather than the spot-blurred step (the random surfaces' and the
 // arm's slopes are at most 0.3).
@@ -20,7 +20,7 @@ constexpr double kSlopeWindowMm = 0.5;
 constexpr double kGentleSlope = 0.5;
 // Where in the ramp the step is, as a fraction of its height (see the header).
 constexpr double kRiseFraction = 0.9;
-constexpr double kFallFraction = 0.5;  // changes this small (sensor noise) do not break a stretch
+constexpr double kFallFraction = 0.5;
 // place_rises: readings whose beam crossed the top's height this close to the sharpened edge,
 // between this fraction of the step and 1 minus it, place the edge; a line through them is
 // trusted with at least kMinRiseReadings of them.
