@@ -98,5 +98,20 @@ TEST(TrackHeightMap, ReadingsBetweenAreTheValidOnesInRangeByPositionWithHowTheyW
   EXPECT_TRUE(map.readings_between(2.1, 3.4).empty());
 }
 
+TEST(TrackHeightMap, ReadingsTakenWhileXStoodCountOnlyWhereNoOtherReadingIs) {
+  TrackHeightMap map(params());
+  // Moving readings every 0.2 mm at 1000 counts; a pause left eight at 3000 around s = 1.0 (Z
+  // moving the spot while the sensor averaged). Around 1.0 (0.4..1.6) there are 7 moving readings
+  // and 8 stood ones: with them the median would be 3000.
+  for (int i = 0; i <= 20; ++i) map.add_valid(0.2 * i, 1000.0);
+  for (int i = 0; i < 8; ++i) map.add_valid(0.9 + 0.025 * i, 3000.0, true);
+  EXPECT_DOUBLE_EQ(*map.z_counts_at(1.0), 1000.0);
+  EXPECT_DOUBLE_EQ(*map.z_counts_at_edge(1.0), 1000.0);
+  // Where only stood readings are (past the moving ones), they are the map.
+  for (int i = 0; i < 3; ++i) map.add_valid(6.0 + 0.1 * i, 2000.0, true);
+  map.add_valid(8.0, 2000.0, true);
+  EXPECT_DOUBLE_EQ(*map.z_counts_at(6.1), 2000.0);
+}
+
 }  // namespace
 }  // namespace lf

@@ -42,10 +42,11 @@ std::optional<double> TrackHeightMap::mapped_until_mm() const {
 
 std::optional<double> TrackHeightMap::robust_median(double s_mm, double half_window_mm) const {
   const auto lo = first_from(s_mm - half_window_mm);
-  std::vector<double> z;
+  std::vector<double> z, stood;
   for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + half_window_mm; ++it) {
-    z.push_back(it->z_counts);
+    (it->x_stood ? stood : z).push_back(it->z_counts);
   }
+  if (z.empty()) z = std::move(stood);
   if (z.empty()) return std::nullopt;
   std::vector<double> work = z;
   const double m = median_of(work);

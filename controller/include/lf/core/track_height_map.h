@@ -57,7 +57,10 @@ class TrackHeightMap {
 
   /// Furthest scan position with readings on both sides within the window (or past a gap).
   std::optional<double> mapped_until_mm() const;
-  /// Robust Z counts at s_mm; nullopt before the first reading or beyond mapped_until_mm.
+  /// Robust Z counts at s_mm; nullopt before the first reading or beyond mapped_until_mm. Readings
+  /// taken while X stood count only where the window holds no other: in a pause Z moves the
+  /// tilted beam's spot while the sensor averages, so a stood reading near a step mixes its sides
+  /// (a pause leaves some thirty of them on a few millimetres, outnumbering the scan's).
   std::optional<double> z_counts_at(double s_mm) const { return at(s_mm, params_.half_window_mm); }
   /// The same over the narrower edge window, for placing steps.
   std::optional<double> z_counts_at_edge(double s_mm) const {
