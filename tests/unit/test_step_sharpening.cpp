@@ -64,14 +64,16 @@ TEST(StepSharpening, ARiseAtTheEndOfAGentleSlopeIsStillAStep) {
 
 // A shadowed rise as the tilted sensor reads it: with the beam at the top's height at u, the
 // share a of the Gaussian spot beyond the edge lights the top and the rest the floor; the reading
-// is the mix (equal reflectance), and the tilt tags it (top - h) * tan(tilt) nearer the camera.
+// is the centroid of the light (the top's counting rho times the floor's: mixed_rise_fit.h), and
+// the tilt tags it (top - h) * tan(tilt) nearer the camera.
 std::vector<HeightReading> rise_readings(double edge_mm, double low_mm, double top_mm,
-                                         double first_u_mm, double spacing_mm, double tan_tilt) {
+                                         double first_u_mm, double spacing_mm, double tan_tilt,
+                                         double rho = 1.0) {
   const double sigma_mm = 0.57;  // a 2.2 mm spot (1/e^2) seen through a 15 deg tilt
   std::vector<HeightReading> r;
   for (double u = first_u_mm; u < edge_mm + 4.0; u += spacing_mm) {
     const double a = 0.5 * std::erfc(-(u - edge_mm) / (sigma_mm * std::numbers::sqrt2));
-    const double h = low_mm + a * (top_mm - low_mm);
+    const double h = low_mm + rho * a / (rho * a + 1.0 - a) * (top_mm - low_mm);
     r.push_back({u - (top_mm - h) * tan_tilt, h});
   }
   return r;
@@ -97,6 +99,25 @@ TEST(StepSharpening, ARiseIsPlacedWhereTheBeamAtTheTopsHeightReadHalfTheStep) {
     EXPECT_NEAR(static_cast<double>(first_top), 100.0, 1.0) << "phase " << phase;
     EXPECT_EQ(f.front(), 0.0);
     EXPECT_EQ(f.back(), 5.0);
+  }
+}
+
+TEST(StepSharpening, ARiseToABrighterOrDarkerTopIsStillPlacedAtItsEdge) {
+  // Red ABS on a grey table reflects the 670 nm laser 1.9 times as well: the readings pass half
+  // the step 0.23 mm (4.6 cells) before the edge (sigma * Phi^-1(1 / 2.9)); a dark top (0.5) as
+  // far after it. The shape of the whole climb places the edge at 10.00 mm (cell 100) all the
+  // same.
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
+  for (const double rho : {1.9, 0.5}) {
+    for (const double phase : {0.0, 0.07, 0.14}) {
+      std::vector<double> f = sharpened(200, 110, 0.0, 9.0);
+      place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 9.0, 4.0 + phase, 0.21, tan15, rho),
+                  tan15);
+      std::size_t first_top = 0;
+      while (f[first_top] < 9.0) ++first_top;
+      EXPECT_NEAR(static_cast<double>(first_top), 100.0, 1.0)
+          << "rho " << rho << " phase " << phase;
+    }
   }
 }
 

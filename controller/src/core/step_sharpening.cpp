@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "lf/core/line_fit.h"
+#include "lf/core/mixed_rise_fit.h"
 
 namespace lf {
 namespace {
@@ -27,6 +28,12 @@ constexpr double kFallFraction = 0.5;
 constexpr double kRiseSearchMm = 2.5;
 constexpr double kRiseFitFrom = 0.2;
 constexpr std::size_t kMinRiseReadings = 2;
+// The readings fit_mixed_rise is given: those within kMixedFitMm of half-way (the climb is some
+// 1.3 mm either side of the edge, which may lie 0.45 mm from half-way; a few readings on each
+// flat pin its ends); it may move the edge by kMaxMixedShiftMm (a reflectance ratio of 4 moves
+// it by 0.45 mm).
+constexpr double kMixedFitMm = 2.2;
+constexpr double kMaxMixedShiftMm = 0.5;
 // sharpen_vertical_falls: readings between this fraction of a fall and 1 minus it, at least
 // kMinFaceReadings of them, all within kFaceSpanMm along the scan, are a vertical face.
 constexpr double kFaceFrom = 0.2;
@@ -166,7 +173,27 @@ std::optional<double> shadowed_edge_mm(double near_mm, double low_mm, double top
   if (u_mm.size() < kMinRiseReadings) return std::nullopt;
   const auto line = fit_line(u_mm, fraction);
   if (!line || !(line->slope > 0.0)) return std::nullopt;
-  return line->x_at(0.5);
+  const double half_way_mm = line->x_at(0.5);
+  // Half-way is the edge only where the two sides reflect alike; the whole climb, with the flats
+  // at its ends, tells how they differ (mixed_rise_fit.h).
+  const double sigma_mm = 0.25 * kSpotDiameterMm * std::sqrt(1.0 + tan_tilt * tan_tilt);
+  const auto fit_at = [&](double top_level_mm) {
+    std::vector<double> mixed_u_mm, mixed_height_mm;
+    for (auto r = first_reading_from(readings, half_way_mm - kMixedFitMm - span_mm);
+         r != readings.end() && r->s_mm <= half_way_mm + kMixedFitMm; ++r) {
+      const double u = r->s_mm + (top_level_mm - r->height_mm) * tan_tilt;
+      if (std::abs(u - half_way_mm) > kMixedFitMm) continue;
+      mixed_u_mm.push_back(u);
+      mixed_height_mm.push_back(r->height_mm);
+    }
+    return fit_mixed_rise(mixed_u_mm, mixed_height_mm, {half_way_mm, low_mm, top_mm, sigma_mm});
+  };
+  // Where the beam crossed the top's height depends on that height, which the map has a little
+  // low next to the edge: once fitted, the readings are placed again with the fitted top.
+  auto mixed = fit_at(top_mm);
+  if (mixed) mixed = fit_at(mixed->top_mm);
+  if (mixed && std::abs(mixed->edge_mm - half_way_mm) <= kMaxMixedShiftMm) return mixed->edge_mm;
+  return half_way_mm;
 }
 
 }  // namespace

@@ -43,6 +43,9 @@ struct HeightReading {
 /// height between the two; moved back to where the beam crossed the top's height, the readings
 /// rise through half the step at the edge. sharpen_steps' fixed fraction of the ramp in tagged
 /// positions depends on the step's height instead (half a millimetre late for a 5 mm step).
+/// Half the step is the edge only where top and floor reflect alike: where the readings are dense
+/// enough, with both flats in them, the edge is where fit_mixed_rise puts it (mixed_rise_fit.h;
+/// red ABS on a grey table: 0.25 mm after half-way).
 /// readings: sorted by s_mm.
 void place_rises(std::vector<double>& f, double from_mm, double ds_mm,
                  const std::vector<HeightReading>& readings, double tan_tilt);
