@@ -1,4 +1,3 @@
-#include "cli_args.h"
 #include "compare_command.h"
 
 #include <algorithm>
@@ -13,10 +12,12 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_args.h"
 #include "compare_run.h"
 #include "compare_table.h"
 #include "lf/core/input_error.h"
 #include "lf/sim/scene.h"
+#include "oracle_config.h"
 #include "plot_scripts.h"
 #include "progress_bar.h"
 #include "run_calibration.h"
@@ -26,8 +27,8 @@ namespace lf::app {
 namespace {
 
 const std::vector<std::string> kControllers{"none", "thesis", "thesis-compat", "oracle"};
-const std::vector<std::string> kKnownControllers{"none",    "thesis",           "thesis-compat",
-                                                 "planned", "pause-and-adjust", "oracle"};
+const std::vector<std::string> kKnownControllers{
+    "none", "thesis", "thesis-compat", "planned", "pause-and-adjust", "oracle", "oracle-lookahead"};
 const std::vector<std::string> kSpeeds{"normal", "high"};
 
 struct CompareOptions {
@@ -158,13 +159,14 @@ DIR/runs/<scene>-<controller>-<speed>-<seed> (readable by scripts/plot_run.py).
 
 options:
   --controllers LIST  comma-separated: none, thesis, thesis-compat, planned, pause-and-adjust,
-                      oracle              (default none, thesis, thesis-compat, oracle)
+                      oracle, oracle-lookahead (see scan --help)
+                                          (default none, thesis, thesis-compat, oracle)
   --speeds LIST       comma-separated: normal, high                           (default both)
   --seeds N           seeds 1..N for each combination                          (default 1)
   --out DIR           output folder                                    (default runs/compare)
   --jobs N            runs at the same time (default: up to 2, as many as help)
   --no-vibration-artifacts
-                      the oracle keeps vibration below the visible threshold (see scan --help)
+                      the oracles keep vibration below the visible threshold (see scan --help)
   --calibration FILE  every controller but thesis-compat believes this calibration file from
                       'linefocus calibrate' (as scan does); without it, the thesis's values, so
                       that a table does not depend on what was calibrated on this machine
@@ -185,9 +187,9 @@ int run_compare_command(const std::vector<std::string>& args) {
   if (opt.scene_paths.empty()) {
     throw InputError("compare needs at least one scene file (see 'linefocus compare --help')");
   }
-  if (opt.no_vibration_artifacts && std::find(opt.controllers.begin(), opt.controllers.end(),
-                                              "oracle") == opt.controllers.end()) {
-    throw InputError("--no-vibration-artifacts applies to the oracle, which is not compared");
+  if (opt.no_vibration_artifacts &&
+      std::none_of(opt.controllers.begin(), opt.controllers.end(), is_oracle)) {
+    throw InputError("--no-vibration-artifacts applies to the oracles, and none is compared");
   }
   // Load and check everything before any run starts.
   std::vector<sim::Scene> scenes;

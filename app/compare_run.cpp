@@ -22,7 +22,7 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
                               const CompareCalibration* calibration,
                               const std::filesystem::path& folder_path,
                               const std::function<void(double)>& progress) {
-  const bool oracle = job.controller == "oracle";
+  const bool oracle = is_oracle(job.controller);
   RunConfig cfg;
   cfg.scene_path = scene_path;
   cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(job.controller);
@@ -40,7 +40,10 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   {
     std::ofstream c(folder.file("config.yaml"));
     c << resolved_config_yaml(cfg);
-    if (oracle) c << oracle_config_yaml(no_vibration_artifacts);
+    if (oracle) {
+      c << oracle_config_yaml(job.controller,
+                              oracle_options(cfg, job.controller, no_vibration_artifacts));
+    }
     if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
   }
   EventLogWriter events(folder.file("events.jsonl").string());
@@ -53,7 +56,7 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   std::optional<sim::OracleDriver> driver;
   if (oracle) {
     driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
-                   oracle_options(cfg, no_vibration_artifacts));
+                   oracle_options(cfg, job.controller, no_vibration_artifacts));
     harness.set_z_driver(&*driver);
   }
   const sim::RunResult result =

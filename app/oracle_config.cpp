@@ -4,20 +4,32 @@
 
 namespace lf::app {
 
-sim::OracleOptions oracle_options(const RunConfig& cfg, bool no_vibration_artifacts) {
-  sim::OracleOptions o;
+bool is_oracle(const std::string& controller) {
+  return controller == "oracle" || controller == "oracle-lookahead";
+}
+
+sim::OracleOptions oracle_options(const RunConfig& cfg, const std::string& controller,
+                                  bool no_vibration_artifacts) {
+  sim::OracleOptions o =
+      controller == "oracle-lookahead"
+          ? sim::lookahead_oracle_options(cfg.rig.laser.offset_mm, cfg.rig.laser.tilt_deg)
+          : sim::OracleOptions{};
   o.setting_min = cfg.controller.speed_setting_min;
   o.setting_max = cfg.controller.speed_setting_max;
   o.no_vibration_artifacts = no_vibration_artifacts;
   return o;
 }
 
-std::string oracle_config_yaml(bool no_vibration_artifacts) {
-  const sim::OracleOptions o;
-  return "oracle:\n  driver: oracle\n  no_vibration_artifacts: " +
-         std::string(no_vibration_artifacts ? "true" : "false") +
-         "\n  knot_period_s: " + format_number(o.knot_period_s) +
-         "\n  z_step_mm: " + format_number(o.z_step_mm) + "\n";
+std::string oracle_config_yaml(const std::string& controller, const sim::OracleOptions& options) {
+  std::string y = "oracle:\n  driver: " + controller + "\n  no_vibration_artifacts: " +
+                  std::string(options.no_vibration_artifacts ? "true" : "false") +
+                  "\n  knot_period_s: " + format_number(options.knot_period_s) +
+                  "\n  z_step_mm: " + format_number(options.z_step_mm) + "\n";
+  if (options.lookahead_mm) {
+    y += "  lookahead_mm: " + format_number(*options.lookahead_mm) +
+         "\n  lookahead_tilt_deg: " + format_number(options.lookahead_tilt_deg) + "\n";
+  }
+  return y;
 }
 
 }  // namespace lf::app

@@ -1,5 +1,6 @@
 #pragma once
-// How a run's configuration selects and records the oracle (`--controller oracle`).
+// How a run's configuration selects and records the oracles (`--controller oracle` and
+// `--controller oracle-lookahead`, lf/sim/oracle_driver.h).
 #include <string>
 
 #include "lf/sim/oracle_driver.h"
@@ -7,12 +8,18 @@
 
 namespace lf::app {
 
-/// The oracle's limits for a run: the controller's speed-setting range, and the vibration rule
-/// when no_vibration_artifacts.
-sim::OracleOptions oracle_options(const RunConfig& cfg, bool no_vibration_artifacts);
+/// The oracles, which are not controller policies: the controller runs `none` and the oracle
+/// drives Z. `oracle` knows the whole surface; `oracle-lookahead` only where the twin's tilted
+/// laser beam has met it (rig.laser.offset_mm, tilt_deg), and plans as it comes into view.
+bool is_oracle(const std::string& controller);
+
+/// The oracle's limits for a run: the controller's speed-setting range, the vibration rule when
+/// no_vibration_artifacts, and for oracle-lookahead the laser's lead.
+sim::OracleOptions oracle_options(const RunConfig& cfg, const std::string& controller,
+                                  bool no_vibration_artifacts);
 
 /// YAML appended to config.yaml for an oracle run: controller_policy there says none (the
 /// controller runs without refocusing while the oracle drives Z), this says who did.
-std::string oracle_config_yaml(bool no_vibration_artifacts);
+std::string oracle_config_yaml(const std::string& controller, const sim::OracleOptions& options);
 
 }  // namespace lf::app

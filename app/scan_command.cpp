@@ -80,8 +80,8 @@ X speed), then scans while refocusing the camera with the chosen policy. Without
 the built-in default: scenes/lego.yaml, normal speed, the thesis controller, 40 of 160 bands.
 
 options:
-  --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust | oracle
-                      (default thesis)
+  --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust | oracle |
+                      oracle-lookahead                                      (default thesis)
                         none           pre-run and scan, Z never moves during the scan
                         thesis         the thesis method with correct arithmetic
                         thesis-compat  the thesis code bit for bit, defects included
@@ -96,6 +96,12 @@ options:
                                        are marked (lines.csv 'paused') and left out of the cube
                         oracle         the physical limit (sim only): Z planned from the exact
                                        surface under the stage's real limits; defines 100 %
+                        oracle-lookahead  the limit of what the laser can show (sim only):
+                                       the exact surface, but only where the tilted beam has
+                                       met it (rig.laser.offset_mm ahead at the focal plane,
+                                       nearer below it), planned again as it comes into view,
+                                       on the planned policies' grid. Below oracle: what the
+                                       lead costs; above planned: what the sensing costs
   --speed SPEED       normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s,
                       10 ms lines)                                            (default normal)
   --seed N            random seed of the twin (laser noise, camera noise, timing)  (default 1)
@@ -113,7 +119,7 @@ options:
   --no-cube           skip rendering the hyperspectral cube (metrics and logs only, fast; no
                       sharpness ratio, which needs rendered lines)
   --no-vibration-artifacts
-                      oracle only: no line of sight off by more than 0.5 px (the visible
+                      the oracles only: no line of sight off by more than 0.5 px (the visible
                       jitter threshold) at any phase of the step ripple: the loosest limit on
                       full-step moves (above setting 600) whose plan, replayed through the
                       twin's vibration model, shows no jitter (no limit, then at most 12 ... 3
@@ -150,10 +156,10 @@ int run_scan_command(const std::vector<std::string>& args) {
 
   // Validate everything before any file is written. The oracle is not a controller policy: the
   // controller runs `none` and the oracle drives Z (lf/sim/oracle_driver.h).
-  const bool oracle = opt.run.controller == "oracle";
+  const bool oracle = is_oracle(opt.run.controller);
   cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(opt.run.controller);
   if (opt.no_vibration_artifacts && !oracle) {
-    throw InputError("--no-vibration-artifacts applies to --controller oracle only");
+    throw InputError("--no-vibration-artifacts applies to the oracles only");
   }
   apply_speed_preset(cfg, opt.run.speed);
   sim::Scene scene;
@@ -176,8 +182,10 @@ int run_scan_command(const std::vector<std::string>& args) {
   cfg.sim.render_cube = !opt.run.no_cube;
   if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(scene, cfg);
 
+  std::optional<sim::OracleOptions> oracle_opts;
+  if (oracle) oracle_opts = oracle_options(cfg, opt.run.controller, opt.no_vibration_artifacts);
   const std::string controller_name =
-      oracle ? "oracle" : std::string(to_string(cfg.controller.policy));
+      oracle ? opt.run.controller : std::string(to_string(cfg.controller.policy));
   const std::string run_name =
       scene.name + "-" + controller_name + "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
   const std::filesystem::path out = opt.run.out_dir ? *opt.run.out_dir : "runs/" + run_name;
@@ -192,7 +200,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   {
     std::ofstream c(folder.file("config.yaml"));
     c << resolved_config_yaml(cfg);
-    if (oracle) c << oracle_config_yaml(opt.no_vibration_artifacts);
+    if (oracle) c << oracle_config_yaml(opt.run.controller, *oracle_opts);
     if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
   }
   EventLogWriter events(folder.file("events.jsonl").string());
@@ -206,8 +214,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   sim::LineQualityProbe probe(scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed, &writer);
   std::optional<sim::OracleDriver> oracle_driver;
   if (oracle) {
-    oracle_driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
-                          oracle_options(cfg, opt.no_vibration_artifacts));
+    oracle_driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm, *oracle_opts);
     harness.set_z_driver(&*oracle_driver);
   }
   ProgressBar bar("scan " + run_name);

@@ -26,7 +26,7 @@ modes:
 commands:
   scan [SCENE.yaml]   pre-run and scan (SCENE only with --emulate; default scenes/lego.yaml)
       --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust, as for
-                          'linefocus scan' (oracle needs the simulator)    (default thesis)
+                          'linefocus scan' (the oracles need the simulator) (default thesis)
       --speed SPEED       normal | high                                   (default normal)
       --seed N            the twin's random seed (--emulate)              (default 1)
       --set KEY=VALUE     any 'linefocus scan --help-keys' key, repeatable

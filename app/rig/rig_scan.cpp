@@ -22,6 +22,7 @@
 #include "lf/log/event_format.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/sim/line_quality_probe.h"
+#include "oracle_config.h"
 #include "rig_command.h"
 #include "rig_devices.h"
 #include "run_config.h"
@@ -117,8 +118,9 @@ RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder,
 int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>& args) {
   const RigScanOptions opt = parse(args);
   RunConfig cfg;
-  if (opt.run.controller == "oracle") {
-    throw InputError("--controller oracle needs the simulator's ground truth: use 'linefocus scan'");
+  if (is_oracle(opt.run.controller)) {
+    throw InputError("--controller " + opt.run.controller +
+                     " needs the simulator's ground truth: use 'linefocus scan'");
   }
   cfg.controller.policy = parse_focus_policy(opt.run.controller);
   apply_speed_preset(cfg, opt.run.speed);

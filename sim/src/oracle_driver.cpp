@@ -5,10 +5,13 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <utility>
 
-#include "lf/sim/line_defocus.h"
+#include "lf/core/move_profile.h"
 #include "lf/core/vibration_model.h"
+#include "lf/sim/line_defocus.h"
 
 namespace lf::sim {
 namespace {
@@ -25,8 +28,23 @@ constexpr std::array<double, 7> kFullStepMoveLimitsMm{1e9, 12.0, 9.0, 7.0, 5.0, 
 constexpr int kKnotDoublings = 4;
 // Step ripple phases a plan's replay is checked at (replay()).
 constexpr int kRipplePhases = 8;
+// The lookahead oracle holds the last height in view this long past it, and tries moves up to
+// this long: the planned policies' tail and longest move (planned_refocus_tuning.h).
+constexpr double kLookaheadTailS = 4.0;
+constexpr double kLookaheadMaxMoveS = 6.0;
+// Where its beam meets the surface, to this along the beam's height.
+constexpr double kBeamStepMm = 0.02;
 
 }  // namespace
+
+OracleOptions lookahead_oracle_options(double lookahead_mm, double tilt_deg) {
+  OracleOptions o;
+  o.lookahead_mm = lookahead_mm;
+  o.lookahead_tilt_deg = tilt_deg;
+  o.knot_period_s = 0.2;
+  o.z_step_mm = 0.1;
+  return o;
+}
 
 OracleDriver::OracleDriver(const Scene& scene, const RigConfig& rig, const SimParams& sim,
                            double scan_length_mm, const OracleOptions& options)
@@ -114,7 +132,8 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   auto attempt = [&](double full_step_limit_mm, double knot_period_s) {
     params.vibration_free_move_mm = full_step_limit_mm;
     params.knot_period_s = knot_period_s;
-    plan_ = plan_z_trajectory(lines_, stage, params);
+    plan_ = options_.lookahead_mm ? receding_plan(stage, params)
+                                  : plan_z_trajectory(lines_, stage, params);
     make_commands(n0, counts0, z_focal_mm);
     replayed_ = replay(z_now, z_focal_mm);
     ++plans;
@@ -165,6 +184,83 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
                       : std::sqrt(plan_.sum_sq_defocus_mm2 / static_cast<double>(lines_.size()))}};
   plan_diagnostic_.text = "oracle: Z trajectory planned from the exact surface";
   plan_reported_ = false;
+}
+
+std::optional<double> OracleDriver::beam_hit_mm(double camera_mm, double focal_mm) const {
+  const double ahead_mm = camera_mm + *options_.lookahead_mm;
+  const double tan_tilt = std::tan(options_.lookahead_tilt_deg * std::numbers::pi / 180.0);
+  if (tan_tilt == 0.0) return ahead_mm;
+  // Down the beam from the top of the sensor's range to its end; the first point at or under the
+  // surface is where the spot is.
+  const double top_mm = rig_.laser.standoff_mm - rig_.laser.range_start_mm;
+  const double bottom_mm = rig_.laser.range_start_mm + rig_.laser.range_mm - rig_.laser.standoff_mm;
+  for (double up_mm = top_mm; up_mm >= -bottom_mm; up_mm -= kBeamStepMm) {
+    const double x_mm = ahead_mm + up_mm * tan_tilt;
+    const double z_mm = focal_mm + up_mm;
+    if (scene_.height_mm(scene_.scan_start_x_mm + x_mm, scene_.track_y_mm) >= z_mm) return x_mm;
+  }
+  return std::nullopt;
+}
+
+ZPlan OracleDriver::receding_plan(const PlanStage& stage, const PlanParams& params) const {
+  PlanParams p = params;
+  // A height left behind stays available, as in the planned policies: over a horizon that ends
+  // on a step beyond reach, staying where it is can be the best plan.
+  p.start_height_always_allowed = true;
+  PlanStage st = stage;
+  std::vector<PlanLine> horizon;
+  double t_s = 0.0;  // when the next decision is made
+  std::size_t from = 0;
+  double seen_until_mm = -std::numeric_limits<double>::infinity();
+  ZPlan out;
+  while (true) {
+    while (from < lines_.size() && lines_[from].t_s < t_s) ++from;
+    if (from >= lines_.size()) break;
+    // The camera line is at the last line taken by t_s (the first one before the camera starts).
+    const double camera_mm = line_x_mm_[from > 0 ? from - 1 : 0];
+    if (const auto hit = beam_hit_mm(camera_mm, planned_focal_mm(out, stage, t_s))) {
+      seen_until_mm = std::max(seen_until_mm, *hit);
+    }
+    // Two lines scored per knot at most, as the planned policies score one per control tick with
+    // knots two ticks apart: the search is as fast as theirs, hundreds of times over a scan.
+    horizon.clear();
+    auto take = [&](std::size_t i, double surface_mm) {
+      const double t = lines_[i].t_s - t_s;
+      if (horizon.empty() || t >= horizon.back().t_s + 0.5 * p.knot_period_s - 1e-9) {
+        horizon.push_back({t, surface_mm});
+      }
+    };
+    std::size_t i = from;
+    for (; i < lines_.size() && line_x_mm_[i] <= seen_until_mm; ++i) take(i, lines_[i].surface_mm);
+    if (horizon.empty()) take(from, lines_[from].surface_mm);
+    const double seen_s = horizon.back().t_s;
+    const double last_mm = horizon.back().surface_mm;
+    for (; i < lines_.size() && lines_[i].t_s - t_s <= seen_s + kLookaheadTailS; ++i) {
+      take(i, last_mm);
+    }
+    p.max_move_s = std::clamp(horizon.back().t_s, p.knot_period_s, kLookaheadMaxMoveS);
+    const ZPlan plan = plan_z_trajectory(horizon, st, p);
+    if (plan.moves.empty() || plan.moves.front().start_s > p.first_move_s + 1e-9) {
+      t_s += p.knot_period_s;  // the next knot, with a knot's travel more in view
+      continue;
+    }
+    PlannedMove m = plan.moves.front();
+    const auto idx = static_cast<std::size_t>(m.setting - st.setting_min);
+    const MoveProfile move(std::abs(m.target_mm - st.z0_mm), st.speed_mm_s.at(idx), st.accel_mm_s2,
+                           st.decel_mm_s2);
+    m.start_s += t_s;
+    out.moves.push_back(m);
+    st.z0_mm = m.target_mm;
+    // The next decision, as early as lets its move start once this one is over.
+    t_s = std::max(t_s + p.knot_period_s,
+                   m.start_s + move.duration_s() + p.settle_margin_s - p.first_move_s);
+  }
+  for (const auto& line : lines_) {
+    const double d = std::abs(planned_focal_mm(out, stage, line.t_s) - line.surface_mm);
+    out.out_of_dof_lines += d > params.dof_mm ? 1 : 0;
+    out.sum_sq_defocus_mm2 += d * d;
+  }
+  return out;
 }
 
 void OracleDriver::make_commands(std::int64_t n0, double counts0, double z_focal_mm) {

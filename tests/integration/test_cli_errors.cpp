@@ -71,6 +71,14 @@ TEST_F(CliErrors, UnknownController) {
   expect_input_error("scan --no-cube --controller clairvoyant", "clairvoyant");
 }
 
+TEST_F(CliErrors, TheOraclesNeedTheSimulator) {
+  // Both read the twin's ground truth, which a real rig has not.
+  expect_input_error("rig --emulate scan --controller oracle", "simulator's ground truth");
+  expect_input_error("rig --emulate scan --controller oracle-lookahead", "oracle-lookahead");
+  // And the vibration rule is theirs, not a policy's.
+  expect_input_error("scan --no-cube --controller planned --no-vibration-artifacts", "oracles");
+}
+
 TEST_F(CliErrors, UnknownCommandAndOption) {
   auto r = test::run_linefocus("frobnicate", dir_.string());
   EXPECT_EQ(r.exit_code, 2);

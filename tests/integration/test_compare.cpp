@@ -96,6 +96,32 @@ TEST_F(Compare, SaysWhyAControllerIsAboveTheOracle) {
             std::string::npos);
 }
 
+TEST_F(Compare, TheLookaheadOracleIsRecordedWithTheLaserLeadAndRatedAgainstTheOracle) {
+  const std::string scene = std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml";
+  const auto r = test::run_linefocus("compare '" + scene +
+                                         "' --controllers oracle-lookahead,oracle --speeds high"
+                                         " --seeds 1 --no-vibration-artifacts --out c",
+                                     dir_.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const auto table = test::read_csv((dir_ / "c" / "compare.csv").string());
+  ASSERT_EQ(table.rows.size(), 2u);
+  const auto& lookahead =
+      table.rows[0].at("controller") == "oracle-lookahead" ? table.rows[0] : table.rows[1];
+  const auto& oracle = &lookahead == &table.rows[0] ? table.rows[1] : table.rows[0];
+  ASSERT_EQ(lookahead.at("controller"), "oracle-lookahead");
+  EXPECT_NEAR(
+      std::stod(lookahead.at("in_dof_track_vs_oracle")),
+      std::stod(lookahead.at("in_dof_track_mean")) / std::stod(oracle.at("in_dof_track_mean")),
+      1e-9);
+  // Its run says who drove Z and how far ahead it saw: the twin's laser offset (RIG.md).
+  const std::string config =
+      slurp(dir_ / "c" / "runs" / "lego-oracle-lookahead-high-1" / "config.yaml");
+  EXPECT_NE(config.find("driver: oracle-lookahead"), std::string::npos) << config;
+  EXPECT_NE(config.find("lookahead_mm: 13.65"), std::string::npos) << config;
+  EXPECT_NE(config.find("lookahead_tilt_deg: 15"), std::string::npos) << config;
+  EXPECT_NE(config.find("no_vibration_artifacts: true"), std::string::npos) << config;
+}
+
 TEST_F(Compare, RefusesBadUsageBeforeRunning) {
   const std::string scene = std::string(LF_SOURCE_DIR) + "/scenes/flat.yaml";
   struct Case {

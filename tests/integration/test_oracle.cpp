@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
+#include "lf/core/move_profile.h"
 #include "lf/core/scan_controller.h"
 #include "lf/runtime/session.h"
 #include "lf/sim/line_quality_probe.h"
@@ -179,6 +181,86 @@ TEST(Oracle, NoVibrationArtifactsHoldsAtEveryRipplePhase) {
   const OracleRun still = run_oracle(scene, quiet, 450, 90.0);
   EXPECT_EQ(still.metrics.artifact_lines, 0);
   EXPECT_EQ(still.metrics.in_dof_track, 1.0);
+}
+
+TEST(LookaheadOracle, SeeingTheWholeScanCrossesAStepAsTheOracleDoes) {
+  // The 9 mm block of CrossesAStepAtFullSpeedCentredOnIt, in view from the start (a lookahead
+  // longer than the scan): the focal plane crosses the 4 mm between the two DOF bands at the top
+  // speed V, out of focus over kScanMmS * 4 / V of scan, as the whole-scan oracle is.
+  const auto scene = scene_from(
+      "{generator: block, start_x_mm: 20, length_mm: 40, width_mm: 60, height_mm: 9}", 45);
+  const OracleRun full = run_oracle(scene);
+  const OracleRun seeing = run_oracle(scene, sim::lookahead_oracle_options(100.0, 0.0));
+  ASSERT_EQ(seeing.result.final_state, ControllerState::kDone) << seeing.result.end_reason;
+  const double v_mm_s = speed_mm_s(sim::RigConfig::default_z_stage(), 1000);
+  const double pitch_mm = kScanMmS * 0.030;
+  EXPECT_NEAR(seeing.last_out_mm - seeing.first_out_mm + pitch_mm, kScanMmS * 4.0 / v_mm_s, 0.2);
+  EXPECT_NEAR(static_cast<double>(seeing.out_of_dof), static_cast<double>(full.out_of_dof), 3.0);
+  // Centred on the edge to within its knot period (0.2 s) and a line.
+  EXPECT_NEAR(0.5 * (seeing.first_out_mm + seeing.last_out_mm), 20.0, kScanMmS * 0.23);
+}
+
+TEST(LookaheadOracle, CannotLeaveForAStepBeforeItComesIntoView) {
+  // The same block seen only 1 mm ahead. Z can start up once the camera line is 1 mm before the
+  // edge (at the first knot after, 0.2 s apart) and the command latency later; the top is in the
+  // depth of field once the focal plane has risen 9 - 2.5 mm, which from rest at the top speed
+  // takes T (the closed-form move, tested against the stage model). So the top is out of focus
+  // from the edge to between kScanMmS * (latency + T) - 1 mm and 0.2 s of scan after it, and
+  // the table stays in focus: rising 2.5 mm takes longer than the 0.47 s to the edge.
+  const auto scene = scene_from(
+      "{generator: block, start_x_mm: 20, length_mm: 40, width_mm: 60, height_mm: 9}", 45);
+  const double lookahead_mm = 1.0;
+  const OracleRun run = run_oracle(scene, sim::lookahead_oracle_options(lookahead_mm, 0.0));
+  ASSERT_EQ(run.result.final_state, ControllerState::kDone) << run.result.end_reason;
+  const sim::StageParams z = sim::RigConfig::default_z_stage();
+  const MoveProfile fastest(100.0, speed_mm_s(z, 1000), z.accel_mm_s2, z.decel_mm_s2);
+  double rise_s = 0.0;
+  while (fastest.position_mm(rise_s) < 9.0 - 2.5) rise_s += 1e-4;
+  const double latency_s = sim::RigConfig{}.timing.command_latency_s;
+  const double pitch_mm = kScanMmS * 0.030;
+  const double earliest_mm = 20.0 - lookahead_mm + kScanMmS * (latency_s + rise_s);
+  std::printf("1 mm ahead: out of focus from %.3f to %.3f mm, top in focus from %.3f mm at best\n",
+              run.first_out_mm, run.last_out_mm, earliest_mm);
+  EXPECT_GE(run.first_out_mm, 20.0 - pitch_mm);
+  EXPECT_GE(run.last_out_mm, earliest_mm - 2.0 * pitch_mm);
+  EXPECT_LE(run.last_out_mm, earliest_mm + kScanMmS * 0.2 + 2.0 * pitch_mm);
+  // Worse than knowing the step from the start, by at least the difference of the two stretches:
+  // what the short lead costs.
+  const double full_stretch_mm = kScanMmS * 4.0 / speed_mm_s(z, 1000);
+  EXPECT_GE(static_cast<double>(run.out_of_dof),
+            static_cast<double>(run_oracle(scene).out_of_dof) +
+                (earliest_mm - 20.0 - full_stretch_mm) / pitch_mm - 2.0);
+}
+
+TEST(LookaheadOracle, ItsTiltedBeamSeesALowerSideLater) {
+  // The scan starts on a 9 mm block that ends at x = 20, seen 4 mm ahead at the focal plane's
+  // height. Straight down, the floor past the edge is in view from the camera line at 16 mm, in
+  // time for the crossing centred on the edge that the whole-scan oracle makes. Tilted 15 deg
+  // back towards the camera, the beam meets the block's face until it clears the edge 9 mm
+  // lower, from 20 - 4 + 9 tan(15 deg) = 18.41 mm on: then Z starts down (within a knot and the
+  // latency) and the floor is in focus once the focal plane has dropped 9 - 2.5 mm, which takes
+  // T from rest at the top speed, so at kScanMmS * T past 18.41 mm.
+  const auto scene = scene_from(
+      "{generator: block, start_x_mm: -25, length_mm: 45, width_mm: 60, height_mm: 9}", 45);
+  const double lookahead_mm = 4.0;
+  const OracleRun straight = run_oracle(scene, sim::lookahead_oracle_options(lookahead_mm, 0.0));
+  const OracleRun tilted = run_oracle(scene, sim::lookahead_oracle_options(lookahead_mm, 15.0));
+  const OracleRun full = run_oracle(scene);
+  ASSERT_EQ(tilted.result.final_state, ControllerState::kDone) << tilted.result.end_reason;
+  const sim::StageParams z = sim::RigConfig::default_z_stage();
+  const MoveProfile fastest(100.0, speed_mm_s(z, 1000), z.accel_mm_s2, z.decel_mm_s2);
+  double drop_s = 0.0;
+  while (fastest.position_mm(drop_s) < 9.0 - 2.5) drop_s += 1e-4;
+  const double pitch_mm = kScanMmS * 0.030;
+  const double clear_mm = 20.0 - lookahead_mm + 9.0 * std::tan(15.0 * std::numbers::pi / 180.0);
+  const double earliest_mm = clear_mm + kScanMmS * drop_s;
+  std::printf(
+      "drop seen 4 mm ahead: out to %.3f mm straight, %.3f mm tilted (at best %.3f mm), "
+      "%.3f mm knowing all\n",
+      straight.last_out_mm, tilted.last_out_mm, earliest_mm, full.last_out_mm);
+  EXPECT_NEAR(straight.last_out_mm, full.last_out_mm, kScanMmS * 0.2 + pitch_mm);
+  EXPECT_GE(tilted.last_out_mm, earliest_mm - 2.0 * pitch_mm);
+  EXPECT_LE(tilted.last_out_mm, earliest_mm + kScanMmS * (0.2 + 0.005) + 2.0 * pitch_mm);
 }
 
 TEST(Oracle, IsAtLeastAsGoodAsTheThesisControllerOnLego) {

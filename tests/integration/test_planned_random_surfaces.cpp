@@ -26,6 +26,8 @@ namespace {
 
 constexpr int kSurfaces = 50;
 constexpr double kScanMm = 50.0;
+// The in-DOF fraction planned is measured against, as a share of the oracle's.
+constexpr double kTargetRatio = 0.99;
 
 // A profile along the scan: flat where the pre-run calibrates (the laser 13.65 mm ahead of the
 // start), then random segments: slopes up to 17 deg (the arm's), bumps and dents up to 3 mm,
@@ -78,7 +80,8 @@ sim::Scene scene_of(std::uint64_t seed) {
 }
 
 sim::RunMetrics oracle_run(const sim::Scene& scene, ControllerConfig controller,
-                           const sim::RigConfig& rig, const sim::SimParams& params) {
+                           const sim::RigConfig& rig, const sim::SimParams& params,
+                           sim::OracleOptions options = {}) {
   controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
   ScanController c(controller);
   Session session(c, nullptr);
@@ -87,7 +90,6 @@ sim::RunMetrics oracle_run(const sim::Scene& scene, ControllerConfig controller,
     void on_line(const sim::LineRecord& r, std::span<const std::uint16_t>) override { acc.add(r); }
   } sink;
   sim::LineQualityProbe probe(scene, rig.camera, false, params.seed, &sink);
-  sim::OracleOptions options;
   options.no_vibration_artifacts = true;
   sim::OracleDriver oracle(scene, rig, params, controller.scan_length_mm, options);
   sim::SimHarness harness(scene, rig, params);
@@ -104,6 +106,10 @@ double median(std::vector<double> v) {
 TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
   std::vector<double> ratio, over_thesis, rms_excess;
   int jitter_where_oracle_has_none = 0, below_thesis = 0, below_thesis_still = 0;
+  // Where planned falls short, how a controller would do that sensed perfectly, but only where
+  // the laser's beam has met the surface (the lookahead oracle): short of the oracle too, what the
+  // laser can show decides.
+  int short_of_target = 0, lead_limited = 0;
   std::printf(
       "seed speed  in-DOF thesis planned oracle  ratio   RMS planned oracle  jitter t/p/o\n");
   for (int seed = 1; seed <= kSurfaces; ++seed) {
@@ -133,24 +139,39 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
                 static_cast<long long>(thesis.artifact_lines),
                 static_cast<long long>(planned.artifact_lines),
                 static_cast<long long>(oracle.artifact_lines));
+    if (ratio.back() < kTargetRatio) {
+      ++short_of_target;
+      const sim::RunMetrics seeing =
+          oracle_run(scene, controller, rig, params,
+                     sim::lookahead_oracle_options(rig.laser.offset_mm, rig.laser.tilt_deg));
+      const double seeing_ratio = seeing.in_dof_track / oracle.in_dof_track;
+      lead_limited += seeing_ratio < kTargetRatio;
+      std::printf("     below %.2f: the oracle seeing what the beam meets gets %.3f (%.3f of it)\n",
+                  kTargetRatio, seeing.in_dof_track, seeing_ratio);
+    }
   }
   const double worst = *std::min_element(ratio.begin(), ratio.end());
-  std::printf("in-DOF planned / oracle: worst %.3f, median %.3f; planned below thesis on %d of %d"
-              " (%d where the thesis method does not shake the camera);"
-              " planned - thesis worst %+.3f; RMS planned - oracle median %+.3f mm, worst %+.3f mm;"
-              " jitter where the oracle has none: %d\n",
-              worst, median(ratio), below_thesis, kSurfaces, below_thesis_still,
-              *std::min_element(over_thesis.begin(), over_thesis.end()), median(rms_excess),
-              *std::max_element(rms_excess.begin(), rms_excess.end()), jitter_where_oracle_has_none);
+  std::printf(
+      "in-DOF planned / oracle: worst %.3f, median %.3f; planned below thesis on %d of %d"
+      " (%d where the thesis method does not shake the camera);"
+      " planned - thesis worst %+.3f; RMS planned - oracle median %+.3f mm, worst %+.3f mm;"
+      " jitter where the oracle has none: %d; below %.2f on %d, of which %d where the"
+      " lookahead oracle is too\n",
+      worst, median(ratio), below_thesis, kSurfaces, below_thesis_still,
+      *std::min_element(over_thesis.begin(), over_thesis.end()), median(rms_excess),
+      *std::max_element(rms_excess.begin(), rms_excess.end()), jitter_where_oracle_has_none,
+      kTargetRatio, short_of_target, lead_limited);
   RecordProperty("worst_ratio", std::to_string(worst));
   RecordProperty("median_ratio", std::to_string(median(ratio)));
+  RecordProperty("short_of_target", short_of_target);
+  RecordProperty("lead_limited", lead_limited);
   // A guard on what the policy achieves today, below the target it is measured against (0.99 for
-  // the worst too): the median within 1 % of the physical limit, the worst within 3 % (seed 4 at
-  // high speed, 0.974 against the oracle's 0.998, and seed 2, a drop and a step close together,
-  // 0.830 against 0.849: the oracle sees the whole scan where the laser sees 13.65 mm ahead, less
-  // on the way down; seed 7 at normal speed, 0.937 against 0.957), and never shaking the camera
-  // where the limit does not.
-  EXPECT_GE(median(ratio), 0.99);
+  // the worst too): the median within 1 % of the physical limit, the worst within 3 %, and never
+  // shaking the camera where the limit does not. The worst: seed 4 at high speed, 0.974 against
+  // the oracle's 0.998, where seeing perfectly what the laser's beam meets gives 0.991 of it (the
+  // shortfall is the policy's); seed 2, a drop and a step close together, 0.830 against 0.849,
+  // where it gives 0.943 (the lead's); seed 7 at normal speed, 0.937 against 0.957 and 0.993.
+  EXPECT_GE(median(ratio), kTargetRatio);
   EXPECT_GE(worst, 0.97);
   EXPECT_EQ(jitter_where_oracle_has_none, 0);
 }

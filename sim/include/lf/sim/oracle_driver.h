@@ -2,7 +2,9 @@
 // The oracle ("--controller oracle"): the physical limit of refocusing, which defines 100 % in a
 // comparison. Sim only, because it reads ground truth, and not a controller policy for the same
 // reason: the harness runs the `none` controller (same pre-run, X motion and camera lines as every
-// other run) and lets this driver command the Z stage during the scan.
+// other run) and lets this driver command the Z stage during the scan. With a lookahead
+// ("--controller oracle-lookahead", OracleOptions::lookahead_mm) it is the limit of a controller
+// that senses the surface perfectly but only as far ahead as its laser leads the camera.
 //
 // When the camera starts it predicts every line's time and position by running a copy of the X
 // stage with the harness's step, reads the exact surface height under each line's track pixel,
@@ -11,6 +13,7 @@
 // physical limit). The commands then go through the harness like a controller's: command
 // latency, the stage's acceleration, deceleration and speed-setting limits all apply.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lf/core/z_trajectory_planner.h"
@@ -30,7 +33,25 @@ struct OracleOptions {
   bool no_vibration_artifacts = false;
   double knot_period_s = 0.1;
   double z_step_mm = 0.05;
+  /// Unset: the oracle knows the whole surface from the start. Set (`oracle-lookahead`): it knows
+  /// the exact surface only up to this far ahead of the camera line, as a controller whose laser
+  /// leads by this much would with perfect sensing; it plans over what it knows (the last height
+  /// held beyond, as the planned policies do), starts the plan's first move when it is due, and
+  /// plans again when that move is over or new surface comes into view. Against the full oracle
+  /// it measures what the lead costs; against `planned`, what the sensing and the map cost.
+  std::optional<double> lookahead_mm;
+  /// The beam's tilt from vertical, leaning back towards the camera as it goes down (the twin's
+  /// laser, laser_model.h): the surface is known where the beam has met it, lookahead_mm ahead of
+  /// the camera line at the focal plane's height and tan(tilt) mm nearer per mm below it. 0: the
+  /// surface is known lookahead_mm ahead whatever its height.
+  double lookahead_tilt_deg = 0.0;
 };
+
+/// The lookahead oracle's options: it knows lookahead_mm ahead, and plans on the planned
+/// policies' grid (knots two 0.1 s control ticks apart, rest heights every 0.1 mm,
+/// planned_refocus_tuning.h), since it plans hundreds of times over a scan and only the
+/// information should differ from theirs.
+OracleOptions lookahead_oracle_options(double lookahead_mm, double tilt_deg);
 
 class OracleDriver final : public ZDriver {
  public:
@@ -66,6 +87,12 @@ class OracleDriver final : public ZDriver {
   };
   std::int64_t step_of(double t_s) const;
   double scan_x_at(std::int64_t step) const;
+  /// The lookahead oracle's plan: the moves it starts, each planned over the surface in view then.
+  ZPlan receding_plan(const PlanStage& stage, const PlanParams& params) const;
+  /// Scan position where the lookahead oracle's beam meets the surface with the camera line at
+  /// camera_mm and the focal plane at focal_mm; nullopt if it meets none within the sensor's
+  /// range.
+  std::optional<double> beam_hit_mm(double camera_mm, double focal_mm) const;
   void make_commands(std::int64_t n0, double counts0, double z_focal_mm);
   Replay replay(StageModel z, double z_focal_mm) const;
 
