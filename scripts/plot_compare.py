@@ -22,7 +22,8 @@ import plot_run  # noqa: E402
 from plot_run import plt, np  # noqa: E402
 
 COLOURS = {"none": "tab:gray", "thesis": "tab:blue", "thesis-compat": "tab:orange",
-           "oracle": "tab:green"}
+           "planned": "tab:red", "pause-and-adjust": "tab:purple",
+           "oracle-lookahead": "tab:olive", "oracle": "tab:green"}
 
 
 def read_table(path):
