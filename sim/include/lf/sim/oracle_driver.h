@@ -4,7 +4,7 @@
 // reason: the harness runs the `none` controller (same pre-run, X motion and camera lines as every
 // other run) and lets this driver command the Z stage during the scan. With a lookahead
 // ("--controller oracle-lookahead", OracleOptions::lookahead_mm) it is the limit of a controller
-// that senses the surface perfectly but only as far ahead as its laser leads the camera.
+// that senses the surface perfectly, but only where its laser's beam has met it.
 //
 // When the camera starts it predicts every line's time and position by running a copy of the X
 // stage with the harness's step, reads the exact surface height under each line's track pixel,
@@ -37,8 +37,9 @@ struct OracleOptions {
   /// the exact surface only up to this far ahead of the camera line, as a controller whose laser
   /// leads by this much would with perfect sensing; it plans over what it knows (the last height
   /// held beyond, as the planned policies do), starts the plan's first move when it is due, and
-  /// plans again when that move is over or new surface comes into view. Against the full oracle
-  /// it measures what the lead costs; against `planned`, what the sensing and the map cost.
+  /// plans again when that move is over, or at the next knot while no move is due. Against the
+  /// full oracle it measures what the lead costs; against `planned`, what the sensing and the map
+  /// cost.
   std::optional<double> lookahead_mm;
   /// The beam's tilt from vertical, leaning back towards the camera as it goes down (the twin's
   /// laser, laser_model.h): the surface is known where the beam has met it, lookahead_mm ahead of
