@@ -36,14 +36,14 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
     cfg.calibration_status = calibration->status;
   }
 
+  std::optional<sim::OracleOptions> oracle_opts;
+  if (oracle) oracle_opts = oracle_options(cfg, job.controller, no_vibration_artifacts);
+
   RunFolder folder(folder_path);
   {
     std::ofstream c(folder.file("config.yaml"));
     c << resolved_config_yaml(cfg);
-    if (oracle) {
-      c << oracle_config_yaml(job.controller,
-                              oracle_options(cfg, job.controller, no_vibration_artifacts));
-    }
+    if (oracle) c << oracle_config_yaml(job.controller, *oracle_opts);
     if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
   }
   EventLogWriter events(folder.file("events.jsonl").string());
@@ -55,8 +55,7 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   sim::SimHarness harness(scene, cfg.rig, cfg.sim);
   std::optional<sim::OracleDriver> driver;
   if (oracle) {
-    driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
-                   oracle_options(cfg, job.controller, no_vibration_artifacts));
+    driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm, *oracle_opts);
     harness.set_z_driver(&*driver);
   }
   const sim::RunResult result =
