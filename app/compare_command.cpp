@@ -27,8 +27,6 @@ namespace lf::app {
 namespace {
 
 const std::vector<std::string> kControllers{"none", "thesis", "thesis-compat", "oracle"};
-const std::vector<std::string> kKnownControllers{
-    "none", "thesis", "thesis-compat", "planned", "pause-and-adjust", "oracle", "oracle-lookahead"};
 const std::vector<std::string> kSpeeds{"normal", "high"};
 
 struct CompareOptions {
@@ -80,7 +78,7 @@ CompareOptions parse(const std::vector<std::string>& args) {
     if (a == "--help" || a == "-h") {
       o.help = true;
     } else if (a == "--controllers") {
-      o.controllers = split_list(a, need_value(args, i), kKnownControllers);
+      o.controllers = split_list(a, need_value(args, i), simulated_controllers());
     } else if (a == "--speeds") {
       o.speeds = split_list(a, need_value(args, i), kSpeeds);
     } else if (a == "--seeds") {

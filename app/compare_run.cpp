@@ -25,7 +25,7 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   const bool oracle = is_oracle(job.controller);
   RunConfig cfg;
   cfg.scene_path = scene_path;
-  cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(job.controller);
+  cfg.controller.policy = simulated_controller_policy(job.controller);
   apply_speed_preset(cfg, job.speed);
   cfg.controller.scan_length_mm = scene.scan_length_mm;
   cfg.sim.seed = job.seed;

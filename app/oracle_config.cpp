@@ -1,11 +1,35 @@
 #include "oracle_config.h"
 
+#include <algorithm>
+
+#include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
 
 namespace lf::app {
 
 bool is_oracle(const std::string& controller) {
   return controller == "oracle" || controller == "oracle-lookahead";
+}
+
+const std::vector<std::string>& simulated_controllers() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (auto p : all_focus_policies()) v.emplace_back(to_string(p));
+    v.insert(v.end(), {"oracle", "oracle-lookahead"});
+    return v;
+  }();
+  return names;
+}
+
+FocusPolicy simulated_controller_policy(const std::string& controller) {
+  if (is_oracle(controller)) return FocusPolicy::kNone;
+  const auto& names = simulated_controllers();
+  if (std::find(names.begin(), names.end(), controller) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("unknown controller '" + controller + "' (known: " + known + ")");
+  }
+  return parse_focus_policy(controller);
 }
 
 sim::OracleOptions oracle_options(const RunConfig& cfg, const std::string& controller,

@@ -2,6 +2,7 @@
 // How a run's configuration selects and records the oracles (`--controller oracle` and
 // `--controller oracle-lookahead`, lf/sim/oracle_driver.h).
 #include <string>
+#include <vector>
 
 #include "lf/sim/oracle_driver.h"
 #include "run_config.h"
@@ -12,6 +13,13 @@ namespace lf::app {
 /// drives Z. `oracle` knows the whole surface; `oracle-lookahead` only where the twin's tilted
 /// laser beam has met it (rig.laser.offset_mm, tilt_deg), and plans as it comes into view.
 bool is_oracle(const std::string& controller);
+
+/// What a simulated run can be driven by: every controller policy, then the oracles.
+const std::vector<std::string>& simulated_controllers();
+
+/// The controller policy a simulated run uses: `none` for the oracles. Throws lf::InputError
+/// naming every simulated controller for an unknown name.
+FocusPolicy simulated_controller_policy(const std::string& controller);
 
 /// The oracle's limits for a run: the controller's speed-setting range, the vibration rule when
 /// no_vibration_artifacts, and for oracle-lookahead the laser's lead.

@@ -157,7 +157,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   // Validate everything before any file is written. The oracle is not a controller policy: the
   // controller runs `none` and the oracle drives Z (lf/sim/oracle_driver.h).
   const bool oracle = is_oracle(opt.run.controller);
-  cfg.controller.policy = oracle ? FocusPolicy::kNone : parse_focus_policy(opt.run.controller);
+  cfg.controller.policy = simulated_controller_policy(opt.run.controller);
   if (opt.no_vibration_artifacts && !oracle) {
     throw InputError("--no-vibration-artifacts applies to the oracles only");
   }

@@ -86,7 +86,9 @@ RunMetrics MetricsAccumulator::result(std::span<const Diagnostic> diagnostics,
     if (d.name == "pause") pause_s += d.value("duration_s").value_or(0.0);
   }
   RunMetrics m = result(adjustments, max_z_speed_mm_s);
-  m.pause_time_s = pause_s;
+  // Nanoseconds are far below the twin's time step: rounding there drops the float sum's last
+  // digit, which would otherwise print (11.600000000000001 for pauses of 11.6 s in all).
+  m.pause_time_s = std::round(pause_s * 1e9) / 1e9;
   return m;
 }
 

@@ -79,6 +79,12 @@ TEST_F(CliErrors, TheOraclesNeedTheSimulator) {
   expect_input_error("scan --no-cube --controller planned --no-vibration-artifacts", "oracles");
 }
 
+TEST_F(CliErrors, AnUnknownControllerListsEveryOneTheSimulatorRuns) {
+  // The oracles are not controller policies, but a scan runs them all the same.
+  expect_input_error("scan --no-cube --controller plannned", "plannned");
+  expect_input_error("scan --no-cube --controller plannned", "pause-and-adjust, oracle, oracle-");
+}
+
 TEST_F(CliErrors, UnknownCommandAndOption) {
   auto r = test::run_linefocus("frobnicate", dir_.string());
   EXPECT_EQ(r.exit_code, 2);

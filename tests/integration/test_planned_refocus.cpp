@@ -58,7 +58,7 @@ TEST(PlannedRefocus, PauseAndAdjustStopsXAtTheLegoStepsAndMarksTheLines) {
     EXPECT_GT(*d.value("duration_s"), 0.0);
   }
   EXPECT_GE(pauses, 2);  // at least the step up to 18 mm and the drop
-  EXPECT_DOUBLE_EQ(paused.metrics.pause_time_s, pause_s);
+  EXPECT_NEAR(paused.metrics.pause_time_s, pause_s, 1e-9);
   // Every line over ground already scanned (X standing, backing up) is marked and left out of
   // the figures.
   std::int64_t marked = 0;

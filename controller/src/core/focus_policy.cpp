@@ -15,12 +15,16 @@ std::string_view to_string(FocusPolicy policy) {
   return "none";
 }
 
+std::span<const FocusPolicy> all_focus_policies() {
+  static constexpr FocusPolicy kAll[] = {FocusPolicy::kNone, FocusPolicy::kThesis,
+                                         FocusPolicy::kThesisCompat, FocusPolicy::kPlanned,
+                                         FocusPolicy::kPauseAndAdjust};
+  return kAll;
+}
+
 FocusPolicy parse_focus_policy(std::string_view name) {
-  constexpr FocusPolicy kAll[] = {FocusPolicy::kNone, FocusPolicy::kThesis,
-                                  FocusPolicy::kThesisCompat, FocusPolicy::kPlanned,
-                                  FocusPolicy::kPauseAndAdjust};
   std::string known;
-  for (auto p : kAll) {
+  for (auto p : all_focus_policies()) {
     if (to_string(p) == name) return p;
     known += (known.empty() ? "" : ", ") + std::string(to_string(p));
   }

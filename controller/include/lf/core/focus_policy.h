@@ -1,4 +1,5 @@
 #pragma once
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -13,6 +14,8 @@ enum class FocusPolicy {
   kPauseAndAdjust,  ///< planned, and stops X before a change Z cannot follow while scanning
 };
 
+/// Every policy, in the order help texts and error messages list them.
+std::span<const FocusPolicy> all_focus_policies();
 std::string_view to_string(FocusPolicy policy);
 /// Throws lf::InputError naming the known policies for an unknown name.
 FocusPolicy parse_focus_policy(std::string_view name);
