@@ -110,5 +110,30 @@ TEST(VibrationLimitedPlan, APlanWithinTheLimitIsKeptAsItIs) {
   EXPECT_EQ(params.knot_period_s, 0.2);
 }
 
+TEST(VibrationLimitedPlan, AHorizonShorterThanTheCoarserKnotsIsStillPlanned) {
+  // Up to a pause planned 0.3 s ahead, with the camera still ringing from a long full-step move
+  // (20 mm at 5.83 mm/s, just over): every rule is tried, the last on knots 0.8 s apart, longer
+  // than the horizon the policy caps its moves at.
+  const PlanStage st = thesis_stage();
+  VibrationForecast forecast(VibrationParams{}, kGsdMm);
+  const MoveProfile ringing(20.0, st.speed_mm_s.back(), st.accel_mm_s2, st.decel_mm_s2);
+  forecast.add_move({-ringing.duration_s(), -1.0, ringing, true});
+  const std::vector<PlanLine> lines{{0.0, 0.0}, {0.1, -0.5}, {0.2, -1.0}, {0.3, -1.5}};
+  PlanParams params = planned_params();
+  params.max_move_s = 0.3;
+  const ZPlan plan = plan_z_trajectory(lines, st, params);
+  ASSERT_GT(forecast_px(forecast, plan, st, lines.back().t_s), 0.5);
+  const ZPlan kept =
+      keep_within_vibration_limit(plan, lines, st, params, forecast, 0.0, {0.5, kMicrostepMax, 3});
+  EXPECT_EQ(params.vibration_free_move_mm, 0.0);
+  EXPECT_EQ(params.knot_period_s, 0.8);
+  EXPECT_GE(params.max_move_s, params.knot_period_s);
+  // The strictest plan: microstep moves only, none before the command latency.
+  for (const auto& m : kept.moves) {
+    EXPECT_LE(m.setting, kMicrostepMax);
+    EXPECT_GE(m.start_s, params.first_move_s);
+  }
+}
+
 }  // namespace
 }  // namespace lf

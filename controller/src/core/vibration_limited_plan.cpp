@@ -1,5 +1,6 @@
 #include "lf/core/vibration_limited_plan.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lf/core/move_profile.h"
@@ -36,6 +37,8 @@ ZPlan keep_within_vibration_limit(ZPlan plan, std::span<const PlanLine> lines,
       params.vibration_free_move_mm = 0.0;
     } else {
       params.knot_period_s *= 2.0;
+      // A move lasts at least a knot on the coarser grid.
+      params.max_move_s = std::max(params.max_move_s, params.knot_period_s);
     }
     plan = plan_z_trajectory(lines, stage, params);
   }
