@@ -75,8 +75,14 @@ double plane_height_mm(const PlaneGenerator& g, double x_mm, double) {
 }
 
 double block_height_mm(const BlockGenerator& g, double x_mm, double y_mm) {
-  const bool inside = x_mm >= g.start_x_mm && x_mm < g.start_x_mm + g.length_mm &&
-                      std::abs(y_mm - g.center_y_mm) < 0.5 * g.width_mm;
+  // Closed on every side, to a rounding error of the grid's coordinates: the bilinear height
+  // field ramps a wall down over the pixel outside its last sample, so samples on both ends keep
+  // the top as long and wide as given (a half-open range made it a pixel shorter, which the
+  // calibrations, measuring the top's ends, read as a 0.2 % shorter block at 0.1 mm per pixel).
+  constexpr double kOnGridMm = 1e-6;
+  const bool inside = x_mm >= g.start_x_mm - kOnGridMm &&
+                      x_mm <= g.start_x_mm + g.length_mm + kOnGridMm &&
+                      std::abs(y_mm - g.center_y_mm) <= 0.5 * g.width_mm + kOnGridMm;
   return inside ? g.height_mm : 0.0;
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "run_cli.h"
 
@@ -55,7 +56,10 @@ TEST(CalibrateCli, AllWritesTheFileAScanLoadsRecordsAndReplays) {
   const std::string config = slurp(dir / "run" / "config.yaml");
   EXPECT_TRUE(has(config, "calibration_file: " + file)) << config;
   EXPECT_TRUE(has(config, "calibration_status: loaded"));
-  EXPECT_TRUE(has(config, "laser_tilt_deg: 15.")) << "the calibrated tilt is recorded";
+  // The calibrated tilt is recorded: the twin's 15 deg to within CalibrationOnTwin's 0.3 deg.
+  const auto tilt_at = config.find("laser_tilt_deg: ");
+  ASSERT_NE(tilt_at, std::string::npos) << config;
+  EXPECT_NEAR(std::stod(config.substr(tilt_at + 16)), 15.0, 0.3) << config;
   // The twin's Z: 1561 counts per mm (RIG.md), found to within 0.5 %.
   EXPECT_TRUE(has(config, "z_counts_per_mm: 156")) << config;
   EXPECT_TRUE(has(config, "setting_1000_counts_per_s: 9108."));

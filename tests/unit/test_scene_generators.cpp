@@ -36,7 +36,11 @@ TEST(SceneGenerators, BlockInsideAndOutside) {
   EXPECT_EQ(block_height_mm(g, 9.9, 0.0), 0.0);
   EXPECT_EQ(block_height_mm(g, 10.0, 0.0), 12.0);
   EXPECT_EQ(block_height_mm(g, 59.9, 14.9), 12.0);
-  EXPECT_EQ(block_height_mm(g, 60.0, 0.0), 0.0);
+  // Both ends and sides are the top's, so that on a height grid the top spans all of it (a grid
+  // sample's coordinate may be a rounding error past the end).
+  EXPECT_EQ(block_height_mm(g, 60.0, 0.0), 12.0);
+  EXPECT_EQ(block_height_mm(g, 60.0 + 1e-9, 15.0), 12.0);
+  EXPECT_EQ(block_height_mm(g, 60.1, 0.0), 0.0);
   EXPECT_EQ(block_height_mm(g, 30.0, 15.1), 0.0);
 }
 

@@ -34,7 +34,8 @@ struct PlaneGenerator {
 };
 
 /// `block`: a flat-topped rectangular block on the table, x in [start_x_mm, start_x_mm +
-/// length_mm), |y - center_y_mm| < width_mm / 2, with vertical sides.
+/// length_mm], |y - center_y_mm| <= width_mm / 2, with vertical sides (on the height grid: the
+/// top spans exactly that, and the sides fall to the table over the pixel outside it).
 struct BlockGenerator {
   double start_x_mm = 0.0;
   double length_mm = 50.0;
