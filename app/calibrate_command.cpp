@@ -135,9 +135,18 @@ void calibrate_x(CalibrationRun& s) {
       e.counts_per_mm,
       s.provenance("block of " + fmt("%g", s.length_mm) + " mm swept both ways at setting " +
                    std::to_string(c.sweep_speed_setting) + ", ends located to sub-sample" +
+                   (e.reflectance_ratio
+                        ? ", the shadowed one with a top/table reflectance ratio of " +
+                              fmt("%.2f", *e.reflectance_ratio) + " fitted"
+                        : ", the shadowed one half-way up its step") +
                    (e.lit_wall_hidden ? " (far wall hidden: coarser)" : ""))};
   print_value("X counts/mm  ", e.counts_per_mm, "counts/mm", "%.3f", s.truth.x_counts_per_mm,
               "%+.3f", true);
+  std::cout << (e.reflectance_ratio
+                    ? "    shadowed end placed for a top/table reflectance ratio of " +
+                          fmt("%.2f", *e.reflectance_ratio) + "\n"
+                    : std::string("    shadowed end placed half-way up its step (top and table "
+                                  "taken to reflect alike)\n"));
 }
 
 void calibrate_laser_offset(CalibrationRun& s) {

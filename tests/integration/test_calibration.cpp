@@ -100,6 +100,11 @@ TEST(CalibrationOnTwin, DefaultRig) {
   EXPECT_GT(c.x.counts_per_mm.uncertainty, 0.0);
   EXPECT_GT(c.offset.offset_mm.uncertainty, 0.0);
   EXPECT_GT(c.tilt.tilt_deg.uncertainty, 0.0);
+  // The stated uncertainties hold: the wood gauge block reflects more than the table, which put
+  // the end in the beam's shadow half-way up its step 0.16 mm off (X counts/mm 0.3 %, some five
+  // times its uncertainty then), and the laser offset, measured with it, inherited that.
+  EXPECT_NEAR(c.x.counts_per_mm.value, truth.x_counts_per_mm, 3 * c.x.counts_per_mm.uncertainty);
+  EXPECT_NEAR(c.offset.offset_mm.value, truth.laser_offset_mm, 3 * c.offset.offset_mm.uncertainty);
 }
 
 TEST(CalibrationOnTwin, ZModelPredictsMoveDurationsWithinThreePercent) {

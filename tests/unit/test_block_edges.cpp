@@ -3,6 +3,9 @@
 // from an edge crossed both ways.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "lf/core/block_edges.h"
 #include "lf/core/calibration_error.h"
 #include "synthetic_sweep.h"
@@ -40,6 +43,61 @@ TEST(BlockEdges, ShadowedAndLitEndsOfANoiseFreeSweep) {
   EXPECT_NEAR(edges[0].far_mm, kTable, 1e-9);
   // The wall's ramp: (170 - 157.6) mm over 2000 counts, falling towards lower counts.
   EXPECT_NEAR(edges[1].ramp_mm_per_count, -12.4 / 2000, 1e-6);
+}
+
+// The shadowed end of a top that returns rho times the table's light: a Gaussian spot of sigma
+// (counts) with a share a on the top reads the top's fraction rho a / (rho a + 1 - a) of the
+// step (the centroid of the light returned).
+std::function<double(double)> bright_top_profile(double rho, double sigma_counts) {
+  return [=](double x) {
+    if (x < kLit) return kTable;  // the lit end stays far from this end's readings
+    const double a = 0.5 * std::erfc((x - kShadowed) / (sigma_counts * std::sqrt(2.0)));
+    const double f = rho * a / (rho * a + 1.0 - a);
+    return kTable + f * (kTop - kTable);
+  };
+}
+
+TEST(BlockEdges, AShadowedEndOfABrighterTopIsPlacedByItsReflectance) {
+  const double rho = 1.6, sigma = 350;  // wood on the grey table; the spot at 631 counts/mm
+  test::SweepSpec s = forward_spec();
+  s.reading_mm = bright_top_profile(rho, sigma);
+  s.duration_s = 6.0;  // the shadowed end only
+  const Sweep sweep = test::make_sweep(s);
+  const auto half_way = locate_edges(sweep, 5.0);
+  const auto fitted = locate_edges(sweep, 5.0, ShadowedEdge::kReflectanceFitted);
+  ASSERT_EQ(half_way.size(), 1u);
+  ASSERT_EQ(fitted.size(), 1u);
+  ASSERT_EQ(fitted[0].kind, EdgeKind::kShadowed);
+  // Half the step is read where a = 1 / (1 + rho): Phi^-1(1 / 2.6) = -0.2934 sigma on the top's
+  // side of the edge, i.e. 103 counts past it towards the table (the line half-way finds it
+  // with, through 20-80 % of a curved climb, a few counts off).
+  EXPECT_NEAR(half_way[0].x_counts.value, kShadowed + 0.2934 * sigma, 5.0);
+  EXPECT_FALSE(half_way[0].reflectance_fitted);
+  EXPECT_TRUE(fitted[0].reflectance_fitted);
+  EXPECT_NEAR(fitted[0].x_counts.value, kShadowed, 1.0);
+  EXPECT_NEAR(fitted[0].reflectance_ratio, rho, 0.01);
+  EXPECT_DOUBLE_EQ(fitted[0].half_way_counts.value, half_way[0].x_counts.value);
+  // With the sensor's noise and quantum: within the stated uncertainty, wider than half-way's.
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    s.noise_mm = 0.03;
+    s.quantum_mm = 0.0498;
+    s.seed = seed;
+    const auto e = locate_edges(test::make_sweep(s), 5.0, ShadowedEdge::kReflectanceFitted);
+    ASSERT_EQ(e.size(), 1u);
+    ASSERT_TRUE(e[0].reflectance_fitted) << "seed " << seed;
+    EXPECT_NEAR(e[0].x_counts.value, kShadowed, 3 * e[0].x_counts.uncertainty) << seed;
+    EXPECT_GT(e[0].x_counts.uncertainty, e[0].half_way_counts.uncertainty);
+  }
+}
+
+TEST(BlockEdges, AnEndThatIsNotAGaussianClimbStaysHalfWay) {
+  // The box-blurred step of the other tests: a straight ramp, which the fit rejects.
+  test::SweepSpec s = forward_spec();
+  s.blur_counts = 800;
+  const auto edges = locate_edges(test::make_sweep(s), 5.0, ShadowedEdge::kReflectanceFitted);
+  ASSERT_EQ(edges.size(), 2u);
+  EXPECT_FALSE(edges[0].reflectance_fitted);
+  EXPECT_NEAR(edges[0].x_counts.value, kShadowed, 1.0);
 }
 
 TEST(BlockEdges, TheOtherDirectionFindsTheSameEnds) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "lf/core/mixed_rise_fit.h"
@@ -81,6 +82,38 @@ TEST(MixedRiseFit, WithTheSensorsNoiseTheEdgeIsWithinALineOfTheCamera) {
       EXPECT_NEAR(fit->edge_mm, 10.0, 0.063) << "rho " << rho << " phase " << phase;
     }
   }
+}
+
+TEST(MixedRiseFit, TheEdgesStandardErrorIsTheScatterOfItsFitsUnderNoise) {
+  // 400 climbs with independent Gaussian noise of 0.05 mm: the edges' spread is what the fit
+  // states for each, within the sampling error of a spread from 400 (some 4 %, 15 % allowed).
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  const double rho = 1.6, sigma = 0.55;
+  double sum = 0, sum_sq = 0, stated = 0;
+  int n = 0;
+  for (int k = 0; k < 400; ++k) {
+    Readings r = rise(10.0, rho, sigma, 0.084, 0.001 * k, 0.0);
+    for (double& h : r.height_mm) h += noise(rng);
+    const auto fit =
+        fit_mixed_rise(r.u_mm, r.height_mm, {half_way_mm(10.0, rho, sigma), 0.0, kStepMm, sigma});
+    if (!fit) continue;
+    sum += fit->edge_mm;
+    sum_sq += fit->edge_mm * fit->edge_mm;
+    stated += fit->edge_stderr_mm;
+    ++n;
+  }
+  ASSERT_GE(n, 390);
+  const double mean = sum / n;
+  const double spread = std::sqrt((sum_sq - n * mean * mean) / (n - 1));
+  EXPECT_NEAR(stated / n, spread, 0.15 * spread);
+  EXPECT_NEAR(mean, 10.0, 3 * spread / std::sqrt(n));  // unbiased
+  // A floor above the scatter raises the stated error in proportion.
+  const Readings clean = rise(10.0, rho, sigma, 0.084, 0.0, 0.0);
+  const auto floored = fit_mixed_rise(clean.u_mm, clean.height_mm,
+                                      {half_way_mm(10.0, rho, sigma), 0.0, kStepMm, sigma, 0.05});
+  ASSERT_TRUE(floored);
+  EXPECT_NEAR(floored->edge_stderr_mm, stated / n, 0.15 * stated / n);
 }
 
 TEST(MixedRiseFit, SparseReadingsAClimbTheSpotCannotMakeOrNoTopGiveNoAnswer) {

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "lf/core/calibration_error.h"
 #include "lf/core/line_fit.h"
+#include "lf/core/mixed_rise_fit.h"
 
 namespace lf {
 namespace {
@@ -21,6 +23,8 @@ constexpr std::size_t kMinRunSamples = 3;
 // the uncertainty of the edge placed from it, as a fraction of its distance to the failure.
 constexpr double kOnsetFraction = 0.025;
 constexpr double kHiddenWallUncertainty = 0.1;
+// A shadowed end's climb is fitted over the readings this many spot sigmas either side of it.
+constexpr double kMixedFitSigmas = 4.0;
 // Readings this long either side of a crossing give the speed the stage crossed it at.
 constexpr double kSpeedWindowS = 0.3;
 
@@ -127,6 +131,35 @@ std::optional<Estimate> hidden_wall_edge(const Sweep& sweep, const std::vector<P
   return Estimate{0.5 * (*onset + *gap), kHiddenWallUncertainty * std::abs(*gap - *onset)};
 }
 
+// A shadowed end whose top and table reflect the laser differently: the reading passes half the
+// step off the edge, towards the darker side (mixed_rise_fit.h; wood on the grey table moves it
+// some 0.16 mm, 0.3 % of a 50 mm block). The climb's shape tells the ratio and the edge, fitted
+// over the readings within kMixedFitSigmas spot sigmas of half-way (the flats on both sides
+// included), with u in counts (the fit's bounds are relative to the sigma guessed, so u's unit
+// is free). Kept if the fit holds and the edge is within a sigma of half-way (the fit's largest
+// ratio, 4, moves it 0.84 sigma); else half-way stands and e is left as it is.
+void place_by_reflectance(const std::vector<Point>& p, double slope_mm_per_count, double top_side,
+                          EdgeCrossing& e) {
+  const double half_way = e.half_way_counts.value;
+  const double step_mm = e.far_mm - e.near_mm;
+  // A Gaussian spot's climb is 1 / (sigma sqrt(2 pi)) of the step per unit at half-way.
+  const double sigma_counts =
+      std::abs(step_mm / slope_mm_per_count) / std::sqrt(2.0 * std::numbers::pi);
+  std::vector<double> u, height_mm;
+  for (const Point& q : p) {
+    const double from_half = (q.x - half_way) * top_side;  // towards the top
+    if (std::abs(from_half) > kMixedFitSigmas * sigma_counts) continue;
+    u.push_back(from_half);
+    height_mm.push_back(-q.d);  // the top is the nearer reading
+  }
+  const auto fit =
+      fit_mixed_rise(u, height_mm, {0.0, -e.far_mm, -e.near_mm, sigma_counts, kReadingFloorMm});
+  if (!fit || std::abs(fit->edge_mm) > fit->sigma_mm) return;
+  e.x_counts = {half_way + fit->edge_mm * top_side, fit->edge_stderr_mm};
+  e.reflectance_fitted = true;
+  e.reflectance_ratio = fit->reflectance_ratio;
+}
+
 }  // namespace
 
 std::optional<SweepLevels> sweep_levels(const Sweep& sweep, double min_step_mm) {
@@ -159,7 +192,8 @@ std::optional<SweepLevels> sweep_levels(const Sweep& sweep, double min_step_mm) 
   return SweepLevels{lo, hi};
 }
 
-std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
+std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm,
+                                       ShadowedEdge shadowed) {
   const auto levels = sweep_levels(sweep, min_step_mm);
   if (!levels) {
     throw CalibrationError("the laser saw no step of at least " + std::to_string(min_step_mm) +
@@ -249,6 +283,11 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm) {
     if (!line || line->slope == 0.0) continue;
     e.x_counts.value = line->x_at(level_mm);
     e.x_counts.uncertainty = line->x_at_stderr(level_mm, kReadingFloorMm);
+    if (e.kind == EdgeKind::kShadowed) {
+      e.half_way_counts = e.x_counts;
+      if (shadowed == ShadowedEdge::kReflectanceFitted)
+        place_by_reflectance(p, line->slope, top_side, e);
+    }
     edges.push_back(e);
   }
   return edges;

@@ -42,22 +42,32 @@ double sum_sq(const Params& p, const std::vector<double>& u, const std::vector<d
   return s;
 }
 
+using Jacobian = Eigen::Matrix<double, Eigen::Dynamic, 5>;
+
+// The model's derivatives by each parameter at every reading, numerically.
+Jacobian jacobian(const Params& p, const std::vector<double>& u) {
+  Jacobian jac(static_cast<Eigen::Index>(u.size()), 5);
+  for (Eigen::Index i = 0; i < jac.rows(); ++i) {
+    const double ui = u[static_cast<std::size_t>(i)];
+    for (Eigen::Index k = 0; k < 5; ++k) {
+      Params up = p, down = p;
+      up[k] += kDerivativeStep;
+      down[k] -= kDerivativeStep;
+      jac(i, k) = (model_mm(up, ui) - model_mm(down, ui)) / (2 * kDerivativeStep);
+    }
+  }
+  return jac;
+}
+
 // Levenberg-Marquardt from p; whether it reached a minimum.
 bool minimise(Params& p, const std::vector<double>& u, const std::vector<double>& h) {
   const auto n = static_cast<Eigen::Index>(u.size());
   double cost = sum_sq(p, u, h), lambda = 1e-3;
   for (int it = 0; it < kMaxIterations; ++it) {
-    Eigen::Matrix<double, Eigen::Dynamic, 5> jac(n, 5);
+    const Jacobian jac = jacobian(p, u);
     Eigen::VectorXd r(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double ui = u[static_cast<std::size_t>(i)];
-      r[i] = model_mm(p, ui) - h[static_cast<std::size_t>(i)];
-      for (Eigen::Index k = 0; k < 5; ++k) {
-        Params up = p, down = p;
-        up[k] += kDerivativeStep;
-        down[k] -= kDerivativeStep;
-        jac(i, k) = (model_mm(up, ui) - model_mm(down, ui)) / (2 * kDerivativeStep);
-      }
+      r[i] = model_mm(p, u[static_cast<std::size_t>(i)]) - h[static_cast<std::size_t>(i)];
     }
     const Eigen::Matrix<double, 5, 5> jtj = jac.transpose() * jac;
     const Params jtr = jac.transpose() * r;
@@ -103,7 +113,7 @@ std::optional<MixedRise> fit_mixed_rise(const std::vector<double>& u_mm,
   Params p;
   p << guess.edge_mm, 0.0, std::log(guess.sigma_mm), guess.floor_mm, guess.top_mm;
   if (!minimise(p, u_mm, height_mm)) return std::nullopt;
-  const MixedRise out{p[0], std::exp(p[1]), std::exp(p[2]), p[3], p[4]};
+  MixedRise out{p[0], std::exp(p[1]), std::exp(p[2]), p[3], p[4]};
   const auto on = [&](double side_mm) {
     return static_cast<std::size_t>(
         std::count_if(height_mm.begin(), height_mm.end(),
@@ -119,6 +129,15 @@ std::optional<MixedRise> fit_mixed_rise(const std::vector<double>& u_mm,
       std::abs(out.top_mm - guess.top_mm) <= kMaxSideShift * step_mm &&
       on(out.floor_mm) >= kMinOnSide && on(out.top_mm) >= kMinOnSide && rms_mm <= kMaxResidualMm;
   if (!plausible) return std::nullopt;
+  // The edge's standard error from the fit's curvature, with the readings' scatter about the
+  // curve (five parameters fitted), or the floor given if that is larger.
+  const double dof = static_cast<double>(u_mm.size()) - 5.0;
+  const double scatter_mm =
+      std::max(guess.reading_floor_mm, std::sqrt(sum_sq(p, u_mm, height_mm) / std::max(1.0, dof)));
+  const Jacobian jac = jacobian(p, u_mm);
+  const Eigen::Matrix<double, 5, 5> covariance =
+      (jac.transpose() * jac).inverse() * (scatter_mm * scatter_mm);
+  out.edge_stderr_mm = std::sqrt(std::max(0.0, covariance(0, 0)));
   return out;
 }
 

@@ -14,7 +14,7 @@ struct PassEdges {
 
 PassEdges pass_edges(const Sweep& pass, double min_step_mm, const char* which) {
   std::optional<EdgeCrossing> shadowed, lit;
-  for (const auto& e : locate_edges(pass, min_step_mm)) {
+  for (const auto& e : locate_edges(pass, min_step_mm, ShadowedEdge::kReflectanceFitted)) {
     auto& slot = e.kind == EdgeKind::kShadowed ? shadowed : lit;
     if (slot) {
       throw CalibrationError(std::string("the ") + which +
@@ -36,8 +36,16 @@ PassEdges pass_edges(const Sweep& pass, double min_step_mm, const char* which) {
 XCountsEstimate estimate_x_counts_per_mm(const Sweep& forward_pass, const Sweep& backward_pass,
                                          double block_length_mm, double min_step_mm) {
   if (!(block_length_mm > 0)) throw CalibrationError("the block length must be > 0 mm");
-  const PassEdges f = pass_edges(forward_pass, min_step_mm, "first");
-  const PassEdges b = pass_edges(backward_pass, min_step_mm, "second");
+  PassEdges f = pass_edges(forward_pass, min_step_mm, "first");
+  PassEdges b = pass_edges(backward_pass, min_step_mm, "second");
+  // The shadowed end's absolute position counts, so its reflectance fit is used; placed alike in
+  // both passes, or the sensor's delay taken from them would carry the two placements'
+  // difference.
+  const bool fitted = f.shadowed.reflectance_fitted && b.shadowed.reflectance_fitted;
+  if (!fitted) {
+    f.shadowed.x_counts = f.shadowed.half_way_counts;
+    b.shadowed.x_counts = b.shadowed.half_way_counts;
+  }
   const auto speed = [](const Sweep& s, const EdgeCrossing& e) {
     return sweep_speed_counts_per_s(s, e.t_s);
   };
@@ -45,6 +53,9 @@ XCountsEstimate estimate_x_counts_per_mm(const Sweep& forward_pass, const Sweep&
                                                  b.shadowed, speed(backward_pass, b.shadowed));
   XCountsEstimate out;
   out.shadowed_counts = shadowed.x_counts;
+  if (fitted) {
+    out.reflectance_ratio = 0.5 * (f.shadowed.reflectance_ratio + b.shadowed.reflectance_ratio);
+  }
   out.delay_s = shadowed.delay_s;
   if (!f.lit.wall_hidden && !b.lit.wall_hidden) {
     out.lit_counts =

@@ -6,8 +6,9 @@
 // the spot ahead of the camera). So of a block's two end walls, the one facing the camera is in
 // the beam's shadow and the one facing away is lit:
 // - shadowed edge: the spot steps from the top straight to the table some height * tan(tilt)
-//   away; in between the reading is a mix of the two, half-way when half the spot is on the top.
-//   The edge is where the reading crosses half the step.
+//   away; in between the reading is a mix of the two, half-way when half the spot is on the top
+//   and both reflect alike. The edge is where the reading crosses half the step, or where a fit
+//   of the climb that also finds the two sides' reflectance ratio puts it (ShadowedEdge).
 // - lit edge: the beam runs down the wall, so the reading ramps over height * tan(tilt) of travel.
 //   The ramp's straight middle, extended back to the top's level, meets it at the edge (a blur
 //   that is symmetric does not move that intersection); the half-step point would be
@@ -42,6 +43,11 @@ struct EdgeCrossing {
   double direction = 0.0;  ///< +1: the sweep ran towards higher counts, -1 lower
   double near_mm = 0.0;    ///< the top's reading beside this edge
   double far_mm = 0.0;     ///< the table's reading beside it
+  /// Shadowed edges: where the reading passes half the step; x_counts is the same unless the
+  /// reflectance fit placed it (then reflectance_ratio is the fitted top's over the table's).
+  Estimate half_way_counts;
+  bool reflectance_fitted = false;
+  double reflectance_ratio = 1.0;
   /// Lit edges: the ramp's slope in reading mm per X count (0 for shadowed edges).
   double ramp_mm_per_count = 0.0;
   /// Lit edges whose wall the receiver could not see (readings failed on it; the beam's tilt is
@@ -52,9 +58,21 @@ struct EdgeCrossing {
   double gap_counts = 0.0;
 };
 
+/// How a shadowed edge is placed.
+/// - kHalfWay: where the reading passes half the step. Right where the top and the table reflect
+///   the laser alike, and where only the difference of two such edges counts (the same end seen
+///   from two heights); off by up to a few tenths of a mm otherwise, towards the darker side.
+/// - kReflectanceFitted: the climb's shape fitted for the two sides' reflectance ratio as well
+///   (mixed_rise_fit.h), for an end whose absolute position counts on a block of any material:
+///   wood on the grey table reads half-way 0.16 mm off the edge. Its uncertainty includes the
+///   ratio's trade-off with the edge, some ten times half-way's. Where the fit fails (too few
+///   readings on the climb, or not a climb of that shape) half-way stands.
+enum class ShadowedEdge { kHalfWay, kReflectanceFitted };
+
 /// Every block edge one sweep crossed, in time order. The sweep must run one way (one pass).
 /// Throws CalibrationError when the sweep saw no step of at least min_step_mm.
-std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm);
+std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm,
+                                       ShadowedEdge shadowed = ShadowedEdge::kHalfWay);
 
 /// The stage's signed speed in a sweep around t_s (a fit over 0.3 s either side).
 double sweep_speed_counts_per_s(const Sweep& sweep, double t_s);

@@ -23,6 +23,9 @@ struct MixedRise {
   double sigma_mm = 0.0;           ///< the spot's Gaussian sigma along u
   double floor_mm = 0.0;           ///< the two sides' heights as the readings have them
   double top_mm = 0.0;
+  /// The edge's standard error (1 sigma) from the fit: the readings' scatter about the fitted
+  /// curve through the fit's curvature, rho's trade-off with the edge included.
+  double edge_stderr_mm = 0.0;
 };
 
 /// Where the fit starts: the edge where the readings pass half the step, the sides' heights as
@@ -33,6 +36,9 @@ struct MixedRiseGuess {
   double floor_mm = 0.0;
   double top_mm = 0.0;
   double sigma_mm = 0.0;
+  /// The least scatter of the readings the edge's standard error assumes (the sensor's
+  /// quantisation, which a few noise-free readings on a curve would otherwise hide).
+  double reading_floor_mm = 0.0;
 };
 
 /// Least-squares fit of the model above, with the sides' heights, to readings of height_mm with

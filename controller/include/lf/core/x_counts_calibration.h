@@ -4,7 +4,9 @@
 // and divide the counts between its two ends by the length. Unlike the thesis, each end is
 // located to a fraction of the sample spacing (lf/core/block_edges.h), every reading is tagged
 // with the X position at its measurement time and each end is crossed both ways, so neither the
-// polling rate, the speed nor the sensor's averaging delay biases the result.
+// polling rate, the speed nor the sensor's averaging delay biases the result, and the end in the
+// beam's shadow is placed with the block's and the table's reflectance ratio fitted (a block that
+// reflects more than the table reads half its step before the edge).
 #include <cstdint>
 #include <optional>
 
@@ -20,6 +22,9 @@ struct XCountsEstimate {
   Estimate shadowed_counts, lit_counts;
   Estimate delay_s;              ///< the sensor's delay the two passes show
   bool lit_wall_hidden = false;  ///< the lit end came from the coarser hidden-wall estimate
+  /// The block's top over the table at the laser line, as the shadowed end's climb shows it;
+  /// nullopt where that fit failed and the end was placed half-way up its step.
+  std::optional<double> reflectance_ratio;
 };
 
 /// From two passes over the whole block at one speed, one each way. Each end is crossed twice,
