@@ -285,8 +285,9 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm,
     e.x_counts.uncertainty = line->x_at_stderr(level_mm, kReadingFloorMm);
     if (e.kind == EdgeKind::kShadowed) {
       e.half_way_counts = e.x_counts;
-      if (shadowed == ShadowedEdge::kReflectanceFitted)
+      if (shadowed == ShadowedEdge::kReflectanceFitted) {
         place_by_reflectance(p, line->slope, top_side, e);
+      }
     }
     edges.push_back(e);
   }
