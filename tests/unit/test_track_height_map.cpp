@@ -81,6 +81,50 @@ TEST(TrackHeightMap, MapsUpToHalfAWindowBeforeTheNewestReading) {
   EXPECT_FALSE(map.z_counts_at(2.5));
 }
 
+// A slope of 300 counts per mm read every 0.2 mm (normal speed's spacing), from 0 to `to_mm`.
+void add_slope(TrackHeightMap& map, double to_mm, double spacing_mm = 0.2) {
+  for (int i = 0; i * spacing_mm <= to_mm + 1e-9; ++i) {
+    const double s = i * spacing_mm;
+    map.add_valid(s, 1000.0 + 300.0 * s);
+  }
+}
+
+TEST(TrackHeightMap, OnASlopeTheMapEndsAtTheNewestReadingOnTheLineThroughTheLastOnes) {
+  TrackHeightMap map{TrackMapParams{}};  // the default 1.1 mm window
+  add_slope(map, 10.0);
+  EXPECT_DOUBLE_EQ(map.mapped_until_mm().value(), 10.0);
+  // On the line: 1000 + 300 s. The one-sided median at 9.5 (readings 8.4-10.0, middle 9.2) would
+  // say 3760.
+  EXPECT_NEAR(map.z_counts_at(9.5).value(), 3850.0, 1e-6);
+  EXPECT_NEAR(map.z_counts_at(10.0).value(), 4000.0, 1e-6);
+  EXPECT_NEAR(map.z_counts_at_edge(9.9).value(), 3970.0, 1e-6);
+  // Half a window back the median is two-sided again, and on a line it is the line's value.
+  EXPECT_NEAR(map.z_counts_at(8.8).value(), 3640.0, 1e-6);
+}
+
+TEST(TrackHeightMap, AnEdgeInTheLastHalfWindowEndsTheMapHalfAWindowShort) {
+  TrackHeightMap map{TrackMapParams{}};
+  add_slope(map, 9.6);
+  for (double s = 9.8; s <= 10.01; s += 0.2) map.add_valid(s, 1000.0 + 300.0 * s + 2000.0);
+  EXPECT_NEAR(*map.mapped_until_mm(), 10.0 - 1.1, 1e-9);
+  EXPECT_FALSE(map.z_counts_at(9.5));
+}
+
+TEST(TrackHeightMap, TooFewReadingsForALineEndTheMapHalfAWindowShort) {
+  TrackHeightMap map{TrackMapParams{}};
+  add_slope(map, 9.6, 0.6);  // high speed: two readings in the last 1.1 mm
+  EXPECT_NEAR(*map.mapped_until_mm(), 9.6 - 1.1, 1e-9);
+}
+
+TEST(TrackHeightMap, ReadingsThatStopShortOfTheEndGiveNoLine) {
+  TrackHeightMap map{TrackMapParams{}};
+  add_slope(map, 10.0, 0.05);
+  // The spot went on 0.8 mm without a distance: seven valid readings in the last 1.1 mm, but
+  // none in its second half.
+  for (double s = 10.1; s <= 10.81; s += 0.1) map.add_invalid(s);
+  EXPECT_NEAR(*map.mapped_until_mm(), 10.8 - 1.1, 1e-9);
+}
+
 TEST(TrackHeightMap, ReadingsBetweenAreTheValidOnesInRangeByPositionWithHowTheyWereTaken) {
   TrackHeightMap map(params());
   map.add_valid(2.0, 1200.0);

@@ -37,7 +37,41 @@ void TrackHeightMap::add_invalid(double s_mm) {
 
 std::optional<double> TrackHeightMap::mapped_until_mm() const {
   if (valid_.empty()) return std::nullopt;
-  return max_s_mm_ - params_.half_window_mm;
+  return end_line() ? max_s_mm_ : max_s_mm_ - params_.half_window_mm;
+}
+
+std::optional<TrackHeightMap::Line> TrackHeightMap::end_line() const {
+  // The readings of the map's last half window, positions taken from its end.
+  std::vector<std::pair<double, double>> points;
+  for (auto it = first_from(max_s_mm_ - params_.half_window_mm); it != valid_.end(); ++it) {
+    if (!it->x_stood) points.emplace_back(it->s_mm - max_s_mm_, it->z_counts);
+  }
+  if (static_cast<int>(points.size()) < params_.end_line_min_readings) return std::nullopt;
+  // The last readings invalid (a specular patch, a shadow): no line is known to reach the end.
+  if (-points.back().first > 0.5 * params_.half_window_mm) return std::nullopt;
+  double sum_s = 0, sum_z = 0;
+  for (const auto& [s, z] : points) {
+    sum_s += s;
+    sum_z += z;
+  }
+  const double n = static_cast<double>(points.size());
+  const double mean_s = sum_s / n, mean_z = sum_z / n;
+  double sss = 0, ssz = 0;
+  for (const auto& [s, z] : points) {
+    sss += (s - mean_s) * (s - mean_s);
+    ssz += (s - mean_s) * (z - mean_z);
+  }
+  if (!(sss > 0)) return std::nullopt;
+  Line line;
+  line.slope_counts_per_mm = ssz / sss;
+  line.end_counts = mean_z - line.slope_counts_per_mm * mean_s;
+  for (const auto& [s, z] : points) {
+    if (std::abs(z - line.end_counts - line.slope_counts_per_mm * s) >
+        params_.end_line_tolerance_counts) {
+      return std::nullopt;
+    }
+  }
+  return line;
 }
 
 std::optional<double> TrackHeightMap::robust_median(double s_mm, double half_window_mm) const {
@@ -75,6 +109,11 @@ TrackHeightMap::neighbours(double s_mm) const {
 std::optional<double> TrackHeightMap::at(double s_mm, double half_window_mm) const {
   const auto until = mapped_until_mm();
   if (!until || s_mm > *until) return std::nullopt;
+  if (s_mm > max_s_mm_ - params_.half_window_mm) {
+    if (const auto line = end_line()) {
+      return line->end_counts + line->slope_counts_per_mm * (s_mm - max_s_mm_);
+    }
+  }
   if (auto m = robust_median(s_mm, half_window_mm)) return m;
   const auto [left, right] = neighbours(s_mm);
   if (!left) return robust_median(right->s_mm, half_window_mm);  // before the first reading

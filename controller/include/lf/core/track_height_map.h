@@ -10,6 +10,12 @@
 // period of the print ignores it where a single reading would be followed. A stretch without valid
 // readings is bridged by a straight line between its two sides when it is at most bridge_mm long; a
 // longer one is a gap: estimates there hold the last height before it, and the gap is reported.
+//
+// Within a half window of the map's end the window is one-sided, and its median lags the surface
+// on a slope. There, when the last half window's readings lie on a line (within
+// end_line_tolerance_counts: no edge, no print swing), the line gives the heights up to the last
+// reading; otherwise the map ends a half window short of it. On the stone's 17 mm descent at normal
+// speed that half window holds up to 3 mm of height, which the plan would see half a second later.
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -29,6 +35,11 @@ struct TrackMapParams {
   /// Lower bound of the Hampel test's robust deviation, in Z counts: readings this close to the
   /// median always count (the sensor's noise is far below the depth of field).
   double min_deviation_counts = 150.0;
+  /// The map's end is a line through its last half window's readings when there are at least this
+  /// many (5 at normal speed's 0.2 mm per reading; high speed's 0.6 mm leaves two, and a median
+  /// short of the end) and none is further from it than the tolerance (0.5 mm of Z).
+  int end_line_min_readings = 5;
+  double end_line_tolerance_counts = 800.0;
 };
 
 /// One valid reading as the map keeps it.
@@ -55,7 +66,8 @@ class TrackHeightMap {
   /// A reading that gave no distance; s_mm is where the spot would be on the reference surface.
   void add_invalid(double s_mm);
 
-  /// Furthest scan position with readings on both sides within the window (or past a gap).
+  /// Furthest scan position with readings on both sides within the window (or past a gap), or the
+  /// last reading's where the map ends on a line.
   std::optional<double> mapped_until_mm() const;
   /// Robust Z counts at s_mm; nullopt before the first reading or beyond mapped_until_mm. Readings
   /// taken while X stood count only where the window holds no other: in a pause Z moves the
@@ -78,7 +90,14 @@ class TrackHeightMap {
 
  private:
   using Reading = MapReading;
+  /// Z counts = end_counts + slope_counts_per_mm * (s - the map's end).
+  struct Line {
+    double end_counts = 0.0;
+    double slope_counts_per_mm = 0.0;
+  };
   std::optional<double> at(double s_mm, double half_window_mm) const;
+  /// The line through the last half window's readings, when they lie on one (see the top).
+  std::optional<Line> end_line() const;
   std::optional<double> robust_median(double s_mm, double half_window_mm) const;
   /// The first valid reading at or past s_mm.
   std::vector<Reading>::const_iterator first_from(double s_mm) const;
