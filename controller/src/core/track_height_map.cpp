@@ -27,20 +27,22 @@ void TrackHeightMap::add_valid(double s_mm, double z_counts, bool x_stood) {
   valid_.insert(at, Reading{s_mm, z_counts, x_stood});
   max_s_mm_ = any_ ? std::max(max_s_mm_, s_mm) : s_mm;
   any_ = true;
+  end_line_ = fit_end_line();
 }
 
 void TrackHeightMap::add_invalid(double s_mm) {
   invalid_s_.insert(std::upper_bound(invalid_s_.begin(), invalid_s_.end(), s_mm), s_mm);
   max_s_mm_ = any_ ? std::max(max_s_mm_, s_mm) : s_mm;
   any_ = true;
+  end_line_ = fit_end_line();
 }
 
 std::optional<double> TrackHeightMap::mapped_until_mm() const {
   if (valid_.empty()) return std::nullopt;
-  return end_line() ? max_s_mm_ : max_s_mm_ - params_.half_window_mm;
+  return end_line_ ? max_s_mm_ : max_s_mm_ - params_.half_window_mm;
 }
 
-std::optional<TrackHeightMap::Line> TrackHeightMap::end_line() const {
+std::optional<TrackHeightMap::Line> TrackHeightMap::fit_end_line() const {
   // The readings of the map's last half window, positions taken from its end.
   std::vector<std::pair<double, double>> points;
   for (auto it = first_from(max_s_mm_ - params_.half_window_mm); it != valid_.end(); ++it) {
@@ -109,10 +111,8 @@ TrackHeightMap::neighbours(double s_mm) const {
 std::optional<double> TrackHeightMap::at(double s_mm, double half_window_mm) const {
   const auto until = mapped_until_mm();
   if (!until || s_mm > *until) return std::nullopt;
-  if (s_mm > max_s_mm_ - params_.half_window_mm) {
-    if (const auto line = end_line()) {
-      return line->end_counts + line->slope_counts_per_mm * (s_mm - max_s_mm_);
-    }
+  if (end_line_ && s_mm > max_s_mm_ - params_.half_window_mm) {
+    return end_line_->end_counts + end_line_->slope_counts_per_mm * (s_mm - max_s_mm_);
   }
   if (auto m = robust_median(s_mm, half_window_mm)) return m;
   const auto [left, right] = neighbours(s_mm);
