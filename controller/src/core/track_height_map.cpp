@@ -42,36 +42,20 @@ std::optional<double> TrackHeightMap::mapped_until_mm() const {
   return end_line_ ? max_s_mm_ : max_s_mm_ - params_.half_window_mm;
 }
 
-std::optional<TrackHeightMap::Line> TrackHeightMap::fit_end_line() const {
-  // The readings of the map's last half window, positions taken from its end.
-  std::vector<std::pair<double, double>> points;
+std::optional<CentredLine> TrackHeightMap::fit_end_line() const {
+  std::vector<double> s, z;  // the last half window's readings
   for (auto it = first_from(max_s_mm_ - params_.half_window_mm); it != valid_.end(); ++it) {
-    if (!it->x_stood) points.emplace_back(it->s_mm - max_s_mm_, it->z_counts);
+    if (it->x_stood) continue;
+    s.push_back(it->s_mm);
+    z.push_back(it->z_counts);
   }
-  if (static_cast<int>(points.size()) < params_.end_line_min_readings) return std::nullopt;
+  if (static_cast<int>(s.size()) < params_.end_line_min_readings) return std::nullopt;
   // The last readings invalid (a specular patch, a shadow): no line is known to reach the end.
-  if (-points.back().first > 0.5 * params_.half_window_mm) return std::nullopt;
-  double sum_s = 0, sum_z = 0;
-  for (const auto& [s, z] : points) {
-    sum_s += s;
-    sum_z += z;
-  }
-  const double n = static_cast<double>(points.size());
-  const double mean_s = sum_s / n, mean_z = sum_z / n;
-  double sss = 0, ssz = 0;
-  for (const auto& [s, z] : points) {
-    sss += (s - mean_s) * (s - mean_s);
-    ssz += (s - mean_s) * (z - mean_z);
-  }
-  if (!(sss > 0)) return std::nullopt;
-  Line line;
-  line.slope_counts_per_mm = ssz / sss;
-  line.end_counts = mean_z - line.slope_counts_per_mm * mean_s;
-  for (const auto& [s, z] : points) {
-    if (std::abs(z - line.end_counts - line.slope_counts_per_mm * s) >
-        params_.end_line_tolerance_counts) {
-      return std::nullopt;
-    }
+  if (max_s_mm_ - s.back() > 0.5 * params_.half_window_mm) return std::nullopt;
+  const auto line = fit_line(s, z);
+  if (!line) return std::nullopt;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (std::abs(z[i] - line->at(s[i])) > params_.end_line_tolerance_counts) return std::nullopt;
   }
   return line;
 }
@@ -112,7 +96,7 @@ std::optional<double> TrackHeightMap::at(double s_mm, double half_window_mm) con
   const auto until = mapped_until_mm();
   if (!until || s_mm > *until) return std::nullopt;
   if (end_line_ && s_mm > max_s_mm_ - params_.half_window_mm) {
-    return end_line_->end_counts + end_line_->slope_counts_per_mm * (s_mm - max_s_mm_);
+    return end_line_->at(s_mm);
   }
   if (auto m = robust_median(s_mm, half_window_mm)) return m;
   const auto [left, right] = neighbours(s_mm);

@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include "lf/core/line_fit.h"
+
 namespace lf {
 
 struct TrackMapParams {
@@ -90,14 +92,9 @@ class TrackHeightMap {
 
  private:
   using Reading = MapReading;
-  /// Z counts = end_counts + slope_counts_per_mm * (s - the map's end).
-  struct Line {
-    double end_counts = 0.0;
-    double slope_counts_per_mm = 0.0;
-  };
   std::optional<double> at(double s_mm, double half_window_mm) const;
   /// The line through the last half window's readings, when they lie on one (see the top).
-  std::optional<Line> fit_end_line() const;
+  std::optional<CentredLine> fit_end_line() const;
   std::optional<double> robust_median(double s_mm, double half_window_mm) const;
   /// The first valid reading at or past s_mm.
   std::vector<Reading>::const_iterator first_from(double s_mm) const;
@@ -108,7 +105,7 @@ class TrackHeightMap {
   std::vector<Reading> valid_;     ///< sorted by s_mm
   std::vector<double> invalid_s_;  ///< in arrival order
   double max_s_mm_ = 0.0;          ///< furthest reading, valid or not
-  std::optional<Line> end_line_;   ///< fit_end_line() as of the last reading added
+  std::optional<CentredLine> end_line_;  ///< fit_end_line() as of the last reading added
   bool any_ = false;
 };
 
