@@ -127,6 +127,37 @@ TEST(PlannedRefocus, PauseAndAdjustStopsAtAStepFarBeyondTheFirstLineThePlanLoses
   EXPECT_GT(run.metrics.in_dof_track, 0.95);
 }
 
+TEST(PlannedRefocus, CutsAMoveShortForADropThatComesIntoViewDuringIt) {
+  // At high speed the laser sees 2.2 s ahead. A gentle slope (1 mm down over 11 mm) is followed
+  // with a slow move of about 1.5 s; a 2.8 mm drop comes into view at the map's end while it
+  // runs. Run to its end, the move leaves too little time to meet the drop (lines lost at it);
+  // cut short, nothing is lost: 2.8 mm is 0.5 s at the fastest setting, inside the lead.
+  const sim::Scene scene = sim::load_scene_from_string(
+      "description: slope then drop\n"
+      "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
+      "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
+      "height: {generator: profile, profile_mm: [[-25, 15], [25.592, 15], [36.527, 13.998], "
+      "[36.577, 11.188], [80, 11.188]]}\n"
+      "materials: [table]\n"
+      "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
+      "slope then drop");
+  sim::RigConfig rig;
+  ControllerConfig controller = test::believing_the_twin(rig);
+  controller.policy = FocusPolicy::kPlanned;
+  sim::apply_scan_speed(true, controller, rig);
+  const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  const auto cut_short = std::count_if(run.result.diagnostics.begin(), run.result.diagnostics.end(),
+                                       [](const Diagnostic& d) { return d.name == "retarget"; });
+  EXPECT_GE(cut_short, 1);
+  EXPECT_DOUBLE_EQ(run.metrics.in_dof_track, 1.0);
+  EXPECT_EQ(run.metrics.artifact_lines, 0);
+  // A controller that does not know the stage's pause on a new command runs every move to its
+  // end: the same scan then loses lines at the drop.
+  controller.calibration.z_pause_s = 0.0;
+  const auto to_the_end = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  EXPECT_LT(to_the_end.metrics.in_dof_track, 0.99);
+}
+
 TEST(PlannedRefocus, WarnsBeforeTheSurfaceLeavesTheZTravelAndNeverCommandsBeyondIt) {
   // 10 mm of travel above the start: lego's 18 mm top is out of reach of the 2.5 mm DOF.
   ControllerConfig controller;

@@ -53,5 +53,20 @@ TEST(VibrationForecast, ASwingLeftByAPastMoveAddsToTheForecast) {
               1e-9 * left);
 }
 
+TEST(VibrationForecast, AnInstantStopLeavesTheSwingOfAnImpulse) {
+  // The speed falling from v to 0 at once is an impulse of the acceleration: the mode's rate
+  // jumps by accel_gain * v, which leaves a free swing of amplitude accel_gain * v / w.
+  const VibrationParams p = no_ripple();
+  VibrationForecast forecast(p, 1.0);
+  forecast.add_stop(2.0, 3.5);
+  const double w = 2 * std::numbers::pi * p.frequency_hz;
+  const double expected_mm = p.accel_gain * 3.5 / w;  // 0.0167 mm
+  EXPECT_NEAR(forecast.swing_px(2.0), expected_mm, 0.01 * expected_mm);
+  EXPECT_NEAR(forecast.peak_px({}, 2.0, 2.5), expected_mm, 0.01 * expected_mm);
+  // Then it decays at the mode's damping.
+  EXPECT_NEAR(forecast.swing_px(2.0 + 1.0 / (p.damping * w)), expected_mm / std::exp(1.0),
+              0.01 * expected_mm);
+}
+
 }  // namespace
 }  // namespace lf

@@ -187,7 +187,11 @@ void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
   switch (mode_) {
     case Mode::kMoving:
       check_pause(obs, out);
-      if (mode_ != Mode::kMoving || !move_done(obs)) return;
+      if (mode_ != Mode::kMoving) return;
+      if (!move_done(obs)) {
+        consider_retarget(obs, out);
+        return;
+      }
       mode_ = Mode::kFollowing;
       [[fallthrough]];
     case Mode::kFollowing:
@@ -268,7 +272,7 @@ bool PlannedRefocus::starts_now(const ZPlan& plan, const PlanParams& params) {
 }
 
 void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
-                               double target_focal_mm, Output& out) {
+                               double target_focal_mm, Output& out, bool cut_short) {
   const std::int64_t target = counts_of(target_focal_mm);
   if (target == obs.z_counts) return;
   const double move_counts = static_cast<double>(target - obs.z_counts);
@@ -281,10 +285,14 @@ void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
       std::abs(move_counts) / counts_per_mm(),
       stage_.speed_mm_s[static_cast<std::size_t>(setting - config_.speed_setting_min)],
       stage_.accel_mm_s2, stage_.decel_mm_s2);
-  expected_move_s_ = profile.duration_s();
+  const double pause_s = cut_short ? config_.calibration.z_pause_s : 0.0;
+  const double start_s = to_seconds(obs.t) + config_.calibration.z_latency_s + pause_s;
+  expected_move_s_ = pause_s + profile.duration_s();
+  move_ = RunningMove{start_s, focal_mm(static_cast<double>(obs.z_counts)),
+                      focal_mm(static_cast<double>(target)), setting, profile};
+  next_retarget_t_ = obs.t + duration_from_seconds(kReplanS - 0.5 * config_.tick_period_s);
   // Counts grow downwards: fewer counts raise the focal plane.
-  vibration_.add_move({to_seconds(obs.t) + config_.calibration.z_latency_s,
-                       move_counts < 0 ? 1.0 : -1.0, profile,
+  vibration_.add_move({start_s, move_counts < 0 ? 1.0 : -1.0, profile,
                        setting > config_.calibration.z_microstep_max_setting});
   mode_ = mode_ == Mode::kStopping ? Mode::kAdjusting : Mode::kMoving;
   out.diagnostics.push_back(make_diagnostic(

@@ -52,6 +52,11 @@ constexpr int kMaxVibrationReplans = 3;
 // Without a move due, the plan is made again after this long: new readings extend the map by one
 // tick's travel each, and a step appears at its far end.
 constexpr double kReplanS = 0.5;
+// A move with less than this left runs to its end: the plan after it comes soon enough, and
+// cutting it short would only add a stop.
+constexpr double kMinRetargetLeftS = 0.5;
+// What cutting a move short must gain in the plan's cost: a line out of the depth of field.
+constexpr double kRetargetGainMm2 = kMissCostMm2;
 // How far past the map's end a plan extends: with the lead, long enough for the longest move the
 // vibration limit leaves (18 mm at the microstep range's 3.5 mm/s, ramps included).
 constexpr double kTailS = 4.0;

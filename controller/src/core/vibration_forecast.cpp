@@ -55,13 +55,26 @@ void VibrationForecast::add_move(const TimedMove& move) {
   left_.push_back({end_s, response({move}, move.start_s, end_s + kDtS).amplitude_at_end_mm});
 }
 
+void VibrationForecast::add_stop(double t_s, double speed_mm_s) {
+  // The speed falls to 0 within one step of the belief, as the twin's stage does in one of its.
+  VibrationModel m(params_);
+  m.advance(kDtS, -speed_mm_s / kDtS, 0.0, false);
+  left_.push_back({t_s, m.amplitude_mm()});
+}
+
+double VibrationForecast::swing_mm(double now_s) const {
+  const double decay_per_s = params_.damping * 2 * std::numbers::pi * params_.frequency_hz;
+  double swing = 0.0;
+  for (const auto& l : left_) {
+    swing += l.amplitude_mm * std::exp(-decay_per_s * std::max(0.0, now_s - l.t_s));
+  }
+  return swing;
+}
+
 double VibrationForecast::peak_px(const std::vector<TimedMove>& planned, double now_s,
                                   double until_s) const {
-  const double decay_per_s = params_.damping * 2 * std::numbers::pi * params_.frequency_hz;
-  double swing_mm = 0.0;
-  for (const auto& l : left_) swing_mm += l.amplitude_mm * std::exp(-decay_per_s * std::max(0.0, now_s - l.t_s));
   const double forced_mm = planned.empty() ? 0.0 : response(planned, now_s, until_s).peak_mm;
-  return (swing_mm + forced_mm) / gsd_mm_;
+  return (swing_mm(now_s) + forced_mm) / gsd_mm_;
 }
 
 }  // namespace lf

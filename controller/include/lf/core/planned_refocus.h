@@ -7,9 +7,17 @@
 // mapped (z_trajectory_planner.h: most camera lines in the depth of field, then the least RMS
 // defocus) with the calibrated stage: speeds per setting, ramps, command latency, the speed
 // limits, and the vibration limit below. It starts the plan's first move when the plan starts it
-// now, and plans again when that move is over (the 8SMC1 pauses on a command during a move, so a
-// running move is never interrupted). Only the controller's own readings go in: the map
+// now, and plans again when that move is over. Only the controller's own readings go in: the map
 // (track_height_map.h) rejects outliers, bridges short dropouts and holds over long ones.
+//
+// A move under way is cut short only when that pays: a new command stops the 8SMC1's motor at
+// once and pauses it (z_pause_s) before the new move, and the stop kicks the camera. So while a
+// move runs, the policy compares, on the map as it has grown since, the move run to its end and
+// the best plan from there, against the best plan from where a command now would stop it. It
+// sends that plan's first move only if it keeps at least a line more in focus, or the like in
+// defocus, by the planner's own cost (planned_refocus_retarget.cpp). A step that comes into view
+// during a slow move of a few seconds is then met in time. Only moves in the microstep range are
+// cut: a stepper stopped at once from full-step speed may lose steps.
 //
 // Vibration: the camera rocks when the Z stage runs long in full-step mode (settings above the
 // microstep range). Lightly damped and driven near its frequency, the rocking grows with the time
@@ -37,6 +45,7 @@
 #include <vector>
 
 #include "lf/core/controller_config.h"
+#include "lf/core/move_profile.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/track_height_map.h"
 #include "lf/core/vibration_forecast.h"
@@ -72,8 +81,13 @@ class PlannedRefocus final : public RefocusPolicy {
   void follow(const ScanObservation& obs, Output& out);
   bool move_done(const ScanObservation& obs);
   static bool starts_now(const ZPlan& plan, const PlanParams& params);
+  /// cut_short: a move is under way, which the stage stops and pauses after before this one.
   void send_move(const ScanObservation& obs, std::int64_t setting, double target_focal_mm,
-                 Output& out);
+                 Output& out, bool cut_short = false);
+  /// While a move runs: cut it short for a better plan, if one pays for the stop.
+  void consider_retarget(const ScanObservation& obs, Output& out);
+  /// Lines out of the DOF priced as the planner prices them, plus the sum of squares.
+  static double plan_cost_mm2(std::int64_t out_of_dof_lines, double sum_sq_mm2);
   /// pause-and-adjust: the edge to stop before, from the lines the plan leaves out of focus.
   std::optional<double> edge_before(const Horizon& h, const ZPlan& plan, double z0_mm) const;
   struct EdgeGrid {
@@ -107,6 +121,21 @@ class PlannedRefocus final : public RefocusPolicy {
   Time sent_t_{};
   bool seen_moving_ = false;
   double expected_move_s_ = 0.0;
+  /// The last move sent, on the calibrated model it was planned with.
+  struct RunningMove {
+    double start_s = 0.0;  ///< when the stage starts it (controller clock)
+    double from_mm = 0.0;  ///< focal plane at its start
+    double target_mm = 0.0;
+    std::int64_t setting = 0;
+    MoveProfile profile;
+    double focal_at(double t_s) const {
+      const double sign = target_mm > from_mm ? 1.0 : -1.0;
+      return from_mm + sign * profile.position_mm(t_s - start_s);
+    }
+    double end_s() const { return start_s + profile.duration_s(); }
+  };
+  std::optional<RunningMove> move_;
+  Time next_retarget_t_{};
   // pause-and-adjust
   std::optional<double> pause_at_mm_;  ///< camera line position at which X must stand
   std::optional<double> edge_mm_;      ///< the edge it stops before

@@ -29,6 +29,12 @@ class VibrationForecast {
 
   /// A move made: the amplitude it leaves behind counts in every later forecast.
   void add_move(const TimedMove& move);
+  /// A move cut short at t_s, at speed_mm_s: a new command during a move stops the 8SMC1's motor
+  /// at once, and the step in speed kicks the camera like an impulse. The swing it leaves counts
+  /// in every later forecast, on top of the cut move's own (counted in full: a bound).
+  void add_stop(double t_s, double speed_mm_s);
+  /// The bound on the swing the moves made leave at now_s.
+  double swing_px(double now_s) const { return swing_mm(now_s) / gsd_mm_; }
   /// The bound on the line-of-sight offset, in pixels, between now_s and until_s if the planned
   /// moves (after every move made) were made. Every instant counts: camera lines come every
   /// 10-30 ms, a third of the mode's period or less.
@@ -42,6 +48,7 @@ class VibrationForecast {
     double amplitude_at_end_mm = 0.0;
   };
   Response response(const std::vector<TimedMove>& moves, double from_s, double until_s) const;
+  double swing_mm(double now_s) const;
 
   VibrationParams params_;
   double gsd_mm_;

@@ -1,0 +1,97 @@
+// A move under way cut short for a better plan, when that pays for the stop (planned_refocus.h).
+//
+// Why: a plan is made on the map as it stands. A slow move of a few seconds (a gentle slope
+// followed at a low setting) can start just before a step comes into view at the map's end; run
+// to its end, it leaves the new plan too little time to meet the step. At high speed the laser
+// sees only 2.2 s ahead, so this is where most of the plan's loss against the lookahead limit was.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "lf/core/planned_refocus.h"
+#include "lf/core/vibration_limited_plan.h"
+#include "planned_refocus_tuning.h"
+
+namespace lf {
+
+using namespace planned;
+
+double PlannedRefocus::plan_cost_mm2(std::int64_t out_of_dof_lines, double sum_sq_mm2) {
+  return static_cast<double>(out_of_dof_lines) * kMissCostMm2 + sum_sq_mm2;
+}
+
+void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) {
+  // Without a calibrated pause the new move's start is not known; up to a planned pause the plan
+  // is pause-and-adjust's; and a stepper stopped at once from full-step speed may lose steps.
+  if (!move_ || pause_at_mm_ || !(config_.calibration.z_pause_s > 0.0) ||
+      move_->setting > config_.calibration.z_microstep_max_setting) {
+    return;
+  }
+  if (obs.t < next_retarget_t_) return;
+  next_retarget_t_ = obs.t + duration_from_seconds(kReplanS - 0.5 * config_.tick_period_s);
+  const double now_s = to_seconds(obs.t);
+  const double dt = config_.tick_period_s;
+  const double latency_s = config_.calibration.z_latency_s;
+  const double left_s = move_->end_s() - now_s;
+  if (left_s < kMinRetargetLeftS) return;
+  const Horizon h = horizon(obs, std::nullopt);
+  if (h.lines.size() < 2) return;
+  const bool limit_vibration = config_.max_vibration_px < 1e9;
+  const VibrationLimit limit{config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
+                             kMaxVibrationReplans};
+
+  // Run to its end: the lines until the stage is seen at rest along the move, then the best
+  // plan from its target, made at that tick as the policy will make it.
+  const double rest_seen_s = std::ceil(left_s / dt - 1e-9) * dt;
+  double continued = 0.0;
+  std::vector<PlanLine> after;
+  for (const PlanLine& line : h.lines) {
+    if (line.t_s < rest_seen_s) {
+      const double d = move_->focal_at(now_s + line.t_s) - line.surface_mm;
+      continued += plan_cost_mm2(std::abs(d) > config_.dof_mm ? 1 : 0, d * d);
+    } else {
+      after.push_back({line.t_s - rest_seen_s, line.surface_mm});
+    }
+  }
+  if (after.size() >= 2) {
+    const PlanStage at_target = stage_from(move_->target_mm);
+    PlanParams p = plan_params(after.back().t_s, true);
+    ZPlan then = plan_z_trajectory(after, at_target, p);
+    if (limit_vibration) {
+      then = keep_within_vibration_limit(std::move(then), after, at_target, p, vibration_,
+                                         now_s + rest_seen_s, limit);
+    }
+    continued += plan_cost_mm2(then.out_of_dof_lines, then.sum_sq_defocus_mm2);
+  }
+  // No plan costs less than nothing: on smooth ground, with every line in focus, there is nothing
+  // to gain, and the plan from the stop is not made.
+  if (continued < kRetargetGainMm2) return;
+
+  // Cut short now: the stage stops where the command finds it and starts the new plan's first
+  // move after the pause.
+  const double stop_s = now_s + latency_s;
+  const PlanStage stopped = stage_from(move_->focal_at(stop_s));
+  PlanParams p = plan_params(h.lines.back().t_s, true);
+  p.first_move_s = latency_s + config_.calibration.z_pause_s;
+  ZPlan plan = plan_z_trajectory(h.lines, stopped, p);
+  if (limit_vibration) {
+    VibrationForecast with_stop = vibration_;
+    with_stop.add_stop(stop_s, move_->profile.velocity_mm_s(stop_s - move_->start_s));
+    if (with_stop.swing_px(stop_s) > config_.max_vibration_px) return;
+    plan =
+        keep_within_vibration_limit(std::move(plan), h.lines, stopped, p, with_stop, now_s, limit);
+  }
+  if (!starts_now(plan, p)) return;
+  const double cut = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
+  if (cut + kRetargetGainMm2 > continued) return;
+  out.diagnostics.push_back(make_diagnostic(
+      "retarget", obs.t,
+      {{"left_s", left_s}, {"gain_mm2", continued - cut}, {"old_target_mm", move_->target_mm}},
+      "a better plan than running the move to its end: the move is cut short"));
+  if (limit_vibration) {
+    vibration_.add_stop(stop_s, move_->profile.velocity_mm_s(stop_s - move_->start_s));
+  }
+  send_move(obs, plan.moves.front().setting, plan.moves.front().target_mm, out, true);
+}
+
+}  // namespace lf
