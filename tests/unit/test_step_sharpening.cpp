@@ -62,6 +62,29 @@ TEST(StepSharpening, ARiseAtTheEndOfAGentleSlopeIsStillAStep) {
   EXPECT_EQ(f, expected);
 }
 
+TEST(StepSharpening, ARiseThatGoesOnIntoAGentleBumpIsStillAStep) {
+  // On the 0.05 mm grid: flat 0 (cells 0-39); the spot's ramp up to 6.4 over 3.2 mm (40-104,
+  // 0.1 per cell); the top, flat for 5 mm (105-204); then a bump 1.2 mm up over 2 mm as the
+  // map's medians leave it, a staircase of 0.3 mm every 10 cells (to 7.6 at 244); flat. All of it
+  // is one monotonic run from cell 40 to 244, 10.2 mm wide. Judged over 10 cells against
+  // 0.25 mm, the ramp is steep from cell 40 to 111 (f[111] - f[101] = 0.3, f[112] - f[102] =
+  // 0.2), and every window of the staircase that holds a stair is steep too, 5 mm further on
+  // (farther than the 2.1 mm spot: another part). The ramp is a step, 6.4 mm over 3.55 mm, split
+  // at 0.9 * 6.4 = 5.76, first reached at cell 98 (5.8); the staircase, 1.2 mm over some 2.5 mm,
+  // is a slope and stays.
+  std::vector<double> f;
+  for (int i = 0; i < 40; ++i) f.push_back(0.0);
+  for (int i = 40; i <= 104; ++i) f.push_back(0.1 * (i - 40));
+  for (int i = 105; i <= 204; ++i) f.push_back(6.4);
+  for (int i = 205; i <= 244; ++i) f.push_back(6.4 + 0.3 * ((i - 204) / 10));
+  for (int i = 245; i < 265; ++i) f.push_back(7.6);
+  std::vector<double> expected = f;
+  for (std::size_t i = 41; i < 98; ++i) expected[i] = 0.0;
+  for (std::size_t i = 98; i <= 104; ++i) expected[i] = 6.4;
+  sharpen_steps(f, 0.05, SharpenRamps::kRises);
+  EXPECT_EQ(f, expected);
+}
+
 // A shadowed rise as the tilted sensor reads it: with the beam at the top's height at u, the
 // share a of the Gaussian spot beyond the edge lights the top and the rest the floor; the reading
 // is the centroid of the light (the top's counting rho times the floor's: mixed_rise_fit.h), and

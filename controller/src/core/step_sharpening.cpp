@@ -14,7 +14,7 @@ constexpr double kSteepSlope = 1.0;  // mm of height per mm of scan (45 deg)
 constexpr double kFootprintMm = 6.0;
 constexpr double kMinStepMm = 1.0;
 constexpr double kFlatMm = 0.05;  // changes this small (sensor noise) do not break a stretch
-// steep_part: the window over which a run's slope is judged, and the slope below which its ends
+// steep_parts: the window over which a run's slope is judged, and the slope below which its ends
 // are a slope of the surface rather than the spot-blurred step (the random surfaces' and the
 // arm's slopes are at most 0.3).
 constexpr double kSlopeWindowMm = 0.5;
@@ -62,19 +62,26 @@ bool step_like(const std::vector<double>& f, Stretch st, double ds_mm) {
 }
 
 // A monotonic run may start on a gentle slope or a flat (changes below kFlatMm do not end it) and
-// end in a rise: a slope leading up to a step is one run, too wide to be step_like. The step is
-// its steep part: from where the run first climbs faster than kGentleSlope over kSlopeWindowMm
-// to where it last does.
-Stretch steep_part(const std::vector<double>& f, Stretch st, double ds_mm) {
+// end in a rise: a slope leading up to a step is one run, too wide to be step_like. So may a rise
+// go on into a gentle one (a bump on the top), where the map's median staircase can climb as fast
+// as the test below for half a millimetre. The steps are the run's steep parts: the stretches
+// where it climbs faster than kGentleSlope over kSlopeWindowMm, those closer than the spot joined
+// (changes that close are parts of one step).
+std::vector<Stretch> steep_parts(const std::vector<double>& f, Stretch st, double ds_mm) {
   const auto w = static_cast<std::size_t>(std::max(1.0, std::round(kSlopeWindowMm / ds_mm)));
+  if (st.end - st.begin < w) return {st};
   const double min_change = kGentleSlope * static_cast<double>(w) * ds_mm;
-  const auto steep = [&](std::size_t from) { return std::abs(f[from + w] - f[from]) > min_change; };
-  if (st.end - st.begin < w) return st;
-  std::size_t b = st.begin;
-  while (b + w < st.end && !steep(b)) ++b;
-  std::size_t e = st.end;
-  while (e - w > b && !steep(e - w)) --e;
-  return {b, e};
+  const auto join = static_cast<std::size_t>(std::round(kSpotDiameterMm / ds_mm));
+  std::vector<Stretch> parts;
+  for (std::size_t k = st.begin; k + w <= st.end; ++k) {
+    if (!(std::abs(f[k + w] - f[k]) > min_change)) continue;
+    if (!parts.empty() && k <= parts.back().end + join) {
+      parts.back().end = k + w;
+    } else {
+      parts.push_back({k, k + w});
+    }
+  }
+  return parts;
 }
 
 // Calls visit(stretch) for every stretch along f, in order; visit may change the cells inside it.
@@ -108,15 +115,21 @@ void split(std::vector<double>& f, Stretch st, double at) {
 }  // namespace
 
 void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which) {
-  for_each_stretch(f, [&](Stretch st) {
-    // A rise at the end of a gentle slope: the slope is real, the rise is the step.
-    if (f[st.end] > f[st.begin] && !step_like(f, st, ds_mm)) st = steep_part(f, st, ds_mm);
+  const auto sharpen_if_step = [&](Stretch st) {
+    if (!step_like(f, st, ds_mm)) return;
     const double low = f[st.begin], high = f[st.end];
-    const bool wanted = high > low || which == SharpenRamps::kRisesAndFalls;
-    if (wanted && step_like(f, st, ds_mm)) {
-      const double fraction = high > low ? kRiseFraction : kFallFraction;
-      split(f, st, std::min(low, high) + fraction * std::abs(high - low));
+    const double fraction = high > low ? kRiseFraction : kFallFraction;
+    split(f, st, std::min(low, high) + fraction * std::abs(high - low));
+  };
+  for_each_stretch(f, [&](Stretch st) {
+    const bool rise = f[st.end] > f[st.begin];
+    if (!rise && which == SharpenRamps::kRises) return;
+    // A rise between gentle slopes: the slopes are real, the steep parts are the steps.
+    if (rise && !step_like(f, st, ds_mm)) {
+      for (const Stretch part : steep_parts(f, st, ds_mm)) sharpen_if_step(part);
+      return;
     }
+    sharpen_if_step(st);
   });
 }
 

@@ -3,9 +3,9 @@
 // edge is a centroid between the two sides), and a staircase where readings are sparse. The
 // camera sees the step itself, so a monotonic stretch no wider than kFootprintMm (6 mm: the spot
 // plus the shadow of a 9 mm step) that rises or falls by more than kMinStepMm at more than
-// kSteepSlope on average is put back as a step; a rise at the end of a gentle slope or a flat
-// (one monotonic run with it, since changes at the noise level do not end a run) by the run's
-// steep part. Where, on the scan's way (increasing s):
+// kSteepSlope on average is put back as a step; a rise between gentle slopes or flats (one
+// monotonic run with them, since changes at the noise level do not end a run) by each of the
+// run's steep parts. Where, on the scan's way (increasing s):
 // - a rise: the beam, leaning back towards the camera, is shadowed by the step, so the lower side
 //   near the edge is never seen and the readings reach the upper side only at the edge: the step
 //   is where they come within a tenth of the rise of it;
