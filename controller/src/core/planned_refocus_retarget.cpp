@@ -70,13 +70,14 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
   // Cut short now: the stage stops where the command finds it and starts the new plan's first
   // move after the pause.
   const double stop_s = now_s + latency_s;
+  const double stop_speed_mm_s = move_->profile.velocity_mm_s(stop_s - move_->start_s);
   const PlanStage stopped = stage_from(move_->focal_at(stop_s));
   PlanParams p = plan_params(h.lines.back().t_s, true);
   p.first_move_s = latency_s + config_.calibration.z_pause_s;
   ZPlan plan = plan_z_trajectory(h.lines, stopped, p);
   if (limit_vibration) {
     VibrationForecast with_stop = vibration_;
-    with_stop.add_stop(stop_s, move_->profile.velocity_mm_s(stop_s - move_->start_s));
+    with_stop.add_stop(stop_s, stop_speed_mm_s);
     if (with_stop.swing_px(stop_s) > config_.max_vibration_px) return;
     plan =
         keep_within_vibration_limit(std::move(plan), h.lines, stopped, p, with_stop, now_s, limit);
@@ -88,9 +89,7 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
       "retarget", obs.t,
       {{"left_s", left_s}, {"gain_mm2", continued - cut}, {"old_target_mm", move_->target_mm}},
       "a better plan than running the move to its end: the move is cut short"));
-  if (limit_vibration) {
-    vibration_.add_stop(stop_s, move_->profile.velocity_mm_s(stop_s - move_->start_s));
-  }
+  if (limit_vibration) vibration_.add_stop(stop_s, stop_speed_mm_s);
   send_move(obs, plan.moves.front().setting, plan.moves.front().target_mm, out, true);
 }
 
