@@ -66,6 +66,59 @@ TEST(LaserModel, TiltedPlaneCentreRay) {
   EXPECT_NEAR(*laser.centre_distance_mm(x_fov, z_focal), t, 1e-4);
 }
 
+// The reading on a parabola u -> 50 + k u + h'' u^2 / 2 around the spot, less the reading on its
+// tangent plane there: the centroid's shift from curvature alone.
+double curvature_shift_mm(double curvature_per_mm, double slope) {
+  constexpr int kNx = 1001, kNy = 901;
+  constexpr double kX0 = -20, kY0 = -45, kPx = 0.1;
+  constexpr double kSpotX = 10.0 + 13.65;  // the spot for the camera line at x = 10
+  auto reading = [&](double c) {
+    Scene scene;
+    std::vector<float> heights(static_cast<std::size_t>(kNx) * kNy);
+    for (int j = 0; j < kNy; ++j) {
+      for (int i = 0; i < kNx; ++i) {
+        const double u = kX0 + i * kPx - kSpotX;
+        heights[static_cast<std::size_t>(j) * kNx + i] =
+            static_cast<float>(50.0 + slope * u + 0.5 * c * u * u);
+      }
+    }
+    scene.height = HeightField(kNx, kNy, kX0, kY0, kPx, heights);
+    scene.scan_length_mm = 40;
+    const LaserModel laser(scene, quiet());
+    const SpotReading r = laser.read_spot(10.0, 50.0);  // the surface at the focal plane
+    EXPECT_EQ(r.status, DistanceStatus::kValid);
+    return r.distance_mm;
+  };
+  return reading(curvature_per_mm) - reading(0.0);
+}
+
+TEST(LaserModel, OnACurvedSurfaceTheReadingShiftsByTheFootprintsSpread) {
+  // The footprint lies h'' var / 2 off the tangent plane on average. Along the scan the sub-rays
+  // sit at u = -1..1 in quarters of the 1/e^2 radius r, weighted exp(-2 u^2): var = 0.2143 r^2
+  // across the beam (the continuous Gaussian's r^2 / 4, cut at r), r = 1.105 mm at 170 mm. A
+  // beam tilted t onto a slope k stretches it along the scan by 1 / (cos t - k sin t), and a
+  // surface dh higher reads dh / (cos t - k sin t) shorter, so the reading is longer by
+  // -h'' var / (2 (cos t - k sin t)^3): on the stone's start (h'' -0.25 / mm, slope 0.7) 0.068 mm,
+  // which the reference reading there carries into every height after it.
+  double sum_w = 0, sum_u2w = 0;
+  for (int i = -4; i <= 4; ++i) {
+    const double u = 0.25 * i, w = std::exp(-2 * u * u);
+    sum_w += w;
+    sum_u2w += u * u * w;
+  }
+  const double var_mm2 = sum_u2w / sum_w * 1.105 * 1.105;
+  EXPECT_NEAR(var_mm2 / (1.105 * 1.105), 0.2143, 1e-4);
+  for (double slope : {-0.4, 0.0, 0.7}) {
+    for (double curvature : {-0.25, 0.15}) {
+      const double foreshortening = std::cos(kTilt) - slope * std::sin(kTilt);
+      const double expected = -curvature * var_mm2 / (2 * std::pow(foreshortening, 3));
+      SCOPED_TRACE(::testing::Message() << "slope " << slope << ", h'' " << curvature);
+      // Second order in the footprint: the stretch also varies across it.
+      EXPECT_NEAR(curvature_shift_mm(curvature, slope), expected, 0.1 * std::abs(expected));
+    }
+  }
+}
+
 TEST(LaserModel, AveragedOutputIsQuantisedToTwelveBits) {
   const Scene s = scene_from("  generator: flat\n  height_mm: 0\n");
   LaserModel laser(s, quiet());
