@@ -98,10 +98,13 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
                  std::to_string(static_cast<long long>(d.value("speed_setting").value_or(0))) +
                  "\n";
     } else if (d.name == "prerun") {
-      prerun = "z_steps_per_mm: " + n(d.value("z_steps_per_mm").value_or(0)) + "\n" +
-               "z_steps_per_mm_stderr: " + n(d.value("z_steps_per_mm_stderr").value_or(0)) +
-               "\n" + "x_counts_per_s: " + n(d.value("x_counts_per_s").value_or(0)) + "\n" +
-               "reference_distance_mm: " + n(d.value("reference_distance_mm").value_or(0)) + "\n";
+      prerun =
+          "z_steps_per_mm: " + n(d.value("z_steps_per_mm").value_or(0)) + "\n" +
+          "z_steps_per_mm_stderr: " + n(d.value("z_steps_per_mm_stderr").value_or(0)) + "\n" +
+          "x_counts_per_s: " + n(d.value("x_counts_per_s").value_or(0)) + "\n" +
+          "reference_distance_mm: " + n(d.value("reference_distance_mm").value_or(0)) + "\n" +
+          "reference_footprint_bias_mm: " + n(d.value("reference_footprint_bias_mm").value_or(0)) +
+          "\n";
     }
   }
   write_text(folder_.file("refocus.csv"), refocus);

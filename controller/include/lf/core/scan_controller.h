@@ -34,7 +34,18 @@ class ScanController final : public Controller {
   const ControllerConfig& config() const { return config_; }
 
  private:
-  enum class Phase { kIdle, kZDown, kZUp, kXBack, kXBackWait, kXForward, kScanning, kDone, kFault };
+  enum class Phase {
+    kIdle,
+    kZDown,
+    kZUp,
+    kXBack,
+    kXBackWait,
+    kXReturnToReference,
+    kXForward,
+    kScanning,
+    kDone,
+    kFault
+  };
 
   void on_axis(const AxisState& s);
   void on_tick(Time t, Output& out);
@@ -43,6 +54,18 @@ class ScanController final : public Controller {
   ScanObservation observe(Time t) const;
   void finish_z_calibration(Time t, Output& out);
   void finish_x_speed(const ScanObservation& obs, Output& out);
+  /// Reads the reference distance at the camera line (X at rest there) and starts the forward
+  /// move that maps the blind area.
+  void take_reference(const ScanObservation& obs, Output& out);
+  /// The planned policies back X up past the camera line and return, so that the readings
+  /// around the reference spot show the surface's curvature on both sides of it; not at scan
+  /// speeds that read too sparsely for the fit.
+  bool surveys_reference() const;
+  /// The reference spot in the scan frame, X at rest.
+  double reference_spot_mm(const ScanObservation& obs) const;
+  /// The reference from the readings around it, less the spot's footprint bias
+  /// (reference_footprint.h); kept as read where they do not lie on a smooth surface.
+  void correct_reference_for_footprint(const ScanObservation& obs, Output& out);
   /// Corrects the pre-run's Z counts per mm for the surface's slope under the tilted beam.
   void correct_for_tilt(Time t, Output& out);
   /// Warns where the pre-run's Z counts per mm is not believable, and falls back to the
@@ -59,7 +82,6 @@ class ScanController final : public Controller {
   ThesisCompatCalibrationList compat_pairs_;
   std::vector<DistancePositionPair> pairs_;
   int prerun_tick_counter_ = 0;  ///< mPreRunCounter: ticks spent moving X forward (compat)
-  std::int64_t x_back_counts_ = 0;
   std::int64_t x_last_refocus_counts_ = 0;
   int reference_wait_ticks_ = 0;
   struct TimedPosition {
@@ -69,6 +91,10 @@ class ScanController final : public Controller {
   std::vector<TimedPosition> x_forward_track_;
   PositionTrack x_track_{64}, z_track_{64};   ///< recent reports, to tag laser readings
   std::vector<BackMoveReading> back_move_;    ///< readings while X moves back (tilt correction)
+  std::vector<BackMoveReading> survey_;       ///< readings past the reference spot and back to it
+  bool surveyed_ = false;
+  std::int64_t x_reference_counts_ = 0;  ///< X with the spot on the camera line's start
+  std::int64_t survey_end_counts_ = 0;
   std::unique_ptr<RefocusPolicy> refocus_;
 };
 

@@ -28,6 +28,9 @@ struct PreRunResult {
   double z_steps_per_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
   double x_counts_per_s = 0.0;
   double reference_distance_mm = 0.0;  ///< laser distance at the camera line: the one to follow
+  /// The spot's footprint bias there on a curved surface, taken off reference_distance_mm
+  /// (reference_footprint.h; the planned policies only, else 0).
+  double reference_footprint_bias_mm = 0.0;
   std::int64_t x_scan_target_counts = 0;  ///< where the scan move goes (to resume after a stop)
 };
 
