@@ -103,15 +103,20 @@ std::int64_t furthest_x_commanded(const test::ScriptedRig& rig) {
   return furthest;
 }
 
+// The pre-run and the scan's start on h'' = -0.2 / mm within 3 mm of the reference spot (s = 13.65
+// - 8613/631 = 0.0002), flat beyond, where the pre-run's Z calibration reads.
+test::ScriptedRig prerun_on_a_curved_start(const ControllerConfig& cfg) {
+  test::ScriptedRig rig;
+  rig.surface_mm = [](double s) { return std::abs(s) <= 3.0 ? -0.1 * s * s : -0.9; };
+  ScanController c(cfg);
+  rig.run(c, 400);
+  return rig;
+}
+
 TEST(ScanController, PlannedPreRunReadsTheReferenceFromAQuadraticAroundIt) {
   ControllerConfig cfg = config_for(FocusPolicy::kPlanned);
   cfg.calibration.laser_tilt_deg = 1e-6;
-  test::ScriptedRig rig;
-  // h'' = -0.2 / mm within 3 mm of the reference spot (s = 13.65 - 8613/631 = 0.0002), flat
-  // beyond, where the pre-run's Z calibration reads.
-  rig.surface_mm = [](double s) { return std::abs(s) <= 3.0 ? -0.1 * s * s : -0.9; };
-  ScanController c(cfg);
-  rig.run(c, 400);  // the pre-run and the scan's start
+  const auto rig = prerun_on_a_curved_start(cfg);
   // Backed up 3 mm (3 * 631 = 1893 counts) past the laser offset's 8613, returned.
   EXPECT_EQ(furthest_x_commanded(rig), rig.x0 + 8613 + 1893);
   const auto footprint = rig.diagnostics("reference_footprint");
@@ -125,27 +130,19 @@ TEST(ScanController, PlannedPreRunReadsTheReferenceFromAQuadraticAroundIt) {
   ASSERT_EQ(prerun.size(), 1u);
   EXPECT_NEAR(*prerun[0].value("reference_distance_mm"), 170.0 - 0.030526, 1e-6);
 
-  // The thesis method reads the reference as the thesis did: one reading, no survey.
+  // The thesis method reads the reference as the thesis did: one reading, no survey. Nor does
+  // planned at high speed (setting 450: 450 * 8.8 counts/s * 0.1 s / 631 = 0.63 mm per reading).
   ControllerConfig thesis_cfg = cfg;
   thesis_cfg.policy = FocusPolicy::kThesis;
-  ScanController t(thesis_cfg);
-  test::ScriptedRig thesis_rig;
-  thesis_rig.surface_mm = rig.surface_mm;
-  thesis_rig.run(t, 400);
-  EXPECT_EQ(furthest_x_commanded(thesis_rig), thesis_rig.x0 + 8613);
-  EXPECT_TRUE(thesis_rig.diagnostics("reference_footprint").empty());
-
-  // At high speed (setting 450: 450 * 8.8 counts/s * 0.1 s / 631 = 0.63 mm per reading) the
-  // planned pre-run does not survey either.
   ControllerConfig high_cfg = cfg;
   high_cfg.scan_speed_setting = 450;
-  ScanController h(high_cfg);
-  test::ScriptedRig high_rig;
-  high_rig.surface_mm = rig.surface_mm;
-  high_rig.run(h, 400);
-  EXPECT_EQ(furthest_x_commanded(high_rig), high_rig.x0 + 8613);
-  EXPECT_TRUE(high_rig.diagnostics("reference_footprint").empty());
+  for (const ControllerConfig& c : {thesis_cfg, high_cfg}) {
+    const auto other = prerun_on_a_curved_start(c);
+    EXPECT_EQ(furthest_x_commanded(other), other.x0 + 8613);
+    EXPECT_TRUE(other.diagnostics("reference_footprint").empty());
+  }
 }
+
 TEST(ScanController, ThesisCompatPreRunCountsTicks) {
   ScanController c(config_for(FocusPolicy::kThesisCompat));
   auto rig = sloped_rig();

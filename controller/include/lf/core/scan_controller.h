@@ -57,10 +57,10 @@ class ScanController final : public Controller {
   /// Reads the reference distance at the camera line (X at rest there) and starts the forward
   /// move that maps the blind area.
   void take_reference(const ScanObservation& obs, Output& out);
-  /// The planned policies back X up past the camera line and return, so that the readings
-  /// around the reference spot show the surface's curvature on both sides of it; not at scan
-  /// speeds that read too sparsely for the fit.
-  bool surveys_reference() const;
+  /// How far past the reference position the pre-run backs X up before it returns, so that the
+  /// readings around the reference spot show the surface's curvature on both sides of it: the
+  /// planned policies, at scan speeds that read densely enough for the fit; else 0.
+  std::int64_t reference_survey_counts() const;
   /// The reference spot in the scan frame, X at rest.
   double reference_spot_mm(const ScanObservation& obs) const;
   /// The reference from the readings around it, less the spot's footprint bias
