@@ -17,18 +17,6 @@ std::string sentence(const char* fmt, double a, double b = 0.0) {
   return buf;
 }
 
-}  // namespace
-
-double footprint_bias_mm(double curvature_per_mm, double slope, double tilt_deg,
-                         double spot_radius_mm) {
-  const double tilt = tilt_deg * std::numbers::pi / 180.0;
-  const double foreshortening = std::cos(tilt) - slope * std::sin(tilt);
-  return -curvature_per_mm * spot_radius_mm * spot_radius_mm /
-         (8.0 * foreshortening * foreshortening * foreshortening);
-}
-
-namespace {
-
 // Each reading's spot relative to the reference's, and the surface's height there relative to
 // the reference's (as prerun_tilt.h places them: Z stands still), for the spots within the span.
 struct Placed {
@@ -55,6 +43,14 @@ Placed place(const std::vector<BackMoveReading>& readings, double reference_dist
 }
 
 }  // namespace
+
+double footprint_bias_mm(double curvature_per_mm, double slope, double tilt_deg,
+                         double spot_radius_mm) {
+  const double tilt = tilt_deg * std::numbers::pi / 180.0;
+  const double foreshortening = std::cos(tilt) - slope * std::sin(tilt);
+  return -curvature_per_mm * spot_radius_mm * spot_radius_mm /
+         (8.0 * foreshortening * foreshortening * foreshortening);
+}
 
 ReferenceFootprint reference_footprint(const std::vector<BackMoveReading>& readings,
                                        double reference_distance_mm, double reference_spot_mm,

@@ -15,12 +15,12 @@
 // 0.05 mm. Elsewhere on a smooth track the bias is a few thousandths.
 //
 // The curvature comes from a quadratic fitted to the readings around the reference spot, on both
-// sides of it: the pre-run backs X up past the camera line and returns (scan_controller.cpp). The
-// readings are the spot's own, so the fit has the footprint-averaged curvature, which is what the
-// bias needs. The same fit gives the reference itself: its reading at the reference spot, from
-// some thirty readings, where the single reading at rest is quantised to 0.05 mm. Across the
-// track the footprint also spans 2.2 mm; that curvature the track's readings cannot show, and it
-// is left out.
+// sides of it: the pre-run backs X up past the camera line and returns
+// (scan_controller_reference.cpp). The readings are the spot's own, so the fit has the
+// footprint-averaged curvature, which is what the bias needs. The same fit gives the reference
+// itself: its reading at the reference spot, from some thirty readings, where the single reading
+// at rest is quantised to 0.05 mm. Across the track the footprint also spans 2.2 mm; that
+// curvature the track's readings cannot show, and it is left out.
 #include <cstddef>
 #include <string>
 #include <vector>
