@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "lf/core/line_fit.h"
+#include "lf/core/spot_target.h"
 
 namespace lf {
 namespace {
@@ -21,7 +22,7 @@ std::optional<TiltCorrectedFit> tilt_corrected_counts_per_mm(
   // Where a reading's spot was, for the camera line at scan_mm: a longer reading than the
   // reference saw the surface lower, nearer the camera line.
   auto spot_mm = [&](double scan_mm, double distance_mm) {
-    return scan_mm + laser_offset_mm - (distance_mm - reference_distance_mm) * sin_t;
+    return spot_scan_mm(scan_mm, distance_mm - reference_distance_mm, laser_offset_mm, sin_t);
   };
   double centre_mm = 0;
   for (const auto& p : pairs) centre_mm += spot_mm(0.0, p.distance_mm);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "lf/core/spot_target.h"
+
 namespace lf {
 namespace {
 
@@ -32,7 +34,7 @@ Placed place(const std::vector<BackMoveReading>& readings, double reference_dist
   Placed p;
   for (const auto& r : readings) {
     const double beyond_mm = r.distance_mm - reference_distance_mm;
-    const double u = r.scan_mm + laser_offset_mm - beyond_mm * sin_t - reference_spot_mm;
+    const double u = spot_scan_mm(r.scan_mm, beyond_mm, laser_offset_mm, sin_t) - reference_spot_mm;
     if (std::abs(u) > half_span_mm) continue;
     p.us.push_back(u);
     p.zs.push_back(-beyond_mm * cos_t);

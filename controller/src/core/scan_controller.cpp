@@ -200,7 +200,6 @@ void ScanController::on_tick(Time t, Output& out) {
     case Phase::kXBack:
       x_reference_counts_ = prerun_.x_initial_counts + blind_area_counts();
       survey_end_counts_ = x_reference_counts_ + reference_survey_counts();
-      surveyed_ = survey_end_counts_ != x_reference_counts_;
       out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
       out.commands.push_back(move_absolute(AxisId::kX, survey_end_counts_));
       phase_ = Phase::kXBackWait;
@@ -216,7 +215,7 @@ void ScanController::on_tick(Time t, Output& out) {
         }
         break;
       }
-      if (!surveyed_) {
+      if (!surveyed()) {
         take_reference(obs, out);
         break;
       }
@@ -270,7 +269,7 @@ void ScanController::take_reference(const ScanObservation& obs, Output& out) {
   }
   // mInitialDisp = getDisplacement(): 0 when invalid in the thesis code.
   prerun_.reference_distance_mm = obs.laser.valid() ? obs.laser.distance_mm : 0.0;
-  if (surveyed_) correct_reference_for_footprint(obs, out);
+  if (surveyed()) correct_reference_for_footprint(obs, out);
   correct_for_tilt(obs.t, out);
   check_z_counts_per_mm(obs.t, out);
   x_last_refocus_counts_ = obs.x_counts;
@@ -398,7 +397,7 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
                        {"z_steps_per_mm_stderr", prerun_.z_steps_per_mm_stderr},
                        {"x_counts_per_s", prerun_.x_counts_per_s},
                        {"reference_distance_mm", prerun_.reference_distance_mm}}));
-  if (surveyed_) {
+  if (surveyed()) {
     out.diagnostics.back().values.emplace_back("reference_footprint_bias_mm",
                                                prerun_.reference_footprint_bias_mm);
   }

@@ -11,8 +11,8 @@ SpotTarget spot_target(const ScanObservation& obs, const PreRunResult& prerun,
                        const CalibrationBelief& calibration, double sin_tilt) {
   const double beyond_mm = obs.laser.distance_mm - prerun.reference_distance_mm;
   SpotTarget t;
-  t.s_mm = scan_position_mm(obs.laser_x_counts, prerun, calibration) + calibration.laser_offset_mm -
-           beyond_mm * sin_tilt;
+  t.s_mm = spot_scan_mm(scan_position_mm(obs.laser_x_counts, prerun, calibration), beyond_mm,
+                        calibration.laser_offset_mm, sin_tilt);
   t.z_counts = obs.laser_z_counts + beyond_mm * prerun.z_steps_per_mm;
   return t;
 }

@@ -61,6 +61,7 @@ class ScanController final : public Controller {
   /// readings around the reference spot show the surface's curvature on both sides of it: the
   /// planned policies, at scan speeds that read densely enough for the fit; else 0.
   std::int64_t reference_survey_counts() const;
+  bool surveyed() const { return survey_end_counts_ != x_reference_counts_; }
   /// The reference spot in the scan frame, X at rest.
   double reference_spot_mm(const ScanObservation& obs) const;
   /// The reference from the readings around it, less the spot's footprint bias
@@ -92,9 +93,8 @@ class ScanController final : public Controller {
   PositionTrack x_track_{64}, z_track_{64};   ///< recent reports, to tag laser readings
   std::vector<BackMoveReading> back_move_;    ///< readings while X moves back (tilt correction)
   std::vector<BackMoveReading> survey_;       ///< readings past the reference spot and back to it
-  bool surveyed_ = false;
   std::int64_t x_reference_counts_ = 0;  ///< X with the spot on the camera line's start
-  std::int64_t survey_end_counts_ = 0;
+  std::int64_t survey_end_counts_ = 0;   ///< where the move back ends: past it if surveying
   std::unique_ptr<RefocusPolicy> refocus_;
 };
 

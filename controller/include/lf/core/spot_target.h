@@ -15,6 +15,13 @@ namespace lf {
 double scan_position_mm(double x_counts, const PreRunResult& prerun,
                         const CalibrationBelief& calibration);
 
+/// Scan position of a reading's spot for the camera line at camera_scan_mm: beyond_mm longer than
+/// the reference, the tilted beam met the surface that much lower, nearer the camera line.
+inline double spot_scan_mm(double camera_scan_mm, double beyond_mm, double laser_offset_mm,
+                           double sin_tilt) {
+  return camera_scan_mm + laser_offset_mm - beyond_mm * sin_tilt;
+}
+
 struct SpotTarget {
   double s_mm = 0.0;      ///< scan position of the spot when the reading was measured
   double z_counts = 0.0;  ///< Z position that puts that point in focus
