@@ -167,10 +167,10 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
   RecordProperty("lead_limited", lead_limited);
   // A guard on what the policy achieves today, below the target it is measured against (0.99 for
   // the worst too): the median within 1 % of the physical limit, the worst within 3 %, and never
-  // shaking the camera where the limit does not. The worst: seed 4 at high speed, 0.974 against
-  // the oracle's 0.998, where seeing perfectly what the laser's beam meets gives 0.991 of it (the
-  // shortfall is the policy's); seed 2, a drop and a step close together, 0.830 against 0.849,
-  // where it gives 0.943 (the lead's); seed 7 at normal speed, 0.937 against 0.957 and 0.993.
+  // shaking the camera where the limit does not. The worst: seed 2, a drop and a step close
+  // together, 0.830 against the oracle's 0.849, where seeing perfectly what the laser's beam meets
+  // gives 0.943 of it (the lead's). The policy's own largest shortfalls: seeds 28 (high speed) and
+  // 37 (normal), 0.982 and 0.983 of the oracle, where that gives 0.993 and 0.994.
   EXPECT_GE(median(ratio), kTargetRatio);
   EXPECT_GE(worst, 0.97);
   EXPECT_EQ(jitter_where_oracle_has_none, 0);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "lf/core/step_sharpening.h"
@@ -10,19 +11,41 @@
 namespace lf {
 namespace {
 
+// The functions on a map of heights f every ds_mm from from_mm, made from readings.
+void sharpen_grid(std::vector<double>& f, double ds_mm, SharpenRamps which,
+                  std::vector<HeightReading> readings = {}, double from_mm = 0.0) {
+  MapCells map{f, from_mm, ds_mm, std::move(readings)};
+  sharpen_steps(map, which);
+  f = map.height_mm;
+}
+
+void place_rises_on(std::vector<double>& f, double from_mm, double ds_mm,
+                    std::vector<HeightReading> readings, double tan_tilt) {
+  MapCells map{f, from_mm, ds_mm, std::move(readings)};
+  place_rises(map, tan_tilt);
+  f = map.height_mm;
+}
+
+void sharpen_falls_on(std::vector<double>& f, double from_mm, double ds_mm,
+                      std::vector<HeightReading> readings, double blur_mm) {
+  MapCells map{f, from_mm, ds_mm, std::move(readings)};
+  sharpen_vertical_falls(map, blur_mm);
+  f = map.height_mm;
+}
+
 TEST(StepSharpening, ARiseBecomesAStepWhereTheReadingsReachTheUpperSide) {
   // 0 -> 9 mm over 2 mm (0.5 mm spacing): 9 * 0.9 = 8.1, first reached at 8.5 (index 5).
   std::vector<double> f{0, 0, 2, 4, 6, 8.5, 9, 9};
-  sharpen_steps(f, 0.5, SharpenRamps::kRises);
+  sharpen_grid(f, 0.5, SharpenRamps::kRises);
   EXPECT_EQ(f, (std::vector<double>{0, 0, 0, 0, 0, 9, 9, 9}));
 }
 
 TEST(StepSharpening, AFallIsLeftAloneUnlessAskedAndThenSplitAtHalfHeight) {
   const std::vector<double> fall{9, 9, 7, 5, 3, 1, 0, 0};
   std::vector<double> f = fall;
-  sharpen_steps(f, 0.5, SharpenRamps::kRises);
+  sharpen_grid(f, 0.5, SharpenRamps::kRises);
   EXPECT_EQ(f, fall);  // a face the beam saw may be a real flank
-  sharpen_steps(f, 0.5, SharpenRamps::kRisesAndFalls);
+  sharpen_grid(f, 0.5, SharpenRamps::kRisesAndFalls);
   EXPECT_EQ(f, (std::vector<double>{9, 9, 9, 9, 0, 0, 0, 0}));  // half height 4.5
 }
 
@@ -34,9 +57,9 @@ TEST(StepSharpening, SlopesWideRampsAndSmallStepsStay) {
   for (int i = 0; i <= 14; ++i) wide.push_back(9.0 * i / 14);
   std::vector<double> small{0, 0, 0.4, 0.8, 0.8};
   const auto s0 = slope, w0 = wide, m0 = small;
-  sharpen_steps(slope, 0.5, SharpenRamps::kRisesAndFalls);
-  sharpen_steps(wide, 0.5, SharpenRamps::kRisesAndFalls);
-  sharpen_steps(small, 0.5, SharpenRamps::kRisesAndFalls);
+  sharpen_grid(slope, 0.5, SharpenRamps::kRisesAndFalls);
+  sharpen_grid(wide, 0.5, SharpenRamps::kRisesAndFalls);
+  sharpen_grid(small, 0.5, SharpenRamps::kRisesAndFalls);
   EXPECT_EQ(slope, s0);
   EXPECT_EQ(wide, w0);
   EXPECT_EQ(small, m0);
@@ -58,7 +81,7 @@ TEST(StepSharpening, ARiseAtTheEndOfAGentleSlopeIsStillAStep) {
   std::vector<double> expected = f;
   for (std::size_t i = 160; i < 204; ++i) expected[i] = 1.2;
   for (std::size_t i = 204; i < 208; ++i) expected[i] = f[208];  // the ramp's end is the top
-  sharpen_steps(f, 0.05, SharpenRamps::kRises);
+  sharpen_grid(f, 0.05, SharpenRamps::kRises);
   EXPECT_EQ(f, expected);
 }
 
@@ -81,8 +104,40 @@ TEST(StepSharpening, ARiseThatGoesOnIntoAGentleBumpIsStillAStep) {
   std::vector<double> expected = f;
   for (std::size_t i = 41; i < 98; ++i) expected[i] = 0.0;
   for (std::size_t i = 98; i <= 104; ++i) expected[i] = 6.4;
-  sharpen_steps(f, 0.05, SharpenRamps::kRises);
+  sharpen_grid(f, 0.05, SharpenRamps::kRises);
   EXPECT_EQ(f, expected);
+}
+
+TEST(StepSharpening, TwoRisesWhoseRampsMeetAreTwoStepsWhereReadingsLieOnTheLedgeBetween) {
+  // On the 0.05 mm grid: flat 0 (cells 0-39); a ramp up to 3.01 (40-83, 0.07 per cell); a
+  // ledge, 3.01 (84-98) then 3.03 (99-113); a ramp up to 8.53 (114-157, 0.125 per cell); the
+  // top. Changes under 0.05 mm do not end a monotonic run, so cells 40-157 are one, 5.85 mm wide
+  // and 8.53 mm high: as one step it splits at 0.9 * 8.53 = 7.677, first reached at cell 151.
+  std::vector<double> f(200, 8.53);
+  for (std::size_t i = 0; i < 40; ++i) f[i] = 0.0;
+  for (std::size_t i = 40; i <= 83; ++i) f[i] = 0.07 * (static_cast<double>(i) - 40.0);
+  for (std::size_t i = 84; i <= 113; ++i) f[i] = i < 99 ? 3.01 : 3.03;
+  for (std::size_t i = 114; i <= 157; ++i) f[i] = 3.03 + 0.125 * (static_cast<double>(i) - 113.0);
+  const std::vector<double> map = f;
+  // Seven readings 0.2 mm apart on the ledge (4.2-5.65 mm): the ledge is real, and the steps
+  // are the run's steep parts (judged over 10 cells against 0.25 mm): cells 40-89, 3.01 high,
+  // split at 2.709 (first reached at cell 79), and cells 105-157, 5.5 high from 3.03, split at
+  // 3.03 + 4.95 = 7.98 (first reached at cell 153).
+  std::vector<HeightReading> on_ledge;
+  for (int k = 0; k < 7; ++k) on_ledge.push_back({4.3 + 0.2 * k, k < 4 ? 3.01 : 3.03});
+  sharpen_grid(f, 0.05, SharpenRamps::kRises, on_ledge);
+  std::vector<double> expected(200, 8.53);
+  for (std::size_t i = 0; i <= 78; ++i) expected[i] = 0.0;
+  for (std::size_t i = 79; i <= 98; ++i) expected[i] = 3.01;
+  for (std::size_t i = 99; i <= 152; ++i) expected[i] = 3.03;
+  EXPECT_EQ(f, expected);
+  // One reading there is a mix the spot took across a single step's ramp (the median alone
+  // holds level behind it at high speed): one step.
+  f = map;
+  sharpen_grid(f, 0.05, SharpenRamps::kRises, {{4.9, 3.02}});
+  std::vector<double> one_step(200, 8.53);
+  for (std::size_t i = 0; i <= 150; ++i) one_step[i] = 0.0;
+  EXPECT_EQ(f, one_step);
 }
 
 // A shadowed rise as the tilted sensor reads it: with the beam at the top's height at u, the
@@ -116,7 +171,7 @@ TEST(StepSharpening, ARiseIsPlacedWhereTheBeamAtTheTopsHeightReadHalfTheStep) {
   const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
   for (const double phase : {0.0, 0.07, 0.14}) {
     std::vector<double> f = sharpened(200, 110, 0.0, 5.0);
-    place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0 + phase, 0.21, tan15), tan15);
+    place_rises_on(f, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0 + phase, 0.21, tan15), tan15);
     std::size_t first_top = 0;
     while (f[first_top] < 5.0) ++first_top;
     EXPECT_NEAR(static_cast<double>(first_top), 100.0, 1.0) << "phase " << phase;
@@ -134,8 +189,8 @@ TEST(StepSharpening, ARiseToABrighterOrDarkerTopIsStillPlacedAtItsEdge) {
   for (const double rho : {1.9, 0.5}) {
     for (const double phase : {0.0, 0.07, 0.14}) {
       std::vector<double> f = sharpened(200, 110, 0.0, 9.0);
-      place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 9.0, 4.0 + phase, 0.21, tan15, rho),
-                  tan15);
+      place_rises_on(f, 5.0, 0.05, rise_readings(10.0, 0.0, 9.0, 4.0 + phase, 0.21, tan15, rho),
+                     tan15);
       std::size_t first_top = 0;
       while (f[first_top] < 9.0) ++first_top;
       EXPECT_NEAR(static_cast<double>(first_top), 100.0, 1.0)
@@ -150,7 +205,7 @@ TEST(StepSharpening, ARiseMovesOnlyWithinItsFlatSides) {
   const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
   std::vector<double> f = sharpened(200, 110, 0.0, 5.0);
   for (std::size_t i = 0; i < 106; ++i) f[i] = 0.3;
-  place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0, 0.21, tan15), tan15);
+  place_rises_on(f, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0, 0.21, tan15), tan15);
   EXPECT_EQ(f[106], 0.0);
   EXPECT_EQ(f[107], 5.0);
   EXPECT_EQ(f[105], 0.3);
@@ -160,12 +215,12 @@ TEST(StepSharpening, ARiseWithoutReadingsOnItsRampAndAFallStayWhereTheyAre) {
   const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);
   const std::vector<double> rise = sharpened(200, 110, 0.0, 5.0);
   std::vector<double> f = rise;
-  place_rises(f, 5.0, 0.05, {{4.0, 0.0}, {14.0, 5.0}}, tan15);  // none part-way up
+  place_rises_on(f, 5.0, 0.05, {{4.0, 0.0}, {14.0, 5.0}}, tan15);  // none part-way up
   EXPECT_EQ(f, rise);
   std::vector<double> fall(200, 5.0);
   for (std::size_t i = 110; i < fall.size(); ++i) fall[i] = 0.0;
   const std::vector<double> fall0 = fall;
-  place_rises(fall, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0, 0.21, tan15), tan15);
+  place_rises_on(fall, 5.0, 0.05, rise_readings(10.0, 0.0, 5.0, 4.0, 0.21, tan15), tan15);
   EXPECT_EQ(fall, fall0);
 }
 
@@ -180,7 +235,7 @@ TEST(StepSharpening, TwoRisesWithALedgeNarrowerThanTheSpotAreOneStep) {
     std::vector<double> f = sharpened(200, 104, 0.0, 7.0);
     for (std::size_t i = 112; i < 120; ++i) f[i] = 6.95;
     for (std::size_t i = 120; i < f.size(); ++i) f[i] = 9.0;
-    place_rises(f, 5.0, 0.05, rise_readings(10.0, 0.0, 9.0, 4.0 + phase, 0.62, tan15), tan15);
+    place_rises_on(f, 5.0, 0.05, rise_readings(10.0, 0.0, 9.0, 4.0 + phase, 0.62, tan15), tan15);
     std::size_t first_top = 0;
     while (f[first_top] < 9.0) ++first_top;
     EXPECT_NEAR(static_cast<double>(first_top), phase < 0.3 ? 100.0 : 104.0, 2.0)
@@ -197,7 +252,7 @@ TEST(StepSharpening, TwoRisesWithALedgeNarrowerThanTheSpotAreOneStep) {
   }
   std::vector<double> wide = sharpened(300, 104, 0.0, 7.0);
   for (std::size_t i = 166; i < wide.size(); ++i) wide[i] = 9.0;
-  place_rises(wide, 5.0, 0.05, stairs, tan15);
+  place_rises_on(wide, 5.0, 0.05, stairs, tan15);
   EXPECT_EQ(wide[90], 0.0);
   EXPECT_EQ(wide[130], 7.0);  // on the ledge
   EXPECT_EQ(wide[200], 9.0);
@@ -217,7 +272,7 @@ TEST(StepSharpening, AFallWhoseReadingsAllSitAtOnePlaceIsAVerticalFaceAndBecomes
   std::vector<HeightReading> r{{9.0, 5.0},   {9.8, 5.0},   {10.50, 4.0}, {10.51, 3.0},
                                {10.53, 2.0}, {10.54, 1.0}, {11.2, 0.0},  {12.0, 0.0}};
   std::vector<double> f = blurred_fall();
-  sharpen_vertical_falls(f, 5.0, 0.05, r, 1.1);
+  sharpen_falls_on(f, 5.0, 0.05, r, 1.1);
   // Cells before 10.52 mm (index 110.4) keep the top, the rest take the floor.
   for (std::size_t i = 0; i <= 110; ++i) EXPECT_EQ(f[i], 5.0) << i;
   for (std::size_t i = 111; i < f.size(); ++i) EXPECT_EQ(f[i], 0.0) << i;
@@ -230,11 +285,11 @@ TEST(StepSharpening, AFallWhoseReadingsSpreadAlongTheScanIsAFlankAndStays) {
                                {10.75, 2.0}, {11.0, 1.0},  {12.0, 0.0}};
   const std::vector<double> f0 = blurred_fall();
   std::vector<double> f = f0;
-  sharpen_vertical_falls(f, 5.0, 0.05, r, 1.1);
+  sharpen_falls_on(f, 5.0, 0.05, r, 1.1);
   EXPECT_EQ(f, f0);
   // One reading part-way down tells a face from a flank no better: left as it is too.
   f = f0;
-  sharpen_vertical_falls(f, 5.0, 0.05, {{9.0, 5.0}, {10.5, 2.5}, {12.0, 0.0}}, 1.1);
+  sharpen_falls_on(f, 5.0, 0.05, {{9.0, 5.0}, {10.5, 2.5}, {12.0, 0.0}}, 1.1);
   EXPECT_EQ(f, f0);
 }
 

@@ -66,19 +66,20 @@ std::int64_t PlannedRefocus::counts_of(double focal) const {
   return std::clamp<std::int64_t>(c, config_.z_low_counts, config_.z_high_counts);
 }
 
-void PlannedRefocus::place_steps_on(std::vector<double>& f, double from_mm) const {
+void PlannedRefocus::sharpen(std::vector<double>& f, double from_mm, SharpenRamps which) const {
   if (f.empty()) return;
-  const double to_mm = from_mm + static_cast<double>(f.size()) * kEdgeGridMm;
-  std::vector<HeightReading> readings;
+  MapCells cells{std::move(f), from_mm, kEdgeGridMm, {}};
+  const double to_mm = cells.s_mm(cells.height_mm.size());
   // Readings taken while X stood (in a pause, Z moving the tilted beam) or backed up swept no edge
   // along the scan's way, and averaged over a moving Z their mix of heights is no guide to where
   // it is.
   for (const MapReading& r : map_.readings_between(from_mm - kRampMm, to_mm + kRampMm)) {
-    if (!r.x_stood) readings.push_back({r.s_mm, focal_mm(r.z_counts)});
+    if (!r.x_stood) cells.readings.push_back({r.s_mm, focal_mm(r.z_counts)});
   }
-  place_rises(f, from_mm, kEdgeGridMm, readings,
-              sin_tilt_ / std::sqrt(1.0 - sin_tilt_ * sin_tilt_));
-  sharpen_vertical_falls(f, from_mm, kEdgeGridMm, readings, map_.params().half_window_mm);
+  sharpen_steps(cells, which);
+  place_rises(cells, sin_tilt_ / std::sqrt(1.0 - sin_tilt_ * sin_tilt_));
+  sharpen_vertical_falls(cells, map_.params().half_window_mm);
+  f = std::move(cells.height_mm);
 }
 
 double PlannedRefocus::x_speed_mm_s() const {
@@ -125,8 +126,8 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
       std::find_if(grid.begin(), grid.end(), [](double f) { return !std::isnan(f); }) -
       grid.begin());
   std::vector<double> known(grid.begin() + static_cast<std::ptrdiff_t>(first_known), grid.end());
-  sharpen_steps(known, kEdgeGridMm, until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
-  place_steps_on(known, grid_from_mm + static_cast<double>(first_known) * kEdgeGridMm);
+  sharpen(known, grid_from_mm + static_cast<double>(first_known) * kEdgeGridMm,
+          until_mm ? SharpenRamps::kRisesAndFalls : SharpenRamps::kRises);
   std::copy(known.begin(), known.end(), grid.begin() + static_cast<std::ptrdiff_t>(first_known));
   for (int i = 0;; ++i) {
     const double t = i * dt;

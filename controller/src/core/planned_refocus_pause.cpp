@@ -61,8 +61,7 @@ PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm)
     g.height_mm.push_back(focal_mm(*z));
     g.at_mm.push_back(s);
   }
-  sharpen_steps(g.height_mm, kEdgeGridMm, SharpenRamps::kRisesAndFalls);
-  if (!g.at_mm.empty()) place_steps_on(g.height_mm, g.at_mm.front());
+  if (!g.at_mm.empty()) sharpen(g.height_mm, g.at_mm.front(), SharpenRamps::kRisesAndFalls);
   return g;
 }
 

@@ -40,6 +40,15 @@ constexpr double kFaceFrom = 0.2;
 constexpr std::size_t kMinFaceReadings = 2;
 constexpr double kFaceSpanMm = 0.5;
 
+// Two rises whose ramps meet within a step's width are one step unless a ledge parts them: the map
+// level (within kLedgeLevelMm) over kMinLedgeMm, with at least kMinLedgeReadings readings at
+// that level on it. A reading that mixes two sides changes as the spot moves, so several at one
+// height are on the ledge itself. The median alone is no test: at high speed one mixed reading
+// can hold it level for 1.7 mm of a single step's ramp (lego's 9 mm step).
+constexpr double kMinLedgeMm = 1.2;
+constexpr double kLedgeLevelMm = 0.1;
+constexpr std::size_t kMinLedgeReadings = 3;
+
 struct Stretch {
   std::size_t begin, end;  ///< f[begin] to f[end]: one monotonic run, without its flat end
 };
@@ -54,6 +63,34 @@ Stretch stretch_at(const std::vector<double>& f, std::size_t i) {
   return {i, j};
 }
 
+// The first of the readings (sorted by position) at or past s_mm.
+std::vector<HeightReading>::const_iterator first_reading_from(
+    const std::vector<HeightReading>& readings, double s_mm) {
+  return std::lower_bound(readings.begin(), readings.end(), s_mm,
+                          [](const HeightReading& r, double s) { return r.s_mm < s; });
+}
+
+// Whether cells from..to of the map hold a ledge (see kMinLedgeMm).
+bool holds_ledge(const MapCells& map, std::size_t from, std::size_t to) {
+  const std::vector<double>& f = map.height_mm;
+  const auto w = static_cast<std::size_t>(std::ceil(kMinLedgeMm / map.ds_mm - 1e-9));
+  to = std::min(to, f.size() - 1);
+  for (std::size_t a = from; a + w <= to; ++a) {
+    const auto first = f.begin() + static_cast<std::ptrdiff_t>(a);
+    const auto [lo, hi] = std::minmax_element(first, first + static_cast<std::ptrdiff_t>(w + 1));
+    if (*hi - *lo > kLedgeLevelMm) continue;
+    const double level = 0.5 * (*lo + *hi);
+    const double end_mm = map.s_mm(a + w);
+    std::size_t on_it = 0;
+    for (auto r = first_reading_from(map.readings, map.s_mm(a));
+         r != map.readings.end() && r->s_mm <= end_mm; ++r) {
+      if (std::abs(r->height_mm - level) <= kLedgeLevelMm) ++on_it;
+    }
+    if (on_it >= kMinLedgeReadings) return true;
+  }
+  return false;
+}
+
 // A ramp narrow and steep enough to be a step seen through the spot.
 bool step_like(const std::vector<double>& f, Stretch st, double ds_mm) {
   const double change = std::abs(f[st.end] - f[st.begin]);
@@ -66,8 +103,10 @@ bool step_like(const std::vector<double>& f, Stretch st, double ds_mm) {
 // go on into a gentle one (a bump on the top), where the map's median staircase can climb as fast
 // as the test below for half a millimetre. The steps are the run's steep parts: the stretches
 // where it climbs faster than kGentleSlope over kSlopeWindowMm, those closer than the spot joined
-// (changes that close are parts of one step).
-std::vector<Stretch> steep_parts(const std::vector<double>& f, Stretch st, double ds_mm) {
+// (changes that close are parts of one step) unless a ledge parts them.
+std::vector<Stretch> steep_parts(const MapCells& map, Stretch st) {
+  const std::vector<double>& f = map.height_mm;
+  const double ds_mm = map.ds_mm;
   const auto w = static_cast<std::size_t>(std::max(1.0, std::round(kSlopeWindowMm / ds_mm)));
   if (st.end - st.begin < w) return {st};
   const double min_change = kGentleSlope * static_cast<double>(w) * ds_mm;
@@ -75,7 +114,8 @@ std::vector<Stretch> steep_parts(const std::vector<double>& f, Stretch st, doubl
   std::vector<Stretch> parts;
   for (std::size_t k = st.begin; k + w <= st.end; ++k) {
     if (!(std::abs(f[k + w] - f[k]) > min_change)) continue;
-    if (!parts.empty() && k <= parts.back().end + join) {
+    if (!parts.empty() && k <= parts.back().end + join &&
+        !holds_ledge(map, parts.back().end - w, k + w)) {
       parts.back().end = k + w;
     } else {
       parts.push_back({k, k + w});
@@ -99,13 +139,6 @@ void for_each_stretch(std::vector<double>& f, Visit&& visit) {
   }
 }
 
-// The first of the readings (sorted by position) at or past s_mm.
-std::vector<HeightReading>::const_iterator first_reading_from(
-    const std::vector<HeightReading>& readings, double s_mm) {
-  return std::lower_bound(readings.begin(), readings.end(), s_mm,
-                          [](const HeightReading& r, double s) { return r.s_mm < s; });
-}
-
 // Cells strictly inside the stretch become its lower or upper side, split where f crosses at.
 void split(std::vector<double>& f, Stretch st, double at) {
   const double lower = std::min(f[st.begin], f[st.end]), upper = std::max(f[st.begin], f[st.end]);
@@ -114,7 +147,9 @@ void split(std::vector<double>& f, Stretch st, double at) {
 
 }  // namespace
 
-void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which) {
+void sharpen_steps(MapCells& map, SharpenRamps which) {
+  std::vector<double>& f = map.height_mm;
+  const double ds_mm = map.ds_mm;
   const auto sharpen_if_step = [&](Stretch st) {
     if (!step_like(f, st, ds_mm)) return;
     const double low = f[st.begin], high = f[st.end];
@@ -124,17 +159,20 @@ void sharpen_steps(std::vector<double>& f, double ds_mm, SharpenRamps which) {
   for_each_stretch(f, [&](Stretch st) {
     const bool rise = f[st.end] > f[st.begin];
     if (!rise && which == SharpenRamps::kRises) return;
-    // A rise between gentle slopes: the slopes are real, the steep parts are the steps.
-    if (rise && !step_like(f, st, ds_mm)) {
-      for (const Stretch part : steep_parts(f, st, ds_mm)) sharpen_if_step(part);
+    // A rise between gentle slopes: the slopes are real, the steep parts are the steps. So are
+    // they where a ledge parts two steps whose ramps meet.
+    if ((rise && !step_like(f, st, ds_mm)) || holds_ledge(map, st.begin, st.end)) {
+      for (const Stretch part : steep_parts(map, st)) sharpen_if_step(part);
       return;
     }
     sharpen_if_step(st);
   });
 }
 
-void sharpen_vertical_falls(std::vector<double>& f, double from_mm, double ds_mm,
-                            const std::vector<HeightReading>& readings, double blur_mm) {
+void sharpen_vertical_falls(MapCells& map, double blur_mm) {
+  std::vector<double>& f = map.height_mm;
+  const double from_mm = map.from_mm, ds_mm = map.ds_mm;
+  const std::vector<HeightReading>& readings = map.readings;
   for_each_stretch(f, [&](Stretch st) {
     const double high = f[st.begin], low = f[st.end];
     if (!(low < high) || !step_like(f, st, ds_mm)) return;
@@ -211,8 +249,10 @@ std::optional<double> shadowed_edge_mm(double near_mm, double low_mm, double top
 
 }  // namespace
 
-void place_rises(std::vector<double>& f, double from_mm, double ds_mm,
-                 const std::vector<HeightReading>& readings, double tan_tilt) {
+void place_rises(MapCells& map, double tan_tilt) {
+  std::vector<double>& f = map.height_mm;
+  const double from_mm = map.from_mm, ds_mm = map.ds_mm;
+  const std::vector<HeightReading>& readings = map.readings;
   for (std::size_t k = 0; k + 1 < f.size(); ++k) {
     const double low = f[k], high = f[k + 1];
     if (!(high - low >= kMinStepMm)) continue;

@@ -47,6 +47,7 @@
 #include "lf/core/controller_config.h"
 #include "lf/core/move_profile.h"
 #include "lf/core/refocus_policy.h"
+#include "lf/core/step_sharpening.h"
 #include "lf/core/track_height_map.h"
 #include "lf/core/vibration_forecast.h"
 #include "lf/core/z_trajectory_planner.h"
@@ -71,9 +72,9 @@ class PlannedRefocus final : public RefocusPolicy {
   double focal_mm(double z_counts) const;
   std::int64_t counts_of(double focal_mm) const;
   double x_speed_mm_s() const;
-  /// f: map heights every kEdgeGridMm from from_mm, sharpened; its rises placed from the readings
-  /// and its vertical falls made steps (step_sharpening.h).
-  void place_steps_on(std::vector<double>& f, double from_mm) const;
+  /// f: map heights every kEdgeGridMm from from_mm. Its ramps made steps, its rises placed from
+  /// the readings and its vertical falls made steps (step_sharpening.h).
+  void sharpen(std::vector<double>& f, double from_mm, SharpenRamps which) const;
   /// Camera lines from now on to the end of the map (or until_mm), their surface from the map.
   Horizon horizon(const ScanObservation& obs, std::optional<double> until_mm) const;
   PlanStage stage_from(double z0_mm) const;  ///< the calibrated Z stage at rest at z0_mm
