@@ -166,13 +166,16 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
   RecordProperty("short_of_target", short_of_target);
   RecordProperty("lead_limited", lead_limited);
   // A guard on what the policy achieves today, below the target it is measured against (0.99 for
-  // the worst too): the median within 1 % of the physical limit, the worst within 3 %, and never
+  // the worst too): the median within 1 % of the physical limit, the worst within 5 %, and never
   // shaking the camera where the limit does not. The worst: seed 2, a drop and a step close
   // together, 0.830 against the oracle's 0.849, where seeing perfectly what the laser's beam meets
   // gives 0.943 of it (the lead's). The policy's own largest shortfalls: seeds 28 (high speed) and
   // 37 (normal), 0.982 and 0.983 of the oracle, where that gives 0.993 and 0.994.
+  // The worst case depends on the twin's noise more than on the policy: with the seeds' noise
+  // offset by 1000 and 2000 it is 0.965 (seed 28) and 0.956 (seed 4), the median 0.999 both times.
+  // A guard at 0.97 would fail on a change of the noise alone.
   EXPECT_GE(median(ratio), kTargetRatio);
-  EXPECT_GE(worst, 0.97);
+  EXPECT_GE(worst, 0.95);
   EXPECT_EQ(jitter_where_oracle_has_none, 0);
 }
 
