@@ -46,18 +46,18 @@ struct MapCells {
 /// map holds a ledge between them that readings lie on.
 void sharpen_steps(MapCells& map, SharpenRamps which);
 
-/// Moves every rise that sharpen_steps left in the map to where the
-/// readings say its edge is, within the flat sides sharpen_steps gave it. A rise's wall faces the
-/// camera and is in the beam's shadow: while the spot straddles the edge, part of it lights the
-/// top and the rest the floor height * tan(tilt) nearer the camera, and the reading is a mix of
-/// the two, half-way when the beam, at the top's height, is on the edge (block_edges.h places a
-/// block's shadowed end in calibration the same way). The tilt tags each mixed reading at a
-/// height between the two; moved back to where the beam crossed the top's height, the readings
-/// rise through half the step at the edge. sharpen_steps' fixed fraction of the ramp in tagged
-/// positions depends on the step's height instead (half a millimetre late for a 5 mm step).
-/// Half the step is the edge only where top and floor reflect alike: where the readings are dense
-/// enough, with both flats in them, the edge is where fit_mixed_rise puts it (mixed_rise_fit.h;
-/// red ABS on a grey table: 0.25 mm after half-way).
+/// Moves every rise that sharpen_steps left in the map to where the readings say its edge is,
+/// within the flat sides sharpen_steps gave it. A rise's wall faces the camera and is in the
+/// beam's shadow: while the spot straddles the edge, part of it lights the top and the rest the
+/// floor height * tan(tilt) nearer the camera, and the reading is a mix of the two, half-way when
+/// the beam, at the top's height, is on the edge (block_edges.h places a block's shadowed end in
+/// calibration the same way). The tilt tags each mixed reading at a height between the two; moved
+/// back to where the beam crossed the top's height, the readings rise through half the step at the
+/// edge. sharpen_steps' fixed fraction of the ramp in tagged positions depends on the step's height
+/// instead (half a millimetre late for a 5 mm step). Half the step is the edge only where top and
+/// floor reflect alike: where the readings are dense enough, with both flats in them, the edge is
+/// where fit_mixed_rise puts it (mixed_rise_fit.h; red ABS on a grey table: 0.25 mm after
+/// half-way).
 void place_rises(MapCells& map, double tan_tilt);
 
 /// Puts back as a step every fall in the map that the readings show to be a vertical face: the beam
