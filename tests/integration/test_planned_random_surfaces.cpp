@@ -172,7 +172,7 @@ TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
   // gives 0.943 of it (the lead's). The policy's own largest shortfalls: seeds 28 (high speed) and
   // 37 (normal), 0.982 and 0.983 of the oracle, where that gives 0.993 and 0.994.
   // The worst case depends on the twin's noise more than on the policy: with the seeds' noise
-  // offset by 1000 and 2000 it is 0.965 (seed 28) and 0.956 (seed 4), the median 0.999 both times.
+  // offset by 1000 and 2000 it is 0.966 (seed 28) and 0.956 (seed 4), the median 0.999 both times.
   // A guard at 0.97 would fail on a change of the noise alone.
   EXPECT_GE(median(ratio), kTargetRatio);
   EXPECT_GE(worst, 0.95);
