@@ -11,10 +11,11 @@
 namespace lf {
 namespace {
 
-// The functions on a map of heights f every ds_mm from from_mm, made from readings.
+// The functions on a map of heights f every ds_mm (from 0 mm for sharpen_grid, from from_mm for
+// the others), made from readings.
 void sharpen_grid(std::vector<double>& f, double ds_mm, SharpenRamps which,
-                  std::vector<HeightReading> readings = {}, double from_mm = 0.0) {
-  MapCells map{f, from_mm, ds_mm, std::move(readings)};
+                  std::vector<HeightReading> readings = {}) {
+  MapCells map{f, 0.0, ds_mm, std::move(readings)};
   sharpen_steps(map, which);
   f = map.height_mm;
 }
