@@ -10,8 +10,6 @@
 
 #if LF_WITH_ARAVIS
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -23,6 +21,7 @@
 #include "lf/hw/cube_line_times.h"
 #include "lf/hw/realtime_clock.h"
 #include "lf/log/envi_writer.h"
+#include "scratch_dir.h"
 
 namespace lf::hw {
 namespace {
@@ -31,14 +30,6 @@ namespace fs = std::filesystem;
 
 constexpr int kPixels = 48;
 constexpr int kBands = 10;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("lf_test_aravis_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 AravisCameraConfig fake_config(CameraPixelFormat format) {
   AravisCameraConfig c;
@@ -91,7 +82,7 @@ TEST(AravisLineCamera, OpensTheFakeCameraWithTheRequestedLayout) {
 
 TEST(AravisLineCamera, Mono16FramesAreTheFakeRampAndBecomeTheCube) {
   constexpr std::size_t kLines = 40;
-  const fs::path dir = fresh_dir("mono16");
+  const lf::test::ScratchDir dir("aravis_mono16");
   AravisLineCamera camera(fake_config(CameraPixelFormat::kMono16));
   const std::vector<CameraLine> lines = grab_lines(camera, kLines);
   ASSERT_EQ(lines.size(), kLines);
@@ -144,7 +135,7 @@ TEST(AravisLineCamera, Mono8IsWidenedWithoutScaling) {
 }
 
 TEST(AravisLineCamera, RecorderWritesConsecutiveFakeFramesToTheCube) {
-  const fs::path dir = fresh_dir("recorder");
+  const lf::test::ScratchDir dir("aravis_recorder");
   AravisLineCamera camera(fake_config(CameraPixelFormat::kMono16));
   CameraRecorderStats stats;
   std::vector<RecordedLine> recorded;

@@ -1,7 +1,6 @@
 // CameraRecorder: the controller's camera start/stop drive a LineSource, every line ends up in
 // the ENVI cube in order, dropped frames are counted, a failing camera ends only the recording.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <deque>
@@ -15,6 +14,7 @@
 #include "lf/core/input_error.h"
 #include "lf/hw/camera_recorder.h"
 #include "lf/hw/cube_line_times.h"
+#include "scratch_dir.h"
 
 namespace lf::hw {
 namespace {
@@ -23,14 +23,6 @@ namespace fs = std::filesystem;
 
 constexpr int kPixels = 5;
 constexpr int kBands = 3;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("lf_test_recorder_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::uint16_t sample(int line, int band, int pixel) {
   return static_cast<std::uint16_t>(1000 * line + 10 * band + pixel);
@@ -117,7 +109,7 @@ void wait_until_exhausted(const ScriptedSource& source) {
 }
 
 TEST(CameraRecorder, RecordsEveryLineInOrderAndCountsDroppedFrames) {
-  const fs::path dir = fresh_dir("order");
+  const lf::test::ScratchDir dir("recorder_order");
   std::deque<GrabStatus> script;
   for (int i = 0; i < 7; ++i) {
     script.push_back(GrabStatus::kLine);
@@ -170,7 +162,7 @@ TEST(CameraRecorder, RecordsEveryLineInOrderAndCountsDroppedFrames) {
 }
 
 TEST(CameraRecorder, AFailingCameraEndsTheRecordingWithItsReason) {
-  const fs::path dir = fresh_dir("fail");
+  const lf::test::ScratchDir dir("recorder_fail");
   ScriptedSource source({GrabStatus::kLine, GrabStatus::kLine}, /*throw_at_end=*/true);
   EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "");
   CubeLineTimesJournal journal(dir / "cube_line_times.csv");
@@ -191,7 +183,7 @@ TEST(CameraRecorder, TheJournalOnDiskCoversEveryLineTheCubesHeaderCounts) {
   // A program that dies mid-scan leaves the cube's header as last rewritten (every 64 lines)
   // and the journal as last flushed: read while the recorder still runs, the journal must hold
   // at least as many lines as the header says.
-  const fs::path dir = fresh_dir("journal");
+  const lf::test::ScratchDir dir("recorder_journal");
   ScriptedSource source(std::deque<GrabStatus>(70, GrabStatus::kLine));
   EnviWriter cube((dir / "cube").string(), kPixels, kBands, {500, 600, 700}, "");
   CubeLineTimesJournal journal(dir / "cube_line_times.csv");
@@ -211,7 +203,7 @@ TEST(CameraRecorder, TheJournalOnDiskCoversEveryLineTheCubesHeaderCounts) {
 }
 
 TEST(CubeLineTimes, ReadsBackWhatWasWrittenAndDropsARowCutShort) {
-  const fs::path dir = fresh_dir("times");
+  const lf::test::ScratchDir dir("recorder_times");
   const fs::path path = dir / "cube_line_times.csv";
   {
     CubeLineTimesJournal journal(path);
@@ -228,7 +220,7 @@ TEST(CubeLineTimes, ReadsBackWhatWasWrittenAndDropsARowCutShort) {
 }
 
 TEST(CubeLineTimes, AMalformedRowIsNamedByFileLineAndField) {
-  const fs::path dir = fresh_dir("times-bad");
+  const lf::test::ScratchDir dir("recorder_times-bad");
   const fs::path path = dir / "cube_line_times.csv";
   std::ofstream(path) << "line,frame_id,camera_time_ns,t_s\n0,1,2,0.5\n1,x,3,0.6\n";
   try {
@@ -244,7 +236,7 @@ TEST(CubeLineTimes, AMalformedRowIsNamedByFileLineAndField) {
 }
 
 TEST(CameraRecorder, RejectsACubeOfAnotherSize) {
-  const fs::path dir = fresh_dir("size");
+  const lf::test::ScratchDir dir("recorder_size");
   ScriptedSource source({});
   EnviWriter cube((dir / "cube").string(), kPixels + 1, kBands, {500, 600, 700}, "");
   CubeLineTimesJournal journal(dir / "cube_line_times.csv");

@@ -1,6 +1,5 @@
 // ENVI cube writer: the raw bytes and the header are parsed here by hand, not by our code.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -15,20 +14,12 @@
 #include <vector>
 
 #include "lf/log/envi_writer.h"
+#include "scratch_dir.h"
 
 namespace lf {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_dir(const std::string& name) {
-  // The pid keeps concurrent runs (two build trees, parallel ctest) out of each other's files.
-  const fs::path dir =
-      fs::temp_directory_path() / ("lf_test_envi_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::vector<unsigned char> read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -76,7 +67,7 @@ std::vector<std::uint16_t> coded_line(int line) {
 }
 
 TEST(EnviWriter, ThreeLinesRoundTripByHand) {
-  const fs::path dir = fresh_dir("three");
+  const test::ScratchDir dir("envi_three");
   const std::vector<double> wavelengths = {450.5, 550.25, 1000.0 / 3.0};
   {
     EnviWriter writer((dir / "cube").string(), kPixels, kBands, wavelengths, "test {cube}");
@@ -110,7 +101,6 @@ TEST(EnviWriter, ThreeLinesRoundTripByHand) {
   // Exact round trip, 1000/3 included.
   EXPECT_EQ(parse_list(header["wavelength"]), wavelengths);
   EXPECT_FALSE(fs::exists(dir / "cube.hdr.tmp"));
-  fs::remove_all(dir);
 }
 
 std::int64_t header_lines(const fs::path& hdr) {
@@ -119,7 +109,7 @@ std::int64_t header_lines(const fs::path& hdr) {
 }
 
 TEST(EnviWriter, DestroyedMidwayLeavesAConsistentCube) {
-  const fs::path dir = fresh_dir("destroyed");
+  const test::ScratchDir dir("envi_destroyed");
   {
     EnviWriter writer((dir / "cube").string(), kPixels, kBands, {1, 2, 3}, "");
     for (int l = 0; l < 70; ++l) writer.append_line(coded_line(l));
@@ -127,11 +117,10 @@ TEST(EnviWriter, DestroyedMidwayLeavesAConsistentCube) {
   }
   EXPECT_EQ(header_lines(dir / "cube.hdr"), 70);
   EXPECT_EQ(fs::file_size(dir / "cube.raw"), 70u * kPixels * kBands * 2);
-  fs::remove_all(dir);
 }
 
 TEST(EnviWriterDeathTest, CrashLeavesAReadablePrefix) {
-  const fs::path dir = fresh_dir("crash");
+  const test::ScratchDir dir("envi_crash");
   const std::string base = (dir / "cube").string();
   // The child dies without unwinding (no destructor, no buffer flush), like a crash.
   EXPECT_EXIT(
@@ -148,11 +137,10 @@ TEST(EnviWriterDeathTest, CrashLeavesAReadablePrefix) {
   const auto raw = read_bytes(dir / "cube.raw");
   const std::size_t at = 63u * kPixels * kBands * 2;
   EXPECT_EQ(raw[at] | (raw[at + 1] << 8), 63 * 1000 + 300);
-  fs::remove_all(dir);
 }
 
 TEST(EnviWriter, ErrorsNameThePath) {
-  const fs::path dir = fresh_dir("errors");
+  const test::ScratchDir dir("envi_errors");
   const std::string missing = (dir / "no_such_dir" / "cube").string();
   try {
     EnviWriter writer(missing, kPixels, kBands, {1, 2, 3}, "");
@@ -170,7 +158,6 @@ TEST(EnviWriter, ErrorsNameThePath) {
       std::invalid_argument);
   writer.finish();
   EXPECT_THROW(writer.append_line(coded_line(0)), std::logic_error);
-  fs::remove_all(dir);
 }
 
 }  // namespace
