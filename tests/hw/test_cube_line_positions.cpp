@@ -2,7 +2,6 @@
 // were taken over ground already scanned (X standing away from the scan's start, backing up,
 // running up again), on hand-made timelines.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -13,6 +12,7 @@
 
 #include "lf/hw/cube_line_positions.h"
 #include "lf/hw/cube_lines_csv.h"
+#include "scratch_dir.h"
 
 namespace lf::hw {
 namespace {
@@ -104,14 +104,13 @@ TEST(CubeLinesCsv, OneRowPerCubeLineWithItsPositionAlongTheScanAndThePausedFlag)
 
   const std::vector<RecordedLine> lines{
       {7, 1000, at_ms(50)}, {8, 2000, at_ms(150)}, {9, 3000, at_ms(250)}};
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("lf_test_cube_lines_" + std::to_string(::getpid()) + ".csv");
+  const lf::test::ScratchDir dir("cube_lines");
+  const auto path = dir / "cube_lines.csv";
   // 50 counts per mm: the first line at 9950 counts, the second 50 counts on = 1 mm.
   EXPECT_EQ(write_cube_lines(path, lines, states, 50.0), 1);
   std::ifstream in(path);
   std::vector<std::string> rows;
   for (std::string row; std::getline(in, row);) rows.push_back(row);
-  std::filesystem::remove(path);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0], "line,frame_id,camera_time_ns,t_s,x_counts,x_mm,paused");
   // line,frame_id,camera_time_ns,t_s,x_counts,x_mm,paused; t_s in seconds, to the bit.

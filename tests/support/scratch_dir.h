@@ -26,7 +26,6 @@ class ScratchDir {
   ScratchDir(const ScratchDir&) = delete;
   ScratchDir& operator=(const ScratchDir&) = delete;
 
-  const std::filesystem::path& path() const { return path_; }
   std::filesystem::path operator/(const std::string& file) const { return path_ / file; }
 
  private:

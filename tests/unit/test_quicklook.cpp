@@ -1,6 +1,5 @@
 // RGB quicklook: band choice by hand and the PNG read back with OpenCV.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdint>
@@ -13,17 +12,12 @@
 
 #include "lf/sim/camera_params.h"
 #include "lf/sim/quicklook.h"
+#include "scratch_dir.h"
 
 namespace lf::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The pid keeps concurrent runs (two build trees, parallel ctest) out of each other's files.
-fs::path temp_png(const std::string& name) {
-  return fs::temp_directory_path() /
-         ("lf_test_quicklook_" + name + "_" + std::to_string(::getpid()) + ".png");
-}
 
 TEST(Quicklook, PicksTheNearestBands) {
   // 640 -> 630 (10 nm off, 700 is 60), 550 -> 552 (2, 545 is 5), 460 -> 455 (5, 470 is 10).
@@ -58,8 +52,8 @@ TEST(Quicklook, WritesAStretchedBgrPng) {
     }
     q.add_line(line);
   }
-  const fs::path path = temp_png("stretch");
-  fs::remove(path);
+  const test::ScratchDir dir("quicklook_stretch");
+  const fs::path path = dir / "q.png";
   q.write_png(path.string());
   const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(image.empty());
@@ -76,7 +70,6 @@ TEST(Quicklook, WritesAStretchedBgrPng) {
   EXPECT_EQ(first[0], 255);   // blue
   EXPECT_EQ(last[0], 0);
   EXPECT_EQ(middle[1], 0);  // a flat channel maps to black, not a division by zero
-  fs::remove(path);
 }
 
 TEST(Quicklook, DecimatesPixelsPastTheLineLimit) {
@@ -84,7 +77,8 @@ TEST(Quicklook, DecimatesPixelsPastTheLineLimit) {
   const std::vector<std::uint16_t> line = {0, 1000, 2000, 3000};
   for (int l = 0; l <= Quicklook::kDecimateAboveLines; ++l) q.add_line(line);
   EXPECT_EQ(q.width_px(), 2);
-  const fs::path path = temp_png("long");
+  const test::ScratchDir dir("quicklook_long");
+  const fs::path path = dir / "q.png";
   q.write_png(path.string());
   const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   EXPECT_EQ(image.cols, 2);
@@ -93,12 +87,12 @@ TEST(Quicklook, DecimatesPixelsPastTheLineLimit) {
   EXPECT_EQ(image.at<cv::Vec3b>(0, 0)[1], 0);
   EXPECT_EQ(image.at<cv::Vec3b>(0, 1)[1], 255);
   EXPECT_EQ(image.at<cv::Vec3b>(4000, 1)[1], 255);
-  fs::remove(path);
 }
 
 TEST(Quicklook, ErrorsNameThePath) {
   Quicklook q(2, 1, {550});
-  EXPECT_THROW(q.write_png(temp_png("empty").string()), std::runtime_error);
+  const test::ScratchDir dir("quicklook_empty");
+  EXPECT_THROW(q.write_png((dir / "q.png").string()), std::runtime_error);
   q.add_line(std::vector<std::uint16_t>{1, 2});
   const std::string bad_path = "/nonexistent_dir/q.png";
   try {

@@ -12,6 +12,7 @@
 
 #include "lf/core/input_error.h"
 #include "lf/sim/scene.h"
+#include "scratch_dir.h"
 
 namespace lf::sim {
 namespace {
@@ -239,8 +240,7 @@ TEST(SceneLoader, SpecularPatchAndLamp) {
 }
 
 TEST(SceneLoader, HeightFromSixteenBitImage) {
-  const fs::path dir = fs::temp_directory_path() / "lf_scene_loader_test";
-  fs::create_directories(dir);
+  const test::ScratchDir dir("scene_loader");
   cv::Mat img(2, 3, CV_16UC1);
   const std::uint16_t values[2][3] = {{0, 1000, 2000}, {500, 1500, 2500}};
   for (int r = 0; r < 2; ++r) {
@@ -258,7 +258,6 @@ TEST(SceneLoader, HeightFromSixteenBitImage) {
   const std::string missing = error_of(
       replace_line(kValid, 4, "height: {image: nope.png, mm_per_px: 1.0, height_scale_mm: 0.01}"));
   EXPECT_TRUE(contains(missing, "t.yaml:4: height.image: cannot read image")) << missing;
-  fs::remove_all(dir);
 }
 
 }  // namespace
