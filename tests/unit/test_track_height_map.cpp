@@ -33,6 +33,40 @@ TEST(TrackHeightMap, HampelDropsAnOutlierEvenWhereItIsTheMiddleValue) {
   EXPECT_DOUBLE_EQ(*map.z_counts_at(0.15), 1000.0);
 }
 
+// A flank's readings lie closer than the table's (the tilted beam spaces them by the slope). On a
+// straight rise z = 1000 + 1000 s, seven readings 0.1 mm apart at s 0.4-1.0 and one at 1.4: the
+// eight in the window [0.4, 1.6] around s = 1.0.
+void add_uneven_rise(TrackHeightMap& map, bool with_first) {
+  for (const double s : {0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.4}) {
+    if (s == 0.4 && !with_first) continue;
+    map.add_valid(s, 1000.0 + 1000.0 * s);
+  }
+  map.add_valid(5.0, 6000.0);  // maps the window without an end line
+}
+
+TEST(TrackHeightMap, UnevenlySpacedReadingsAreWeighedByTheStretchTheyStandFor) {
+  TrackHeightMap map(params());
+  add_uneven_rise(map, true);
+  // Plain, the median of eight is between the 4th and 5th (1700, 1800): 1750, the surface at
+  // s = 0.75. Each reading's share of the window, up to half-way to its neighbours: 0.05 (0.4),
+  // 0.1 each (0.5-0.9), 0.25 (1.0: 0.95-1.2), 0.4 (1.4), 1.2 in all. Half of it (0.6) is passed
+  // with the reading at 1.0 (0.55 below it, 0.8 with it): 2000, the surface at s = 1.0.
+  EXPECT_DOUBLE_EQ(*map.z_counts_at(1.0), 2000.0);
+}
+
+TEST(TrackHeightMap, AFewReadingsKeepThePlainMedian) {
+  TrackHeightMap map(params());
+  add_uneven_rise(map, false);
+  // Seven readings (fewer than length_weighted_min_readings): the 4th, 1800. Weighted it would
+  // still be 2000 (0.15 for 0.5 from the window's start, 0.1 each for 0.6-0.9: 0.55 below 1.0).
+  EXPECT_DOUBLE_EQ(*map.z_counts_at(1.0), 1800.0);
+  TrackMapParams fewer = params();
+  fewer.length_weighted_min_readings = 7;
+  TrackHeightMap weighted(fewer);
+  add_uneven_rise(weighted, false);
+  EXPECT_DOUBLE_EQ(*weighted.z_counts_at(1.0), 2000.0);
+}
+
 TEST(TrackHeightMap, ShortDropoutIsBridgedByAStraightLine) {
   TrackHeightMap map(params());
   map.add_valid(0.0, 1000.0);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace lf {
 namespace {
@@ -17,6 +19,37 @@ double median_of(std::vector<double>& v) {
   if (v.size() % 2 == 1) return upper;
   const double lower = *std::max_element(v.begin(), mid);
   return 0.5 * (lower + upper);
+}
+
+// The median over the window's length: each reading stands for the part of [lo_mm, hi_mm] nearer
+// to it than to any other reading in the window (readings at one s share theirs). On a monotonic
+// stretch this is the reading nearest the window's centre, however unevenly the readings lie.
+// `readings` ascending in s.
+double length_weighted_median(const std::vector<MapReading>& readings, double lo_mm, double hi_mm) {
+  const std::size_t n = readings.size();
+  std::vector<std::pair<double, double>> z_and_share(n);  // (z, share of the window)
+  for (std::size_t a = 0; a < n;) {
+    std::size_t b = a;  // readings a..b lie at one s
+    while (b + 1 < n && readings[b + 1].s_mm == readings[a].s_mm) ++b;
+    const double from = a == 0 ? lo_mm : 0.5 * (readings[a - 1].s_mm + readings[a].s_mm);
+    const double to = b + 1 == n ? hi_mm : 0.5 * (readings[b].s_mm + readings[b + 1].s_mm);
+    const double share = std::max(to - from, 0.0) / static_cast<double>(b - a + 1);
+    for (std::size_t i = a; i <= b; ++i) z_and_share[i] = {readings[i].z_counts, share};
+    a = b + 1;
+  }
+  std::sort(z_and_share.begin(), z_and_share.end());
+  double total = 0.0;
+  for (const auto& [z, share] : z_and_share) total += share;
+  double below = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    below += z_and_share[k].second;
+    if (below > 0.5 * total) return z_and_share[k].first;
+    // Exactly half below: between this height and the next, as the plain median of an even count.
+    if (below == 0.5 * total && k + 1 < n) {
+      return 0.5 * (z_and_share[k].first + z_and_share[k + 1].first);
+    }
+  }
+  return z_and_share.back().first;
 }
 
 }  // namespace
@@ -61,26 +94,33 @@ std::optional<CentredLine> TrackHeightMap::fit_end_line() const {
 }
 
 std::optional<double> TrackHeightMap::robust_median(double s_mm, double half_window_mm) const {
-  const auto lo = first_from(s_mm - half_window_mm);
-  std::vector<double> z, stood;
-  for (auto it = lo; it != valid_.end() && it->s_mm <= s_mm + half_window_mm; ++it) {
-    (it->x_stood ? stood : z).push_back(it->z_counts);
+  const double lo_mm = s_mm - half_window_mm, hi_mm = s_mm + half_window_mm;
+  std::vector<MapReading> moving, stood;
+  for (auto it = first_from(lo_mm); it != valid_.end() && it->s_mm <= hi_mm; ++it) {
+    (it->x_stood ? stood : moving).push_back(*it);
   }
-  if (z.empty()) z = std::move(stood);
-  if (z.empty()) return std::nullopt;
-  std::vector<double> work = z;
+  std::vector<MapReading>& window = moving.empty() ? stood : moving;
+  if (window.empty()) return std::nullopt;
+  std::vector<double> work(window.size());
+  for (std::size_t i = 0; i < window.size(); ++i) work[i] = window[i].z_counts;
   const double m = median_of(work);
-  std::vector<double> deviations(z.size());
-  for (std::size_t i = 0; i < z.size(); ++i) deviations[i] = std::abs(z[i] - m);
+  std::vector<double> deviations(window.size());
+  for (std::size_t i = 0; i < window.size(); ++i) deviations[i] = std::abs(window[i].z_counts - m);
   work = deviations;
   const double mad = median_of(work);
   const double limit = kHampelSigmas * std::max(kMadToSigma * mad, params_.min_deviation_counts);
-  std::vector<double> kept;
-  kept.reserve(z.size());
-  for (std::size_t i = 0; i < z.size(); ++i) {
-    if (deviations[i] <= limit) kept.push_back(z[i]);
+  std::vector<MapReading> kept;
+  kept.reserve(window.size());
+  for (std::size_t i = 0; i < window.size(); ++i) {
+    if (deviations[i] <= limit) kept.push_back(window[i]);
   }
-  return median_of(kept);  // never empty: the median's own readings are within any limit
+  // Never empty: the median's own readings are within any limit.
+  if (static_cast<int>(kept.size()) >= params_.length_weighted_min_readings) {
+    return length_weighted_median(kept, lo_mm, hi_mm);
+  }
+  work.resize(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) work[i] = kept[i].z_counts;
+  return median_of(work);
 }
 
 std::pair<const TrackHeightMap::Reading*, const TrackHeightMap::Reading*>

@@ -7,9 +7,18 @@
 // the median of the valid readings within half_window_mm of s after a Hampel test (readings
 // more than kHampelSigmas robust standard deviations from the median are dropped): a centroid
 // shifted by black/white print swings both ways as the spot crosses it, so the median over a
-// period of the print ignores it where a single reading would be followed. A stretch without valid
-// readings is bridged by a straight line between its two sides when it is at most bridge_mm long; a
-// longer one is a gap: estimates there hold the last height before it, and the gap is reported.
+// period of the print ignores it where a single reading would be followed.
+//
+// Where the window holds enough readings, it is the median over the window's length, each reading
+// standing for the part of the window nearest to it. The tilted beam spaces its readings by the
+// slope: on a flank falling 4 mm per mm they lie twice as close as on the table below it, so at
+// the flank's foot most of a window's readings are on the flank, and the median of the readings
+// is one from the flank's side: the stone's foot (x 49-50 mm) read 0.3-0.5 mm high, which cost up
+// to 24 lines there. Weighted by length, a monotonic stretch gives the reading nearest s.
+//
+// A stretch without valid readings is bridged by a straight line between its two sides when it is
+// at most bridge_mm long; a longer one is a gap: estimates there hold the last height before it,
+// and the gap is reported.
 //
 // Within a half window of the map's end the window is one-sided, and its median lags the surface
 // on a slope. There, when the last half window's readings lie on a line (within
@@ -42,6 +51,12 @@ struct TrackMapParams {
   /// short of the end) and none is further from it than the tolerance (0.5 mm of Z).
   int end_line_min_readings = 5;
   double end_line_tolerance_counts = 800.0;
+  /// The window's median is weighted by length from this many readings (normal speed leaves
+  /// about 11 in the 2.2 mm window). High speed leaves 3-4, and there the plain median's pull
+  /// towards the many readings a vertical fall's face gives, all tagged at its x, shows a fall a
+  /// half window early, which at 2.2 s of lead the plan needs: weighted by length, random
+  /// surfaces with falls at high speed lost 0.01-0.03 of their lines in focus.
+  int length_weighted_min_readings = 8;
 };
 
 /// One valid reading as the map keeps it.
