@@ -91,7 +91,8 @@ options:
                                        controller.max_vibration_px, warns before the surface
                                        leaves the Z travel
                         pause-and-adjust  planned, and X stops before a step Z cannot follow
-                                       while scanning, backs up for a run-up once Z is there
+                                       while scanning (or where a slope too steep to follow
+                                       ends), backs up for a run-up once Z is there
                                        and resumes; the lines over ground already scanned
                                        are marked (lines.csv 'paused') and left out of the cube
                         oracle         the physical limit (sim only): Z planned from the exact

@@ -1,5 +1,6 @@
 // The planned policies through the whole twin: against the thesis method on a slope, pausing at
-// steps, staying inside the Z travel with a warning ahead of time.
+// steps and where a slope too steep to follow ends, staying inside the Z travel with a warning
+// ahead of time.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -125,6 +126,48 @@ TEST(PlannedRefocus, PauseAndAdjustStopsAtAStepFarBeyondTheFirstLineThePlanLoses
   ASSERT_FALSE(stops_mm.empty());
   EXPECT_NEAR(stops_mm.front(), 25.0, 0.75);  // the step, not where the plan first lost a line
   EXPECT_GT(run.metrics.in_dof_track, 0.95);
+}
+
+TEST(PlannedRefocus, PauseAndAdjustStopsWhereASlopeTooSteepToFollowEnds) {
+  // A 45 deg slope, 12 mm down over 12 mm, at high speed: the surface falls 6.2 mm/s, Z follows at
+  // most 3.5 mm/s within the vibration limit. Without a pause the camera reaches the foot well
+  // above the floor and loses the floor's first millimetres too. A 12 mm wide slope is no step
+  // (a step's ramp is at most 6 mm wide): X stops where the slope ends, within half the depth of
+  // field of the floor (2.5 mm / 2 above it: from x = 37 - 1.25 mm; the map between readings
+  // 0.6 mm apart is a staircase, hence the margin below), and every line on the floor is in focus.
+  const sim::Scene scene = sim::load_scene_from_string(
+      "description: steep slope\n"
+      "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
+      "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
+      "height: {generator: profile, profile_mm: [[-25, 15], [25, 15], [37, 3], [80, 3]]}\n"
+      "materials: [table]\n"
+      "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
+      "steep slope");
+  constexpr double kSlopeEndMm = 37.0;
+  sim::RigConfig rig;
+  ControllerConfig controller = test::believing_the_twin(rig);
+  sim::apply_scan_speed(true, controller, rig);
+  auto lost_on_floor = [&](const sim::ScanRun& run) {
+    return std::count_if(run.lines.begin(), run.lines.end(), [&](const sim::LineRecord& l) {
+      return !l.paused && l.x_mm > kSlopeEndMm && !l.in_dof;
+    });
+  };
+  controller.policy = FocusPolicy::kPlanned;
+  const auto planned = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  EXPECT_GT(lost_on_floor(planned), 20);  // what the pause is for
+  controller.policy = FocusPolicy::kPauseAndAdjust;
+  const auto paused = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  std::vector<double> stops_mm;
+  for (const auto& d : paused.result.diagnostics) {
+    if (d.name == "pause_start") stops_mm.push_back(*d.value("edge_mm"));
+  }
+  ASSERT_EQ(stops_mm.size(), 1u);
+  EXPECT_GE(stops_mm.front(), kSlopeEndMm - 0.5 * controller.dof_mm - 0.65);
+  EXPECT_LE(stops_mm.front(), kSlopeEndMm);
+  EXPECT_EQ(lost_on_floor(paused), 0);
+  EXPECT_GT(paused.metrics.in_dof_track, planned.metrics.in_dof_track);
+  EXPECT_GT(paused.metrics.pause_time_s, 0.0);
+  EXPECT_EQ(paused.metrics.artifact_lines, 0);
 }
 
 TEST(PlannedRefocus, CutsAMoveShortForADropThatComesIntoViewDuringIt) {

@@ -190,7 +190,8 @@ void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
       check_pause(obs, out);
       if (mode_ != Mode::kMoving) return;
       if (!move_done(obs)) {
-        consider_retarget(obs, out);
+        consider_pause_while_moving(obs, out);
+        if (!pause_at_mm_) consider_retarget(obs, out);
         return;
       }
       mode_ = Mode::kFollowing;
@@ -220,13 +221,12 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
   PlanParams params = plan_params(h.lines.back().t_s, true);
   ZPlan plan = plan_z_trajectory(h.lines, st, params);
   if (pause_and_adjust_ && !pause_at_mm_ && plan.out_of_dof_lines > 0) {
-    if (const auto edge = edge_before(h, plan, st.z0_mm)) {
-      edge_mm_ = edge;
-      pause_at_mm_ = *edge - kPauseMarginMm;
-      out.diagnostics.push_back(make_diagnostic(
-          "pause_planned", obs.t,
-          {{"edge_mm", *edge}, {"out_of_dof_lines", static_cast<double>(plan.out_of_dof_lines)}},
-          "a step ahead is higher than Z can follow while scanning: X will stop before it"));
+    std::vector<double> focal(h.mapped_lines);
+    for (std::size_t i = 0; i < h.mapped_lines; ++i) {
+      focal[i] = planned_focal_mm(plan, st, h.lines[i].t_s);
+    }
+    plan_pause(obs, edge_before(h, focal), plan.out_of_dof_lines, out);
+    if (pause_at_mm_) {
       h = horizon(obs, pause_at_mm_);
       if (h.lines.size() < 2) return;
       params = plan_params(h.lines.back().t_s, true);

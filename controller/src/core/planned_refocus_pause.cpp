@@ -1,6 +1,6 @@
-// pause-and-adjust: where the plan leaves lines out of focus at a step, find the edge in the map,
-// stop X just before it, adjust Z for the other side, back X up for a run-up, resume
-// (planned_refocus.h).
+// pause-and-adjust: where the plan leaves lines out of focus at a step, or at a slope too steep to
+// follow, find the edge (the step, or where the slope ends) in the map, stop X just before it,
+// adjust Z for the other side, back X up for a run-up, resume (planned_refocus.h).
 #include "lf/core/planned_refocus.h"
 
 #include <algorithm>
@@ -15,14 +15,11 @@ namespace lf {
 
 using namespace planned;
 
-std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan& plan,
-                                                  double z0_mm) const {
-  // The plan's focal height, from the same closed-form moves the planner scored.
-  const PlanStage st = stage_from(z0_mm);
+std::optional<double> PlannedRefocus::edge_before(const Horizon& h,
+                                                  const std::vector<double>& focal_mm) const {
   std::optional<double> first_miss_mm, last_miss_mm;
   for (std::size_t i = 0; i < h.mapped_lines; ++i) {
-    const double f = planned_focal_mm(plan, st, h.lines[i].t_s);
-    if (std::abs(f - h.lines[i].surface_mm) > config_.dof_mm) {
+    if (std::abs(focal_mm[i] - h.lines[i].surface_mm) > config_.dof_mm) {
       if (!first_miss_mm) first_miss_mm = h.s_mm[i];
       last_miss_mm = h.s_mm[i];
     }
@@ -45,7 +42,60 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h, const ZPlan&
     if (edge && std::abs(*edge - last_edge_mm_) >= kEdgeSearchMm) return edge;
     next_mm = g.at_mm[i] + kSpotDiameterMm;
   }
-  return std::nullopt;
+  // No step: the end of a slope too steep to follow, if it is in view.
+  return steep_slope_end(g, from_mm, to_mm);
+}
+
+std::optional<double> PlannedRefocus::steep_slope_end(const EdgeGrid& g, double from_mm,
+                                                      double to_mm) const {
+  // A slope the camera cannot follow while scanning loses its far side too, for as long as Z
+  // then takes to get there: the stone's 20 mm flank at high speed leaves the table below it out
+  // of focus for 9 mm of scan. Stopping where the slope ends puts the far side in focus from the
+  // start; the plan up to the stop keeps what it can of the slope itself. Z follows at most its
+  // fastest microstep speed (the vibration limit keeps full-step moves short).
+  const auto fastest = static_cast<std::size_t>(
+      std::clamp<std::int64_t>(config_.calibration.z_microstep_max_setting - stage_.setting_min, 0,
+                               static_cast<std::int64_t>(stage_.speed_mm_s.size()) - 1));
+  const double follow = stage_.speed_mm_s[fastest] / x_speed_mm_s();
+  // Over the spot's width: at high speed the readings lie 0.6 mm apart and the narrow map between
+  // them is a staircase.
+  const auto base = static_cast<std::size_t>(std::lround(kSpotDiameterMm / kEdgeGridMm));
+  const double base_mm = static_cast<double>(base) * kEdgeGridMm;
+  const std::vector<double>& f = g.height_mm;
+  std::optional<std::size_t> start;
+  int sign = 0;
+  for (std::size_t i = 0; i + base < f.size(); ++i) {
+    const double slope = (f[i + base] - f[i]) / base_mm;
+    const int dir = slope > follow ? 1 : (slope < -follow ? -1 : 0);
+    if (start && dir == sign) continue;
+    if (start) {
+      // The steep run's last base ends at i - 1 + base; the slope ends where the map comes
+      // within half the DOF of the height there, so that the lines after it are in focus at once.
+      const std::size_t last = i - 1 + base;
+      std::size_t end = *start;
+      while (end < last && std::abs(f[end] - f[last]) > 0.5 * config_.dof_mm) ++end;
+      // It ends only where the map stays within half the DOF of it for kAfterEdgeMm: a slope
+      // that only eases for a while (noise about the threshold) goes on, and at the map's end
+      // the median window is one-sided and may flatten a slope that goes on.
+      std::size_t level = last;
+      while (level + 1 < f.size() && g.at_mm[level + 1] <= g.at_mm[last] + kAfterEdgeMm &&
+             std::abs(f[level + 1] - f[last]) <= 0.5 * config_.dof_mm) {
+        ++level;
+      }
+      const bool ends = g.at_mm[level] >= g.at_mm[last] + kAfterEdgeMm - 1e-9;
+      if (ends && std::abs(f[last] - f[*start]) > config_.dof_mm &&
+          g.at_mm[end] >= from_mm - 1e-9 && g.at_mm[end] <= to_mm + 1e-9 &&
+          std::abs(g.at_mm[end] - last_edge_mm_) >= kEdgeSearchMm) {
+        return g.at_mm[end];
+      }
+      start.reset();
+    }
+    if (dir != 0) {
+      start = i;
+      sign = dir;
+    }
+  }
+  return std::nullopt;  // none, or one that runs on to the map's end
 }
 
 PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm) const {
@@ -77,13 +127,43 @@ std::optional<double> PlannedRefocus::largest_step(const EdgeGrid& g, double fro
       best_s = g.at_mm[i];
     }
   }
-  // Only a step is worth a stop: on a slope too steep to follow, stopping gains nothing.
   if (best_jump < config_.dof_mm) return std::nullopt;
   return best_s;
 }
 
 std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
   return largest_step(edge_grid(from_mm, to_mm), from_mm, to_mm);
+}
+
+void PlannedRefocus::consider_pause_while_moving(const ScanObservation& obs, Output& out) {
+  if (!pause_and_adjust_ || pause_at_mm_ || !move_ || obs.t < next_pause_check_t_) return;
+  next_pause_check_t_ = obs.t + duration_from_seconds(kReplanS - 0.5 * config_.tick_period_s);
+  const Horizon h = horizon(obs, std::nullopt);
+  if (h.lines.size() < 2) return;
+  const double now_s = to_seconds(obs.t);
+  const RunToEnd run = run_to_end(h, now_s);
+  if (run.after.size() < 2) return;
+  std::vector<double> focal(h.mapped_lines);
+  std::int64_t out_of_dof_lines = 0;
+  for (std::size_t i = 0; i < h.mapped_lines; ++i) {
+    const double t = h.lines[i].t_s;
+    focal[i] = t < run.rest_seen_s ? move_->focal_at(now_s + t)
+                                   : planned_focal_mm(run.then, run.at_target, t - run.rest_seen_s);
+    out_of_dof_lines += std::abs(focal[i] - h.lines[i].surface_mm) > config_.dof_mm;
+  }
+  if (out_of_dof_lines > 0) plan_pause(obs, edge_before(h, focal), out_of_dof_lines, out);
+}
+
+void PlannedRefocus::plan_pause(const ScanObservation& obs, std::optional<double> edge,
+                                std::int64_t out_of_dof_lines, Output& out) {
+  if (!edge) return;
+  edge_mm_ = edge;
+  pause_at_mm_ = *edge - kPauseMarginMm;
+  out.diagnostics.push_back(make_diagnostic(
+      "pause_planned", obs.t,
+      {{"edge_mm", *edge}, {"out_of_dof_lines", static_cast<double>(out_of_dof_lines)}},
+      "a step or slope ahead changes faster than Z can follow while scanning: X will stop "
+      "before it"));
 }
 
 void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
@@ -110,9 +190,9 @@ void PlannedRefocus::check_pause(const ScanObservation& obs, Output& out) {
   }
   out.commands.push_back(stop_axis(AxisId::kX));
   stop_sent_t_ = obs.t;
-  out.diagnostics.push_back(make_diagnostic("pause_start", obs.t,
-                                            {{"x_mm", s}, {"edge_mm", *edge_mm_}},
-                                            "X stopped before a step to adjust Z"));
+  out.diagnostics.push_back(
+      make_diagnostic("pause_start", obs.t, {{"x_mm", s}, {"edge_mm", *edge_mm_}},
+                      "X stopped before a step or a slope's end to adjust Z"));
   // A Z move still running finishes first (adjust_in_pause waits for it).
   if (mode_ == Mode::kMoving) seen_moving_ = seen_moving_ || obs.z_moving;
   mode_ = Mode::kStopping;
@@ -176,7 +256,7 @@ void PlannedRefocus::resume_after_pause(const ScanObservation& obs, Output& out)
       {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
        {"edge_mm", *edge_mm_},
        {"duration_s", to_seconds(obs.t - stop_sent_t_)}},
-      "X resumed after adjusting Z at a step"));
+      "X resumed after adjusting Z"));
   last_edge_mm_ = *edge_mm_;
   edge_mm_.reset();
   pause_at_mm_.reset();

@@ -20,6 +20,28 @@ double PlannedRefocus::plan_cost_mm2(std::int64_t out_of_dof_lines, double sum_s
   return static_cast<double>(out_of_dof_lines) * kMissCostMm2 + sum_sq_mm2;
 }
 
+PlannedRefocus::RunToEnd PlannedRefocus::run_to_end(const Horizon& h, double now_s) const {
+  RunToEnd run;
+  const double dt = config_.tick_period_s;
+  run.rest_seen_s = std::ceil((move_->end_s() - now_s) / dt - 1e-9) * dt;
+  for (const PlanLine& line : h.lines) {
+    if (line.t_s >= run.rest_seen_s) {
+      run.after.push_back({line.t_s - run.rest_seen_s, line.surface_mm});
+    }
+  }
+  run.at_target = stage_from(move_->target_mm);
+  if (run.after.size() < 2) return run;
+  PlanParams p = plan_params(run.after.back().t_s, true);
+  run.then = plan_z_trajectory(run.after, run.at_target, p);
+  if (config_.max_vibration_px < 1e9) {
+    run.then = keep_within_vibration_limit(
+        std::move(run.then), run.after, run.at_target, p, vibration_, now_s + run.rest_seen_s,
+        {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
+         kMaxVibrationReplans});
+  }
+  return run;
+}
+
 void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) {
   // Without a calibrated pause the new move's start is not known; up to a planned pause the plan
   // is pause-and-adjust's; and a stepper stopped at once from full-step speed may lose steps.
@@ -30,7 +52,6 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
   if (obs.t < next_retarget_t_) return;
   next_retarget_t_ = obs.t + duration_from_seconds(kReplanS - 0.5 * config_.tick_period_s);
   const double now_s = to_seconds(obs.t);
-  const double dt = config_.tick_period_s;
   const double latency_s = config_.calibration.z_latency_s;
   const double left_s = move_->end_s() - now_s;
   if (left_s < kMinRetargetLeftS) return;
@@ -42,26 +63,15 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
 
   // Run to its end: the lines until the stage is seen at rest along the move, then the best
   // plan from its target, made at that tick as the policy will make it.
-  const double rest_seen_s = std::ceil(left_s / dt - 1e-9) * dt;
+  const RunToEnd run = run_to_end(h, now_s);
   double continued = 0.0;
-  std::vector<PlanLine> after;
   for (const PlanLine& line : h.lines) {
-    if (line.t_s < rest_seen_s) {
-      const double d = move_->focal_at(now_s + line.t_s) - line.surface_mm;
-      continued += plan_cost_mm2(std::abs(d) > config_.dof_mm ? 1 : 0, d * d);
-    } else {
-      after.push_back({line.t_s - rest_seen_s, line.surface_mm});
-    }
+    if (line.t_s >= run.rest_seen_s) break;
+    const double d = move_->focal_at(now_s + line.t_s) - line.surface_mm;
+    continued += plan_cost_mm2(std::abs(d) > config_.dof_mm ? 1 : 0, d * d);
   }
-  if (after.size() >= 2) {
-    const PlanStage at_target = stage_from(move_->target_mm);
-    PlanParams p = plan_params(after.back().t_s, true);
-    ZPlan then = plan_z_trajectory(after, at_target, p);
-    if (limit_vibration) {
-      then = keep_within_vibration_limit(std::move(then), after, at_target, p, vibration_,
-                                         now_s + rest_seen_s, limit);
-    }
-    continued += plan_cost_mm2(then.out_of_dof_lines, then.sum_sq_defocus_mm2);
+  if (run.after.size() >= 2) {
+    continued += plan_cost_mm2(run.then.out_of_dof_lines, run.then.sum_sq_defocus_mm2);
   }
   // No plan costs less than nothing: on smooth ground, with every line in focus, there is nothing
   // to gain, and the plan from the stop is not made.

@@ -39,7 +39,10 @@
 // full speed, one line per pitch, instead of crowding lines onto the edge while X gathers speed
 // (at high speed 12 lines over the first 0.37 mm). The lines captured while X stands still or
 // goes back over ground already scanned show strips of the object already in the scan; the
-// harness marks them.
+// harness marks them. Where no step is found, the edge is the end of a slope steeper than Z
+// follows at the scan speed (the stone's flank at high speed): the slope itself is lost as
+// without the stop, but the ground after it is in focus from its start instead of seconds later.
+// Steps and slopes that come into view during a move are looked for every 0.5 s as well.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -85,12 +88,28 @@ class PlannedRefocus final : public RefocusPolicy {
   /// cut_short: a move is under way, which the stage stops and pauses after before this one.
   void send_move(const ScanObservation& obs, std::int64_t setting, double target_focal_mm,
                  Output& out, bool cut_short = false);
+  /// The running move run to its end, and the best plan from its target, made as the policy will
+  /// make it once the stage is seen at rest.
+  struct RunToEnd {
+    double rest_seen_s = 0.0;     ///< on the horizon's clock
+    std::vector<PlanLine> after;  ///< the horizon's lines from then on, on the plan's clock
+    PlanStage at_target;
+    ZPlan then;
+  };
+  RunToEnd run_to_end(const Horizon& h, double now_s) const;
   /// While a move runs: cut it short for a better plan, if one pays for the stop.
   void consider_retarget(const ScanObservation& obs, Output& out);
   /// Lines out of the DOF priced as the planner prices them, plus the sum of squares.
   static double plan_cost_mm2(std::int64_t out_of_dof_lines, double sum_sq_mm2);
-  /// pause-and-adjust: the edge to stop before, from the lines the plan leaves out of focus.
-  std::optional<double> edge_before(const Horizon& h, const ZPlan& plan, double z0_mm) const;
+  /// pause-and-adjust: the edge to stop before, from the lines a trajectory leaves out of focus
+  /// (focal_mm: its focal height on each of the horizon's mapped lines).
+  std::optional<double> edge_before(const Horizon& h, const std::vector<double>& focal_mm) const;
+  /// pause-and-adjust while a move runs: a step or steep slope that comes into view during a long
+  /// move is stopped before as one seen at rest is.
+  void consider_pause_while_moving(const ScanObservation& obs, Output& out);
+  /// Stop X before edge, if there is one.
+  void plan_pause(const ScanObservation& obs, std::optional<double> edge,
+                  std::int64_t out_of_dof_lines, Output& out);
   struct EdgeGrid {
     std::vector<double> height_mm;  ///< the map, steps sharpened and rises placed
     std::vector<double> at_mm;      ///< every kEdgeGridMm
@@ -99,6 +118,9 @@ class PlannedRefocus final : public RefocusPolicy {
   EdgeGrid edge_grid(double from_mm, double to_mm) const;
   /// The largest step on g between from_mm and to_mm, if it beats the DOF.
   std::optional<double> largest_step(const EdgeGrid& g, double from_mm, double to_mm) const;
+  /// The end of the first slope on g ending between from_mm and to_mm that is steeper than Z
+  /// follows at the scan speed and rises or falls by more than the DOF.
+  std::optional<double> steep_slope_end(const EdgeGrid& g, double from_mm, double to_mm) const;
   /// The largest step in the map between from_mm and to_mm (sharpened), if it beats the DOF.
   std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);
@@ -138,6 +160,7 @@ class PlannedRefocus final : public RefocusPolicy {
   std::optional<RunningMove> move_;
   Time next_retarget_t_{};
   // pause-and-adjust
+  Time next_pause_check_t_{};
   std::optional<double> pause_at_mm_;  ///< camera line position at which X must stand
   std::optional<double> edge_mm_;      ///< the edge it stops before
   double last_edge_mm_ = -1e9;         ///< edges within a window of this one are done
