@@ -38,6 +38,7 @@ constexpr Column kMainColumns[] = {
     {"distortion px", "rms_distortion_px", "%.2f", 1.0},
     {"jitter lines", "artifact_lines", "%.0f", 1.0},
     {"moves", "adjustments", "%.0f", 1.0},
+    {"stopped s", "pause_time_s", "%.1f", 1.0},
 };
 
 std::string cell(const CompareRow& r, const Column& c) {
@@ -98,6 +99,8 @@ const std::vector<CompareMetric>& compare_metrics() {
       {"adjustments", "", [](const M& m) { return static_cast<double>(m.adjustments); }},
       {"max_z_speed_mm_s", "mm/s", [](const M& m) { return m.max_z_speed_mm_s; }},
       {"lines", "", [](const M& m) { return static_cast<double>(m.lines); }},
+      {"paused_lines", "", [](const M& m) { return static_cast<double>(m.paused_lines); }},
+      {"pause_time_s", "s", [](const M& m) { return m.pause_time_s; }},
   };
   return metrics;
 }
@@ -209,6 +212,7 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const std::str
 std::vector<std::string> above_oracle_notes(const std::vector<CompareRow>& rows) {
   std::vector<std::string> out;
   const std::size_t jitter = metric_index("artifact_lines");
+  const std::size_t pause = metric_index("pause_time_s");
   for (const auto& r : rows) {
     // Above by more than the table's rounding shows.
     if (r.controller == "oracle" || !r.in_dof_vs_oracle || *r.in_dof_vs_oracle < 1.0005) continue;
@@ -218,7 +222,11 @@ std::vector<std::string> above_oracle_notes(const std::vector<CompareRow>& rows)
     const auto oracle = std::find_if(rows.begin(), rows.end(), [&](const CompareRow& o) {
       return o.controller == "oracle" && o.scene == r.scene && o.speed == r.speed;
     });
-    if (oracle != rows.end() && oracle->values[jitter].mean == 0.0 && r.values[jitter].mean > 0.0) {
+    if (r.values[pause].mean > 0.0) {
+      note += "it stops X where Z cannot follow (" + fmt("%.1f", r.values[pause].mean) +
+              " s stopped), which the oracle, scanning without a stop, does not";
+    } else if (oracle != rows.end() && oracle->values[jitter].mean == 0.0 &&
+               r.values[jitter].mean > 0.0) {
       note += "it shakes the camera (" + fmt("%.0f", r.values[jitter].mean) +
               " jitter lines), which the oracle is kept from";
     } else {

@@ -65,19 +65,20 @@ TEST_F(Compare, TablesDoNotDependOnTheNumberOfThreads) {
 TEST_F(Compare, SaysWhyAControllerIsAboveTheOracle) {
   // Lego under the vibration limit. At normal speed the thesis method gets more lines into focus
   // than the oracle by shaking the camera; at high speed the planned policy's mix of one short
-  // full-step move and long microstep ones is still, and none of the oracle's rules tries it.
-  // Wherever the table's ratio is above 1 the report says why, and only there.
+  // full-step move and long microstep ones is still, and none of the oracle's rules tries it;
+  // pause-and-adjust stops X at the steps, which the oracle's scan never does. Wherever the
+  // table's ratio is above 1 the report says why, and only there.
   const auto cal = test::run_linefocus("calibrate all --calibration cal.yaml", dir_.string());
   ASSERT_EQ(cal.exit_code, 0) << cal.stderr_text;
   const std::string scene = std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml";
   const auto r = test::run_linefocus(
       "compare '" + scene +
-          "' --controllers thesis,planned,oracle --speeds normal,high --seeds 1 "
+          "' --controllers thesis,planned,pause-and-adjust,oracle --speeds normal,high --seeds 1 "
           "--no-vibration-artifacts --calibration cal.yaml --out c",
       dir_.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   const auto table = test::read_csv((dir_ / "c" / "compare.csv").string());
-  ASSERT_EQ(table.rows.size(), 6u);
+  ASSERT_EQ(table.rows.size(), 8u);
   int above = 0;
   for (const auto& row : table.rows) {
     const std::string who = row.at("controller") + " on lego at " + row.at("speed") + " speed";
@@ -86,12 +87,16 @@ TEST_F(Compare, SaysWhyAControllerIsAboveTheOracle) {
     const auto at = r.stdout_text.find("note: " + who + " is above the oracle");
     EXPECT_EQ(at != std::string::npos, is_above) << who << "\n" << r.stdout_text;
     if (!is_above) continue;
+    const bool stops = std::stod(row.at("pause_time_s_mean")) > 0;
     const bool shakes = std::stod(row.at("artifact_lines_mean")) > 0;
-    const std::string why = shakes ? "it shakes the camera" : "the oracle is the best of";
+    const std::string why = stops    ? "it stops X"
+                            : shakes ? "it shakes the camera"
+                                     : "the oracle is the best of";
     const auto reason = r.stdout_text.find("): ", at) + 3;
     EXPECT_EQ(r.stdout_text.compare(reason, why.size(), why), 0) << who << "\n" << r.stdout_text;
   }
-  EXPECT_GE(above, 2) << "the case needs a controller above the oracle, with and without jitter";
+  // thesis (jitter), planned (a trajectory the oracle does not try) and pause-and-adjust (stops).
+  EXPECT_GE(above, 3) << "the case needs a controller above the oracle for each reason";
   EXPECT_NE(slurp(dir_ / "c" / "compare.md").find("Note: thesis on lego at normal speed"),
             std::string::npos);
 }
