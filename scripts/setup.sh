@@ -20,5 +20,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The Aravis backend explicitly: its default is decided once, when build/ is first configured, and
+# a build/ configured before libaravis-dev was installed would keep it off.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DLF_WITH_ARAVIS=ON >/dev/null
 cmake --build build -j "$(nproc)"
