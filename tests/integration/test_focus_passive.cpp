@@ -20,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string scene(const std::string& name) {
-  return "'" + std::string(LF_SOURCE_DIR) + "/scenes/" + name + "'";
+  // Built from a std::string: "'" + std::string(...) makes GCC 12 warn falsely (-Wrestrict).
+  return std::string(1, '\'') + LF_SOURCE_DIR + "/scenes/" + name + "'";
 }
 
 fs::path work_dir(const std::string& name) {

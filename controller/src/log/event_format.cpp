@@ -97,7 +97,13 @@ std::string to_json(const Output& output) {
       const Diagnostic& d = output.diagnostics[i];
       if (i) s += ',';
       s += "{\"name\":" + quoted(d.name);
-      for (const auto& [k, v] : d.values) s += "," + quoted(k) + ":" + format_number(v);
+      // Appended piece by piece: "," + quoted(k) makes GCC 12 warn falsely (-Wrestrict).
+      for (const auto& [k, v] : d.values) {
+        s += ',';
+        s += quoted(k);
+        s += ':';
+        s += format_number(v);
+      }
       if (!d.text.empty()) s += ",\"text\":" + quoted(d.text);
       s += '}';
     }
