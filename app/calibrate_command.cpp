@@ -23,6 +23,12 @@
 namespace lf::app {
 namespace {
 
+// The block x-steps sweeps: the laser's 2.1 mm spot blurs the ends of a shorter one into one
+// climb; a longer one, with the 15 mm back-off and margin either side, leaves the X stage's
+// 490 mm travel.
+constexpr double kMinBlockLengthMm = 5.0;
+constexpr double kMaxBlockLengthMm = 400.0;
+
 struct CalibrateOptions {
   std::string what;
   std::optional<std::string> scene_path;
@@ -45,11 +51,14 @@ CalibrateOptions parse(const std::vector<std::string>& args) {
       try {
         std::size_t used = 0;
         o.length_mm = std::stod(v, &used);
-        if (used != v.size() || !(o.length_mm > 0) || !std::isfinite(o.length_mm)) {
-          throw std::invalid_argument(v);
-        }
+        if (used != v.size() || !std::isfinite(o.length_mm)) throw std::invalid_argument(v);
       } catch (const std::exception&) {
-        throw InputError("--length-mm " + v + ": not a length > 0 in mm");
+        throw InputError("--length-mm " + v + ": not a length in mm");
+      }
+      if (!(o.length_mm >= kMinBlockLengthMm && o.length_mm <= kMaxBlockLengthMm)) {
+        throw InputError("--length-mm " + v + ": out of range, the block must be " +
+                         fmt("%g", kMinBlockLengthMm) + " to " + fmt("%g", kMaxBlockLengthMm) +
+                         " mm long");
       }
     } else if (a == "--calibration") {
       o.calibration = need_value(args, i);
@@ -252,7 +261,7 @@ WHAT:
   all            all four in the order above, each on its default scene
 
 options:
-  --length-mm L       x-steps: the block's measured length                       (default 50)
+  --length-mm L       x-steps: the block's measured length, 5..400 mm          (default 50)
   --calibration FILE  the calibration file to update
                       (default $XDG_CONFIG_HOME/linefocus/calibration.yaml, else
                       ~/.config/linefocus/calibration.yaml)
@@ -263,7 +272,9 @@ options:
   -h, --help          this help
 
 laser-offset and tilt use the X counts/mm already in the file (x-steps first); entries not
-calibrated now are kept.
+calibrated now are kept. Results are checked against the ranges of their calibration.* keys
+('linefocus scan --help-keys') before they are saved: a result outside them fails the
+calibration (exit 1) and leaves the file as it was.
 
 exit codes: 0 success, 1 a procedure failed, 2 bad usage or bad input.
 )";
@@ -291,6 +302,7 @@ int run_calibrate_command(const std::vector<std::string>& args) {
   CalibrationRun s;
   if (opt.seed) s.cfg.sim.seed = *opt.seed;
   for (const auto& setting : opt.settings) apply_setting(s.cfg, setting, "--set");
+  check_config(s.cfg);
   if (opt.scene_path) sim::load_scene(*opt.scene_path);  // bad scene: usage error before any run
   s.scene_override = opt.scene_path;
   s.length_mm = opt.length_mm;
@@ -310,6 +322,12 @@ int run_calibrate_command(const std::vector<std::string>& args) {
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;
     std::cerr << "linefocus: calibration failed: " << e.what() << "\n";
+    return 1;
+  }
+  // What would be saved must read back: a scan refuses the file otherwise.
+  if (const auto problem = calibration_problem(s.file)) {
+    std::cerr << "linefocus: calibration failed: " << *problem << " ("
+              << (opt.no_save ? "--no-save" : "not saved to " + path) << ")\n";
     return 1;
   }
   if (opt.no_save) {

@@ -2,16 +2,20 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
+#include "run_config.h"
 #include "yaml_file.h"
 
 namespace lf::app {
@@ -24,16 +28,67 @@ namespace fs = std::filesystem;
   app::fail(path, line_of(at), key, problem);
 }
 
+/// Every value the file holds is a config key's (calibration.*) and goes through that key's range
+/// in config_keys; where each came from, for the errors that name it.
+class Ranges {
+ public:
+  explicit Ranges(const std::string& path) : path_(path), keys_(config_keys(scratch_)) {}
+
+  /// Fails naming the file key unless v is a good value of config_key.
+  void check(const YAML::Node& at, const std::string& file_key, const std::string& config_key,
+             double v) {
+    for (const auto& k : keys_) {
+      if (k.key != config_key) continue;
+      if (const auto problem = value_problem(k, v)) {
+        fail(path_, at, file_key, format_number(v) + ": " + *problem + " (as " + config_key + ")");
+      }
+      origins_[config_key] = {line_of(at), file_key};
+      return;
+    }
+    throw std::logic_error("calibration file: no config key " + config_key);
+  }
+
+  /// The file's values against each other, as check_config does a run's.
+  void check_together(const CalibrationFile& f) {
+    apply_calibration(f, scratch_.controller.calibration);
+    const auto conflict = config_conflict(scratch_);
+    if (!conflict) return;
+    const auto it = origins_.find(conflict->key);
+    const auto [line, file_key] =
+        it != origins_.end() ? it->second : std::pair<int, std::string>{0, ""};
+    app::fail(path_, line, file_key, conflict->problem);
+  }
+
+ private:
+  const std::string& path_;
+  RunConfig scratch_;
+  std::vector<ConfigKey> keys_;
+  std::map<std::string, std::pair<int, std::string>> origins_;
+};
+
+/// A mapping's entries: only the allowed keys, each once.
+void check_keys(const std::string& path, const YAML::Node& node, const std::string& key,
+                const std::set<std::string>& allowed) {
+  if (!node.IsMap()) fail(path, node, key, "expected a mapping");
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string name = kv.first.Scalar();
+    const std::string full = key.empty() ? name : key + "." + name;
+    if (!allowed.count(name)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(path, kv.first, full, "unknown key (expected " + list + ")");
+    }
+    if (!seen.insert(name).second) fail(path, kv.first, full, "duplicate key");
+  }
+}
+
 class EntryReader {
  public:
   EntryReader(const std::string& path, const YAML::Node& node, std::string key,
               std::set<std::string> allowed)
       : path_(path), node_(node), key_(std::move(key)) {
-    if (!node.IsMap()) fail(path_, node, key_, "expected a mapping");
-    for (const auto& kv : node) {
-      const std::string name = kv.first.Scalar();
-      if (!allowed.count(name)) fail(path_, kv.first, key_ + "." + name, "unknown key");
-    }
+    check_keys(path_, node, key_, allowed);
   }
   double number(const std::string& name, bool required = true, double fallback = 0.0) const {
     const YAML::Node v = node_[name];
@@ -41,12 +96,16 @@ class EntryReader {
       if (required) fail(path_, node_, key_ + "." + name, "missing");
       return fallback;
     }
-    try {
-      if (!v.IsScalar()) throw YAML::Exception(v.Mark(), "not a scalar");
-      return v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(path_, v, key_ + "." + name, "not a number");
-    }
+    return finite_number(path_, v, key_ + "." + name);
+  }
+  /// A value of config_key (its range): `name` itself, or its `value` when it is an estimate.
+  double ranged(Ranges& ranges, const std::string& name, const std::string& config_key,
+                std::optional<double> fallback = std::nullopt) const {
+    const YAML::Node v = node_[name];
+    if (!v && fallback) return *fallback;
+    const double x = number(name);
+    ranges.check(v, key_ + "." + name, config_key, x);
+    return x;
   }
   std::string text(const std::string& name) const {
     const YAML::Node v = node_[name];
@@ -54,13 +113,17 @@ class EntryReader {
     if (!v.IsScalar()) fail(path_, v, key_ + "." + name, "expected text");
     return v.Scalar();
   }
-  Estimate estimate(const std::string& name) const {
+  Estimate estimate(Ranges& ranges, const std::string& name, const std::string& config_key) const {
     const YAML::Node v = node_[name];
     if (!v) fail(path_, node_, key_ + "." + name, "missing");
     const EntryReader r(path_, v, key_ + "." + name, {"value", "uncertainty"});
-    Estimate e{r.number("value"), r.number("uncertainty", false)};
-    if (e.uncertainty < 0) fail(path_, v, key_ + "." + name, "uncertainty must be >= 0");
-    return e;
+    return {r.ranged(ranges, "value", config_key), r.uncertainty()};
+  }
+  /// 1 sigma: finite and >= 0; 0 when absent.
+  double uncertainty() const {
+    const double u = number("uncertainty", false);
+    if (u < 0) fail(path_, node_["uncertainty"], key_ + ".uncertainty", "must be >= 0");
+    return u;
   }
   CalibrationProvenance provenance() const { return {text("method"), text("date"), text("rig")}; }
   const YAML::Node& node() const { return node_; }
@@ -71,23 +134,23 @@ class EntryReader {
   std::string key_;
 };
 
-CalibrationEntry read_entry(const std::string& path, const YAML::Node& n, const std::string& key) {
+CalibrationEntry read_entry(const std::string& path, Ranges& ranges, const YAML::Node& n,
+                            const std::string& key) {
   const EntryReader r(path, n, key, {"value", "uncertainty", "method", "date", "rig"});
   CalibrationEntry e;
-  e.estimate = {r.number("value"), r.number("uncertainty", false)};
-  if (e.estimate.uncertainty < 0) fail(path, n, key, "uncertainty must be >= 0");
+  e.estimate = {r.ranged(ranges, "value", "calibration." + key), r.uncertainty()};
   e.provenance = r.provenance();
   return e;
 }
 
-ZVelocityEntry read_z_velocity(const std::string& path, const YAML::Node& n) {
+ZVelocityEntry read_z_velocity(const std::string& path, Ranges& ranges, const YAML::Node& n) {
   const EntryReader r(path, n, "z_velocity",
                       {"method", "date", "rig", "microstep_max_setting", "speed_counts_per_s",
                        "accel_counts_per_s2", "decel_counts_per_s2", "latency_s", "pause_s"});
   ZVelocityEntry z;
   z.provenance = r.provenance();
-  z.microstep_max_setting =
-      static_cast<std::int64_t>(r.number("microstep_max_setting", false, 600));
+  z.microstep_max_setting = static_cast<std::int64_t>(
+      r.ranged(ranges, "microstep_max_setting", "calibration.z_microstep_max_setting", 600.0));
   const YAML::Node speeds = n["speed_counts_per_s"];
   if (!speeds || !speeds.IsMap()) fail(path, n, "z_velocity.speed_counts_per_s", "missing");
   std::set<std::string> names;
@@ -95,12 +158,17 @@ ZVelocityEntry read_z_velocity(const std::string& path, const YAML::Node& n) {
   const EntryReader sr(path, speeds, "z_velocity.speed_counts_per_s", names);
   for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
     const std::string name = std::to_string(kZSpeedSettings[i]);
-    if (speeds[name]) z.speed_counts_per_s[i] = sr.estimate(name);
+    if (speeds[name]) {
+      z.speed_counts_per_s[i] =
+          sr.estimate(ranges, name, "calibration.z_speed.setting_" + name + "_counts_per_s");
+    }
   }
-  z.accel_counts_per_s2 = r.estimate("accel_counts_per_s2");
-  z.decel_counts_per_s2 = r.estimate("decel_counts_per_s2");
-  z.latency_s = r.estimate("latency_s");
-  z.pause_s = r.estimate("pause_s");
+  z.accel_counts_per_s2 =
+      r.estimate(ranges, "accel_counts_per_s2", "calibration.z_accel_counts_per_s2");
+  z.decel_counts_per_s2 =
+      r.estimate(ranges, "decel_counts_per_s2", "calibration.z_decel_counts_per_s2");
+  z.latency_s = r.estimate(ranges, "latency_s", "calibration.z_latency_s");
+  z.pause_s = r.estimate(ranges, "pause_s", "calibration.z_pause_s");
   return z;
 }
 
@@ -154,27 +222,60 @@ CalibrationFile read_calibration_file(const std::string& path) {
   CalibrationFile f;
   if (root.IsNull()) return f;
   if (!root.IsMap()) fail(path, root, "", "expected a mapping of calibrations");
+  check_keys(path, root, "",
+             {"x_counts_per_mm", "laser_offset_mm", "laser_delay_s", "laser_tilt_deg",
+              "z_counts_per_mm", "z_velocity"});
+  Ranges ranges(path);
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (key == "x_counts_per_mm") {
-      f.x_counts_per_mm = read_entry(path, kv.second, key);
+      f.x_counts_per_mm = read_entry(path, ranges, kv.second, key);
     } else if (key == "laser_offset_mm") {
-      f.laser_offset_mm = read_entry(path, kv.second, key);
+      f.laser_offset_mm = read_entry(path, ranges, kv.second, key);
     } else if (key == "laser_delay_s") {
-      f.laser_delay_s = read_entry(path, kv.second, key);
+      f.laser_delay_s = read_entry(path, ranges, kv.second, key);
     } else if (key == "laser_tilt_deg") {
-      f.laser_tilt_deg = read_entry(path, kv.second, key);
+      f.laser_tilt_deg = read_entry(path, ranges, kv.second, key);
     } else if (key == "z_counts_per_mm") {
-      f.z_counts_per_mm = read_entry(path, kv.second, key);
+      f.z_counts_per_mm = read_entry(path, ranges, kv.second, key);
     } else if (key == "z_velocity") {
-      f.z_velocity = read_z_velocity(path, kv.second);
-    } else {
-      fail(path, kv.first, key,
-           "unknown key (expected x_counts_per_mm, laser_offset_mm, laser_delay_s, "
-           "laser_tilt_deg, z_counts_per_mm, z_velocity)");
+      f.z_velocity = read_z_velocity(path, ranges, kv.second);
     }
   }
+  ranges.check_together(f);
   return f;
+}
+
+std::optional<std::string> calibration_problem(const CalibrationFile& file) {
+  RunConfig scratch;
+  apply_calibration(file, scratch.controller.calibration);
+  for (const auto& k : config_keys(scratch)) {
+    if (!k.key.starts_with("calibration.")) continue;
+    const double v = std::visit([](auto* p) { return static_cast<double>(*p); }, k.target);
+    if (const auto problem = value_problem(k, v)) {
+      return k.key + " = " + format_number(v) + ": " + *problem;
+    }
+  }
+  std::vector<const Estimate*> estimates;
+  for (const auto* e : {&file.x_counts_per_mm, &file.laser_offset_mm, &file.laser_delay_s,
+                        &file.laser_tilt_deg, &file.z_counts_per_mm}) {
+    if (*e) estimates.push_back(&(*e)->estimate);
+  }
+  if (file.z_velocity) {
+    for (const auto& e : file.z_velocity->speed_counts_per_s) estimates.push_back(&e);
+    for (const auto* e :
+         {&file.z_velocity->accel_counts_per_s2, &file.z_velocity->decel_counts_per_s2,
+          &file.z_velocity->latency_s, &file.z_velocity->pause_s}) {
+      estimates.push_back(e);
+    }
+  }
+  for (const Estimate* e : estimates) {
+    if (!std::isfinite(e->uncertainty) || e->uncertainty < 0) {
+      return "an uncertainty of " + format_number(e->uncertainty) + ": must be a finite value >= 0";
+    }
+  }
+  if (const auto conflict = config_conflict(scratch)) return conflict->problem;
+  return std::nullopt;
 }
 
 void write_calibration_file(const std::string& path, const CalibrationFile& f) {

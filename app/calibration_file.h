@@ -54,9 +54,16 @@ struct CalibrationFile {
 /// $XDG_CONFIG_HOME/linefocus/calibration.yaml, else $HOME/.config/linefocus/calibration.yaml.
 std::string default_calibration_path();
 
-/// Throws lf::InputError "<file>:<line>: <key>: <problem>" on a malformed file; an absent file
-/// is the caller's business (check first).
+/// Throws lf::InputError "<file>:<line>: <key>: <problem>" on a malformed file: an unknown or
+/// duplicate key, a quoted or non-finite number, a second YAML document, a value outside the
+/// range of its calibration.* config key (the table --set uses) or values that contradict each
+/// other as check_config would find them. An absent file is the caller's business (check first).
 CalibrationFile read_calibration_file(const std::string& path);
+
+/// What is wrong with the values of `file` by the same rules (the ranges of the calibration.*
+/// keys, uncertainties finite and >= 0, the keys against each other); nullopt when it may be
+/// saved.
+std::optional<std::string> calibration_problem(const CalibrationFile& file);
 /// Writes atomically (a temporary file renamed over the old one), creating the directory.
 void write_calibration_file(const std::string& path, const CalibrationFile& file);
 

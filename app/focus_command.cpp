@@ -197,6 +197,7 @@ int run_focus_command(const std::vector<std::string>& args) {
   }
   if (opt.seed) cfg.sim.seed = *opt.seed;
   for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  check_config(cfg);
   if (opt.run.image.window.end_px > cfg.rig.camera.pixels) {
     throw InputError("--window ends at " + std::to_string(opt.run.image.window.end_px) +
                      ", the camera has " + std::to_string(cfg.rig.camera.pixels) + " pixels");

@@ -167,6 +167,7 @@ int run_passive_command(const std::vector<std::string>& args) {
   const sim::Scene scene = sim::load_scene(*opt.scene_path);
   if (opt.seed) cfg.sim.seed = *opt.seed;
   for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  check_config(cfg);
   if (opt.scan.image.window.end_px > cfg.rig.camera.pixels) {
     throw InputError("--window ends at " + std::to_string(opt.scan.image.window.end_px) +
                      ", the camera has " + std::to_string(cfg.rig.camera.pixels) + " pixels");

@@ -90,6 +90,7 @@ int run_regress_command(const std::vector<std::string>& args) {
   {
     RunConfig check;
     for (const auto& s : settings) apply_setting(check, s, "--set");
+    check_config(check);
   }
   std::map<Key, std::map<std::string, double>> baseline;
   if (!update) {

@@ -18,7 +18,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void stage_keys(std::vector<ConfigKey>& keys, const std::string& prefix, sim::StageParams& s) {
-  keys.push_back({prefix + "counts_per_mm", &s.counts_per_mm, 0, 1e6, true, "true counts per mm"});
+  keys.push_back({prefix + "counts_per_mm", &s.counts_per_mm, 1, 1e6, false, "true counts per mm"});
   keys.push_back({prefix + "speed_gain_counts_per_s", &s.speed_gain_counts_per_s, 0, 1e6, true,
                   "counts/s per speed-setting unit"});
   keys.push_back({prefix + "speed_offset_counts_per_s", &s.speed_offset_counts_per_s, -1e6, 1e6,
@@ -54,8 +54,10 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
                "adjacent bands averaged into one in the written cube"});
   k.push_back({"camera.wavelength_min_nm", &cam.wavelength_min_nm, 200, 3000, false, "first band"});
   k.push_back({"camera.wavelength_max_nm", &cam.wavelength_max_nm, 200, 3000, false, "last band"});
-  k.push_back({"camera.gsd_mm", &cam.gsd_mm, 0, 10, true, "pixel footprint across the line"});
-  k.push_back({"camera.frame_period_s", &cam.frame_period_s, 0, 10, true, "time between lines"});
+  k.push_back({"camera.gsd_mm", &cam.gsd_mm, 0.001, 10, false, "pixel footprint across the line"});
+  // 1 kHz: above any push-broom camera of this class; shorter only fills the disk with lines.
+  k.push_back(
+      {"camera.frame_period_s", &cam.frame_period_s, 0.001, 10, false, "time between lines"});
   k.push_back({"camera.dof_mm", &cam.dof_mm, 0, 100, true, "depth of field either side of focus"});
   k.push_back({"camera.sigma0_px", &cam.sigma0_px, 0, 100, true, "in-focus blur (Gaussian sigma)"});
   k.push_back({"camera.read_noise_dn", &cam.read_noise_dn, 0, 65535, false, "read noise"});
@@ -150,7 +152,7 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   k.push_back({"controller.camera_gsd_mm", &c.camera_gsd_mm, 0, 100, true,
                "believed camera pixel at the object (shake in pixels)"});
   auto& cal = c.calibration;
-  k.push_back({"calibration.x_counts_per_mm", &cal.x_counts_per_mm, 0, 1e6, true,
+  k.push_back({"calibration.x_counts_per_mm", &cal.x_counts_per_mm, 1, 1e6, false,
                "believed X counts per mm"});
   k.push_back({"calibration.laser_offset_mm", &cal.laser_offset_mm, 0, 200, false,
                "believed laser-to-FOV distance"});
@@ -188,6 +190,25 @@ std::vector<ConfigKey> config_keys(RunConfig& cfg) {
   return k;
 }
 
+std::optional<std::string> value_problem(const ConfigKey& k, double v) {
+  if (!std::isfinite(v)) return "not a finite number";
+  const bool low = k.min_exclusive ? !(v > k.min) : !(v >= k.min);
+  if (low || v > k.max) {
+    std::ostringstream os;
+    os << "out of range, must be " << (k.min_exclusive ? "> " : ">= ") << k.min
+       << " and <= " << k.max;
+    return os.str();
+  }
+  if (!std::holds_alternative<double*>(k.target) && v != std::floor(v)) {
+    return "must be a whole number";
+  }
+  return std::nullopt;
+}
+
+void store_value(const ConfigKey& k, double v) {
+  std::visit([&](auto* p) { *p = static_cast<std::remove_pointer_t<decltype(p)>>(v); }, k.target);
+}
+
 void apply_setting(RunConfig& cfg, const std::string& assignment, const std::string& origin) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
@@ -205,29 +226,68 @@ void apply_setting(RunConfig& cfg, const std::string& assignment, const std::str
     if (!parse_double(text, v)) {
       throw InputError(origin + " " + key + "='" + text + "': not a number");
     }
-    const bool low = k.min_exclusive ? !(v > k.min) : !(v >= k.min);
-    if (low || v > k.max) {
-      std::ostringstream os;
-      os << origin << " " << key << "=" << text << ": out of range, must be "
-         << (k.min_exclusive ? "> " : ">= ") << k.min << " and <= " << k.max;
-      throw InputError(os.str());
+    if (const auto problem = value_problem(k, v)) {
+      throw InputError(origin + " " + key + "=" + text + ": " + *problem);
     }
-    std::visit(
-        [&](auto* p) {
-          using T = std::remove_pointer_t<decltype(p)>;
-          if constexpr (std::is_same_v<T, double>) {
-            *p = v;
-          } else {
-            if (v != std::floor(v)) {
-              throw InputError(origin + " " + key + "=" + text + ": must be a whole number");
-            }
-            *p = static_cast<T>(v);
-          }
-        },
-        k.target);
+    store_value(k, v);
     return;
   }
   throw InputError(origin + " " + key + ": unknown config key (see 'linefocus scan --help-keys')");
+}
+
+std::optional<ConfigConflict> config_conflict(const RunConfig& cfg) {
+  auto value = [](double v) { return format_number(v); };
+  const auto& cam = cfg.rig.camera;
+  if (!(cam.wavelength_max_nm > cam.wavelength_min_nm)) {
+    return ConfigConflict{"camera.wavelength_max_nm",
+                          "camera.wavelength_max_nm (" + value(cam.wavelength_max_nm) +
+                              ") must be above camera.wavelength_min_nm (" +
+                              value(cam.wavelength_min_nm) + ")"};
+  }
+  if (cam.band_binning > cam.bands) {
+    return ConfigConflict{"camera.band_binning",
+                          "camera.band_binning (" + std::to_string(cam.band_binning) +
+                              ") must not exceed camera.bands (" + std::to_string(cam.bands) +
+                              "): the cube would hold no band"};
+  }
+  const auto& c = cfg.controller;
+  if (!(c.z_low_counts < c.z_high_counts)) {
+    return ConfigConflict{"controller.z_low_counts",
+                          "controller.z_low_counts (" + std::to_string(c.z_low_counts) +
+                              ") must be below controller.z_high_counts (" +
+                              std::to_string(c.z_high_counts) + ")"};
+  }
+  if (c.speed_setting_min > c.speed_setting_max) {
+    return ConfigConflict{"controller.speed_setting_max",
+                          "controller.speed_setting_max (" + std::to_string(c.speed_setting_max) +
+                              ") must not be below controller.speed_setting_min (" +
+                              std::to_string(c.speed_setting_min) + ")"};
+  }
+  // A higher setting drives the stage faster within one step mode (the 8SMC1 switches from 1/8
+  // to full steps above z_microstep_max_setting, where the speed may jump either way).
+  const auto& cal = c.calibration;
+  std::optional<std::size_t> previous[2];
+  for (std::size_t i = 0; i < kZSpeedSettings.size(); ++i) {
+    if (!(cal.z_speed_counts_per_s[i] > 0)) continue;
+    const int mode = kZSpeedSettings[i] <= cal.z_microstep_max_setting ? 0 : 1;
+    if (previous[mode] &&
+        !(cal.z_speed_counts_per_s[i] > cal.z_speed_counts_per_s[*previous[mode]])) {
+      auto key = [](std::size_t j) {
+        return "calibration.z_speed.setting_" + std::to_string(kZSpeedSettings[j]) +
+               "_counts_per_s";
+      };
+      return ConfigConflict{key(i), key(i) + " (" + value(cal.z_speed_counts_per_s[i]) +
+                                        ") must be above " + key(*previous[mode]) + " (" +
+                                        value(cal.z_speed_counts_per_s[*previous[mode]]) +
+                                        "): a higher setting moves Z faster"};
+    }
+    previous[mode] = i;
+  }
+  return std::nullopt;
+}
+
+void check_config(const RunConfig& cfg) {
+  if (const auto conflict = config_conflict(cfg)) throw InputError(conflict->problem);
 }
 
 void apply_speed_preset(RunConfig& cfg, const std::string& speed) {

@@ -3,6 +3,7 @@
 // beliefs, the camera, the simulation. Every value has a dotted key that --set can override and
 // that config.yaml records.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -37,9 +38,31 @@ struct ConfigKey {
 /// The table of every key. Pointers point into cfg.
 std::vector<ConfigKey> config_keys(RunConfig& cfg);
 
+/// What is wrong with v as a value of k: not finite, out of k's range, or not whole for an integer
+/// key; nullopt when v may be stored. The one check every source of a key's value goes through
+/// (--set, a run's config.yaml, the calibration file, calibrate's results).
+std::optional<std::string> value_problem(const ConfigKey& k, double v);
+
+/// Stores v, which value_problem accepted, where k points.
+void store_value(const ConfigKey& k, double v);
+
 /// Applies "dotted.key=value". Throws lf::InputError naming the key and the problem (unknown key,
 /// not a number, out of range).
 void apply_setting(RunConfig& cfg, const std::string& assignment, const std::string& origin);
+
+/// Two keys whose values contradict each other: `key` is the one named first in the problem.
+struct ConfigConflict {
+  std::string key;
+  std::string problem;  ///< names both keys and their values
+};
+
+/// The keys checked against each other (wavelengths, the Z range, the speed-setting clamp, the
+/// band binning, the calibrated Z speeds), once every setting is applied; the first conflict.
+std::optional<ConfigConflict> config_conflict(const RunConfig& cfg);
+
+/// Throws lf::InputError "<problem>" on config_conflict(cfg). Called once per run, after the
+/// scene, the speed preset, --set and the calibration file are all applied.
+void check_config(const RunConfig& cfg);
 
 /// Applies a speed preset: normal (setting 150, 30 ms frames) or high (450, 10 ms frames, so the
 /// line pitch on the object stays the same). Throws lf::InputError for anything else.

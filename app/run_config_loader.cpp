@@ -17,6 +17,7 @@ struct Leaf {
   std::string key;    ///< dotted
   std::string value;  ///< the scalar's text
   int line = 0;       ///< 1-based
+  bool quoted = false;  ///< "12.5": text, not a number
 };
 
 }  // namespace
@@ -29,7 +30,7 @@ RunConfig load_run_config(const std::string& path) {
   for_each_leaf(path, root, [&](const std::string& key, const YAML::Node& key_node,
                                 const YAML::Node& value) {
     if (!value.IsScalar()) fail(path, line_of(key_node), key, "expected a value or a mapping");
-    leaves.push_back({key, value.Scalar(), line_of(value)});
+    leaves.push_back({key, value.Scalar(), line_of(value), is_quoted(value)});
   });
   RunConfig cfg;
   // The speed preset first: the recorded keys after it hold the values actually used.
@@ -56,6 +57,11 @@ RunConfig load_run_config(const std::string& path) {
         fail(path, leaf.line, leaf.key, e.what());
       }
     } else {
+      if (leaf.quoted) {
+        fail(path, leaf.line, leaf.key,
+             "not a number: '" + leaf.value +
+                 "' is quoted, so it is text (write it without quotes)");
+      }
       // apply_setting names the key and the problem; the origin gives file:line.
       apply_setting(cfg, leaf.key + "=" + leaf.value, path + ":" + std::to_string(leaf.line) + ":");
     }

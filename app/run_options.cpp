@@ -31,9 +31,13 @@ bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOp
 std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg) {
   if (o.seed) cfg.sim.seed = *o.seed;
   for (const auto& s : o.settings) apply_setting(cfg, s, "--set");
-  if (cfg.controller.policy == FocusPolicy::kThesisCompat) return {};
-  return load_run_calibration(cfg, o.calibration ? *o.calibration : default_calibration_path(),
-                              o.settings);
+  std::vector<std::string> warnings;
+  if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
+    warnings = load_run_calibration(
+        cfg, o.calibration ? *o.calibration : default_calibration_path(), o.settings);
+  }
+  check_config(cfg);
+  return warnings;
 }
 
 }  // namespace lf::app

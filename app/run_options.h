@@ -27,7 +27,7 @@ bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOp
 
 /// Seed and --set into cfg, then the calibration file (the run's own or the default) into the
 /// controller's beliefs, except for thesis-compat, which is the thesis's code with the thesis's
-/// values. Returns the calibration's warnings.
+/// values; then the keys against each other (check_config). Returns the calibration's warnings.
 std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg);
 
 }  // namespace lf::app

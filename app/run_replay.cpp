@@ -94,6 +94,10 @@ int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream&
   const std::filesystem::path events_path = options.run_dir / "events.jsonl";
   RunConfig cfg = load_run_config(config_path.string());
   for (const auto& s : options.settings) apply_setting(cfg, s, "--set");
+  if (const auto conflict = config_conflict(cfg)) {
+    throw InputError(config_path.string() + (options.settings.empty() ? "" : " with --set") +
+                     ": " + conflict->problem);
+  }
   const EventLog log = read_event_log(events_path.string());
   if (log.truncated_final_record)
     err << "linefocus: warning: " << *log.truncated_final_record << "\n";

@@ -152,6 +152,11 @@ int run_scan_command(const std::vector<std::string>& args) {
                 << k.max << ")  " << k.help << "\n";
     }
     std::cout << "controller.policy  (none | thesis | thesis-compat | planned | pause-and-adjust)\n";
+    std::cout << "checked together once all are set: camera.wavelength_min_nm < "
+                 "camera.wavelength_max_nm, camera.band_binning <= camera.bands, "
+                 "controller.z_low_counts < controller.z_high_counts, "
+                 "controller.speed_setting_min <= controller.speed_setting_max, "
+                 "calibration.z_speed.* rising with the setting within each step mode\n";
     return 0;
   }
 
@@ -177,9 +182,6 @@ int run_scan_command(const std::vector<std::string>& args) {
   cfg.controller.scan_length_mm = scene.scan_length_mm;
   // The calibration's values replace the thesis's beliefs; --set still wins.
   const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
-  if (cfg.rig.camera.wavelength_max_nm <= cfg.rig.camera.wavelength_min_nm) {
-    throw InputError("camera.wavelength_max_nm must be above camera.wavelength_min_nm");
-  }
   cfg.sim.render_cube = !opt.run.no_cube;
   if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(scene, cfg);
 

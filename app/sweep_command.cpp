@@ -40,17 +40,19 @@ Runs the controller over a grid of config values on each scene and speed (metric
 no run folders), on every core, and reports the best settings per scene and speed with their
 margin over the defaults. SPEC is a:b:step (inclusive) or a comma list, e.g.
   --vary controller.refocus_period_mm=1:6:0.5 --vary controller.deadband_mm=0.1,0.25,0.5
-Any config key works ('linefocus scan --help-keys'). The same command gives the same files.
+Any config key works ('linefocus scan --help-keys'), each in one --vary: a key given twice is
+refused (put all its values in one list). Every point is checked as a scan's config is before
+anything runs. The same command gives the same files.
 
 options:
   --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust
                       ('linefocus scan --help' says what each does)         (default thesis)
-  --speeds LIST       normal,high                                           (default normal)
+  --speeds LIST       normal,high, each once                                (default normal)
   --seeds N           seeds 1..N per point: mean and spread                 (default 1)
   --metric NAME       metric the best settings are chosen by                (default in_dof_track)
   --set KEY=VALUE     a base override for every run (repeatable)
   --out DIR           where sweep.csv goes                                  (default sweep)
-  --jobs N            threads (default: every core)
+  --jobs N            threads, N >= 1 (default: every core)
 
 Writes DIR/sweep.csv: scene, speed, the varied keys, is_default, seeds, failed, then
 <metric>_mean and <metric>_sd for every metric. scripts/plot_sweep.py DIR draws it.
@@ -67,6 +69,7 @@ SweepOptions parse(const std::vector<std::string>& args) {
     std::vector<std::string> out;
     std::stringstream ss(s);
     for (std::string p; std::getline(ss, p, ',');) out.push_back(p);
+    if (!s.empty() && s.back() == ',') out.emplace_back();  // "normal,": an empty last name
     return out;
   };
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -76,7 +79,17 @@ SweepOptions parse(const std::vector<std::string>& args) {
     } else if (a == "--vary") {
       o.varies.push_back(value(i));
     } else if (a == "--speeds") {
-      o.speeds = list(value(i));
+      const std::string v = value(i);
+      o.speeds = list(v);
+      if (o.speeds.empty()) throw InputError("--speeds '" + v + "': give at least one speed");
+      for (std::size_t s = 0; s < o.speeds.size(); ++s) {
+        if (o.speeds[s].empty()) throw InputError("--speeds '" + v + "': an empty speed name");
+        for (std::size_t t = 0; t < s; ++t) {
+          if (o.speeds[t] == o.speeds[s]) {
+            throw InputError("--speeds '" + v + "': " + o.speeds[s] + " is listed twice");
+          }
+        }
+      }
     } else if (a == "--seeds") {
       const std::string v = value(i);
       o.seeds = std::atoi(v.c_str());
@@ -88,7 +101,11 @@ SweepOptions parse(const std::vector<std::string>& args) {
     } else if (a == "--out") {
       o.out = value(i);
     } else if (a == "--jobs") {
-      o.jobs = std::atoi(value(i).c_str());
+      const std::string v = value(i);
+      o.jobs = std::atoi(v.c_str());
+      if (o.jobs < 1 || std::to_string(o.jobs) != v) {
+        throw InputError("--jobs " + v + ": must be a whole number >= 1");
+      }
     } else if (!a.empty() && a[0] == '-') {
       throw InputError("sweep: unknown option " + a + " (see 'linefocus sweep --help')");
     } else {
@@ -130,7 +147,16 @@ int run_sweep_command(const std::vector<std::string>& args) {
   const int direction = metric_direction(opt.metric) == 0 ? 1 : metric_direction(opt.metric);
 
   std::vector<VariedKey> keys;
-  for (const auto& v : opt.varies) keys.push_back(parse_vary(v, base));
+  for (const auto& v : opt.varies) {
+    keys.push_back(parse_vary(v, base));
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+      if (keys[k].key == keys.back().key) {
+        throw InputError("--vary " + keys.back().key +
+                         " is given twice: put all its values in one --vary (e.g. " +
+                         keys.back().key + "=1,2,3)");
+      }
+    }
+  }
   auto points = grid_points(keys);
   // The defaults are a point of their own unless the grid already holds them.
   std::vector<double> defaults;
@@ -140,6 +166,22 @@ int run_sweep_command(const std::vector<std::string>& args) {
     if (points[p] == defaults) default_point = p;
   }
   if (default_point == points.size()) points.push_back(defaults);
+  // Each point's keys checked against each other as a scan checks its config, before any run:
+  // in a job the error would only count as a failed run.
+  for (const auto& speed : opt.speeds) {
+    for (const auto& point : points) {
+      RunConfig cfg = base;
+      apply_speed_preset(cfg, speed);
+      for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+      std::string where;
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        apply_setting(cfg, keys[k].key + "=" + n(point[k]), "--vary");
+        where += (k ? "," : "") + keys[k].key + "=" + n(point[k]);
+      }
+      const auto conflict = config_conflict(cfg);
+      if (conflict) throw InputError("--vary point " + where + ": " + conflict->problem);
+    }
+  }
 
   std::vector<sim::Scene> scenes;
   for (const auto& path : opt.scenes) scenes.push_back(sim::load_scene(path));

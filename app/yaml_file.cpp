@@ -1,8 +1,10 @@
 #include "yaml_file.h"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "lf/core/input_error.h"
 
@@ -37,11 +39,35 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
   if (!in) throw InputError(path + ": cannot open " + what);
   std::ostringstream text;
   text << in.rdbuf();
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text.str());
+    documents = YAML::LoadAll(text.str());
   } catch (const YAML::Exception& e) {
     fail(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
   }
+  if (documents.size() > 1) {
+    fail(path, line_of(documents[1]), "",
+         "a second YAML document: " + what + " is one document (no '---' after its start)");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+bool is_quoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
+
+double finite_number(const std::string& file, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) fail(file, line_of(node), key, "not a number (a list or a mapping)");
+  if (is_quoted(node)) {
+    fail(
+        file, line_of(node), key,
+        "not a number: '" + node.Scalar() + "' is quoted, so it is text (write it without quotes)");
+  }
+  double v = 0;
+  if (!YAML::convert<double>::decode(node, v)) {
+    fail(file, line_of(node), key, "not a number ('" + node.Scalar() + "')");
+  }
+  if (!std::isfinite(v))
+    fail(file, line_of(node), key, "not a finite number (" + node.Scalar() + ")");
+  return v;
 }
 
 }  // namespace lf::app

@@ -24,7 +24,15 @@ void for_each_leaf(const std::string& file, const YAML::Node& map, const LeafVis
                    const std::string& prefix = "");
 
 /// The parsed document; what ("the run config", ...) names the file in the error when it cannot
-/// be opened. Malformed YAML is an error naming the line.
+/// be opened. Malformed YAML is an error naming the line, and so is a second document (a `---`
+/// after the first): it would be ignored.
 YAML::Node load_yaml_file(const std::string& path, const std::string& what);
+
+/// True for a quoted scalar ("12.5", '12.5'): YAML text, never a number.
+bool is_quoted(const YAML::Node& node);
+
+/// A plain scalar that is a finite number. Throws lf::InputError "file:line: key: problem" for a
+/// list or mapping, quoted text, anything else that is not a number, NaN and infinities.
+double finite_number(const std::string& file, const YAML::Node& node, const std::string& key);
 
 }  // namespace lf::app

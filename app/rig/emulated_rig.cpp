@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lf/core/input_error.h"
+#include "lf/hw/realtime_harness.h"
 #include "lf/hw/ximc_request_log.h"
 #include "lf/io/ild1302.h"
 
@@ -39,12 +40,19 @@ EmulatedFault parse_emulated_fault(const std::string& text) {
                      ": kind must be laser-unplug, laser-garbage, z-silent, z-limit or x-silent");
   }
   if (colon != std::string::npos) {
+    // A fault after the real-time harness's limit on a run (30 min) would never be injected.
+    const double max_s = to_seconds(hw::RealtimeParams{}.max_duration);
     try {
       std::size_t used = 0;
       f.after_s = std::stod(text.substr(colon + 1), &used);
-      if (used != text.size() - colon - 1 || f.after_s < 0) throw std::invalid_argument(text);
+      if (used != text.size() - colon - 1) throw std::invalid_argument(text);
     } catch (const std::exception&) {
-      throw InputError("--fault " + text + ": the time after ':' must be seconds >= 0");
+      f.after_s = std::nan("");
+    }
+    if (!(f.after_s >= 0 && f.after_s <= max_s)) {
+      throw InputError("--fault " + text + ": the time after ':' must be seconds from 0 to " +
+                       std::to_string(static_cast<int>(max_s)) +
+                       " (the longest a rig run may take)");
     }
   }
   return f;

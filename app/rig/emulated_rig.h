@@ -27,8 +27,8 @@ struct EmulatedFault {
   Kind kind = Kind::kNone;
   double after_s = 0.0;
 };
-/// Parses "laser-unplug:2.5" (kinds: laser-unplug, laser-garbage, z-silent, z-limit, x-silent);
-/// throws lf::InputError.
+/// Parses "laser-unplug:2.5" (kinds: laser-unplug, laser-garbage, z-silent, z-limit, x-silent;
+/// the time 0 to 1800 s, the real-time harness's limit on a run); throws lf::InputError.
 EmulatedFault parse_emulated_fault(const std::string& text);
 
 /// What the emulators saw, for the run folder's emulator.yaml.

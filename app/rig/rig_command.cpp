@@ -34,8 +34,9 @@ commands:
       --out DIR           run folder (default runs/rig-[emulated-]<scene>-<controller>-<speed>)
       --no-cube           --emulate: do not render the twin's camera cube (metrics still come
                           from the world's true state)
-      --fault KIND:S      --emulate: S seconds after the camera starts, inject laser-unplug,
-                          laser-garbage, z-silent, z-limit or x-silent (shows the watchdog)
+      --fault KIND:S      --emulate: S seconds (0..1800) after the camera starts, inject
+                          laser-unplug, laser-garbage, z-silent, z-limit or x-silent (shows
+                          the watchdog)
   jog x|z (--by N | --to N) [--mm]
                       move one axis by N or to N counts (mm with --mm) inside its limits (Z:
                       the safe range), wait until it stops and print the position

@@ -2,11 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
@@ -16,7 +18,15 @@ namespace lf::app {
 namespace {
 
 /// Setters by dotted key; each parses the scalar and throws a plain message on a bad value.
-using Setter = std::function<void(const std::string&)>;
+/// `text`: the value is a name or a path, which may be quoted; a quoted number is text, refused.
+struct Setter {
+  std::function<void(const std::string&)> set;
+  bool text = false;
+  Setter() = default;
+  template <typename F,
+            typename = std::enable_if_t<std::is_invocable_v<F&, const std::string&>>>
+  Setter(F f, bool is_text = false) : set(std::move(f)), text(is_text) {}  // NOLINT: implicit
+};
 
 double number(const std::string& v) {
   std::size_t used = 0;
@@ -27,6 +37,7 @@ double number(const std::string& v) {
     used = 0;
   }
   if (used == 0 || used != v.size()) throw std::invalid_argument("expected a number, got '" + v + "'");
+  if (!std::isfinite(d)) throw std::invalid_argument("expected a finite number, got '" + v + "'");
   return d;
 }
 std::int64_t whole(const std::string& v) {
@@ -71,17 +82,19 @@ Setter baud(int& target) {
   };
 }
 Setter one_of(std::string& target, std::set<std::string> allowed) {
-  return [&target, allowed](const std::string& v) {
-    if (!allowed.count(v)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
-      throw std::invalid_argument("'" + v + "' is not one of " + list);
-    }
-    target = v;
-  };
+  return Setter(
+      [&target, allowed](const std::string& v) {
+        if (!allowed.count(v)) {
+          std::string list;
+          for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
+          throw std::invalid_argument("'" + v + "' is not one of " + list);
+        }
+        target = v;
+      },
+      true);
 }
 Setter text(std::string& target) {
-  return [&target](const std::string& v) { target = v; };
+  return Setter([&target](const std::string& v) { target = v; }, true);
 }
 
 void stage_setters(std::map<std::string, Setter>& s, const std::string& name, RigStage& st) {
@@ -157,8 +170,13 @@ RigFile load_rig_file(const std::string& path) {
     const auto it = s.find(key);
     if (it == s.end()) fail(path, line_of(key_node), key, "unknown key");
     if (!value.IsScalar()) fail(path, line_of(value), key, "expected a single value");
+    if (is_quoted(value) && !it->second.text) {
+      fail(path, line_of(value), key,
+           "not a number: '" + value.Scalar() +
+               "' is quoted, so it is text (write it without quotes)");
+    }
     try {
-      it->second(value.Scalar());
+      it->second.set(value.Scalar());
     } catch (const std::exception& e) {
       fail(path, line_of(value), key, e.what());
     }

@@ -30,6 +30,7 @@ class CliErrors : public ::testing::Test {
     EXPECT_NE(r.stderr_text.find(must_mention), std::string::npos) << r.stderr_text;
     EXPECT_FALSE(fs::exists(dir_ / "run" / "metrics.yaml"));
     EXPECT_FALSE(fs::exists(dir_ / "run"));
+    EXPECT_FALSE(fs::exists(dir_ / "run.partial"));
   }
   void write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
