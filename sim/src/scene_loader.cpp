@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -36,6 +38,34 @@ constexpr double kScanMarginMm = 20.0;
 // 80 MB of floats: far above any thesis scene (a 0.1 mm grid of 2000 x 900) yet bounded.
 constexpr double kMaxGridSamples = 20e6;
 constexpr double kMaxMmPerPx = 2.0;  // coarser would blur studs, stripes and craters away
+// The largest height image, per side: 8192 px at the camera's 0.055 mm pixel span 450 mm, about
+// the longest scan (480 mm) and five times the 88 mm camera line, and the grid the image is
+// sampled onto holds at most 20 million samples anyway. Decoded, such an image is 128 MiB of
+// 16-bit grey levels and 256 MiB of heights.
+constexpr std::uint32_t kMaxImageSidePx = 8192;
+
+struct PngSize {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+};
+
+/// Width and height from a PNG's IHDR chunk (which the format puts first), read before anything
+/// is decoded, so that a small file whose header claims a huge image never reaches the decoder.
+/// nullopt: not a PNG.
+std::optional<PngSize> png_size(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[24] = {};
+  if (!in.read(reinterpret_cast<char*>(b), sizeof b)) return std::nullopt;
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (std::memcmp(b, kSignature, 8) != 0 || std::memcmp(b + 12, "IHDR", 4) != 0) {
+    return std::nullopt;
+  }
+  auto big_endian = [&](int at) {
+    return static_cast<std::uint32_t>(b[at]) << 24 | static_cast<std::uint32_t>(b[at + 1]) << 16 |
+           static_cast<std::uint32_t>(b[at + 2]) << 8 | static_cast<std::uint32_t>(b[at + 3]);
+  };
+  return PngSize{big_endian(16), big_endian(20)};
+}
 
 std::vector<Material> parse_materials(const Context& ctx, const YAML::Node& n) {
   std::vector<Material> out;
@@ -146,22 +176,33 @@ HeightField load_height_image(const MapReader& r, const GridSpec& grid) {
   const auto origin = r.has("origin_mm") ? as_pair(ctx, r.get("origin_mm"), r.path("origin_mm"))
                                          : std::pair<double, double>{0.0, 0.0};
   const std::filesystem::path full = ctx.dir / file;
+  const YAML::Mark mark = r.get("image").Mark();
   // Checked first so a typo'd path gives our message, not also OpenCV's log warning.
   std::error_code ec;
-  const cv::Mat img = std::filesystem::is_regular_file(full, ec)
-                          ? cv::imread(full.string(), cv::IMREAD_UNCHANGED)
-                          : cv::Mat();
-  if (img.empty())
-    fail(ctx, r.get("image").Mark(), r.path("image"), "cannot read image '" + full.string() + "'");
-  if (img.channels() != 1 || (img.depth() != CV_16U && img.depth() != CV_8U)) {
-    fail(ctx, r.get("image").Mark(), r.path("image"),
-         "expected a single-channel 8- or 16-bit image");
+  if (!std::filesystem::is_regular_file(full, ec)) {
+    fail(ctx, mark, r.path("image"), "cannot read image '" + full.string() + "'");
   }
-  cv::Mat grey;
+  const auto size = png_size(full);
+  if (!size) fail(ctx, mark, r.path("image"), "'" + full.string() + "' is not a PNG image");
+  if (size->width == 0 || size->height == 0 || size->width > kMaxImageSidePx ||
+      size->height > kMaxImageSidePx) {
+    fail(ctx, mark, r.path("image"),
+         "'" + full.string() + "' is " + std::to_string(size->width) + " x " +
+             std::to_string(size->height) + " px: at most " + std::to_string(kMaxImageSidePx) +
+             " x " + std::to_string(kMaxImageSidePx));
+  }
+  const cv::Mat img = cv::imread(full.string(), cv::IMREAD_UNCHANGED);
+  if (img.empty()) fail(ctx, mark, r.path("image"), "cannot read image '" + full.string() + "'");
+  if (img.channels() != 1 || (img.depth() != CV_16U && img.depth() != CV_8U)) {
+    fail(ctx, mark, r.path("image"), "expected a single-channel 8- or 16-bit image");
+  }
+  // Converted straight into the heights (no second copy of a large image). Columns run along +x,
+  // rows along +y; pixel (0, 0) is centred on origin_mm.
+  std::vector<float> heights(static_cast<std::size_t>(img.rows) *
+                             static_cast<std::size_t>(img.cols));
+  cv::Mat grey(img.rows, img.cols, CV_32F, heights.data());
   img.convertTo(grey, CV_32F, scale_mm);
-  // Columns run along +x, rows along +y; pixel (0, 0) is centred on origin_mm.
-  std::vector<float> heights(grey.begin<float>(), grey.end<float>());
-  const HeightField image(grey.cols, grey.rows, origin.first, origin.second, mm_per_px,
+  const HeightField image(img.cols, img.rows, origin.first, origin.second, mm_per_px,
                           std::move(heights));
   return fill_grid(grid, [&](double x, double y) {
     const bool inside = x >= image.x_min_mm() && x <= image.x_max_mm() && y >= image.y_min_mm() &&
@@ -302,12 +343,18 @@ Scene parse_scene(const Context& ctx, const YAML::Node& root, const std::string&
 Scene load_from_text(const std::string& text, const std::string& name_for_errors) {
   const std::filesystem::path file(name_for_errors);
   const Context ctx{name_for_errors, file.parent_path()};
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     fail(ctx, e.mark, "", "malformed YAML: " + e.msg);  // no key path: the parser stopped
   }
+  // A second document would be ignored: refuse it rather than scan half of what was meant.
+  if (documents.size() > 1) {
+    fail(ctx, documents[1].Mark(), "",
+         "a second YAML document: a scene is one document (no '---' after its start)");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (root.IsNull()) fail(ctx, YAML::Mark(), "(top level)", "the scene file is empty");
   try {
     return parse_scene(ctx, root, file.stem().string());

@@ -59,6 +59,11 @@ inline std::string item_path(const std::string& path, std::size_t i) {
 
 enum class Range { kAny, kPositive, kNonNegative, kFraction /* [0, 1] */, kOpenFraction };
 
+/// Every scene number is a length in mm, an angle in degrees or a relative factor: none means
+/// anything beyond 100 m, and below that sums of coordinates stay exact to far below a
+/// micrometre and heights fit a float.
+inline constexpr double kMaxMagnitude = 1e5;
+
 inline double as_number(const Context& ctx, const YAML::Node& n, const std::string& path,
                  Range range = Range::kAny) {
   // A quoted "10" is a string in YAML; accepting it would hide a typo'd type.
@@ -67,6 +72,10 @@ inline double as_number(const Context& ctx, const YAML::Node& n, const std::stri
     fail(ctx, n.Mark(), path, "expected a number, got " + describe(n));
   }
   if (!std::isfinite(v)) fail(ctx, n.Mark(), path, "must be finite, got " + n.Scalar());
+  if (std::abs(v) > kMaxMagnitude) {
+    fail(ctx, n.Mark(), path,
+         "must be within +-" + fmt(kMaxMagnitude) + " (got " + n.Scalar() + ")");
+  }
   const bool ok = range == Range::kAny || (range == Range::kPositive && v > 0.0) ||
                   (range == Range::kNonNegative && v >= 0.0) ||
                   (range == Range::kFraction && v >= 0.0 && v <= 1.0) ||

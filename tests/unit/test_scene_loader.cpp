@@ -260,5 +260,58 @@ TEST(SceneLoader, HeightFromSixteenBitImage) {
   EXPECT_TRUE(contains(missing, "t.yaml:4: height.image: cannot read image")) << missing;
 }
 
+TEST(SceneLoader, ASecondDocumentIsRefused) {
+  // yaml-cpp's Load reads the first document and drops the rest without a word.
+  const std::string msg = error_of(kValid + "---\nscan: {start_x_mm: 0, length_mm: 99}\n");
+  EXPECT_TRUE(contains(msg, "t.yaml:9: a second YAML document")) << msg;
+}
+
+TEST(SceneLoader, NumbersBeyondAnyRigAreRefused) {
+  // 1e308 is finite, but the grid around it degenerates to one sample and the scan to nothing.
+  const std::string start =
+      error_of(replace_line(kValid, 2, "scan: {start_x_mm: 1e308, length_mm: 10}"));
+  EXPECT_TRUE(contains(start, "t.yaml:2: scan.start_x_mm: must be within +-100000")) << start;
+  const std::string height =
+      error_of(replace_line(kValid, 4, "height: {generator: flat, height_mm: 1e39}"));
+  EXPECT_TRUE(contains(height, "t.yaml:4: height.height_mm:")) << height;
+}
+
+// A PNG's first 33 bytes: signature and IHDR chunk (CRC not checked by the size test).
+std::string png_header(std::uint32_t width, std::uint32_t height) {
+  std::string b = "\x89PNG\r\n\x1a\n";
+  b += std::string("\0\0\0\x0d", 4) + "IHDR";
+  for (std::uint32_t v : {width, height}) {
+    for (int shift : {24, 16, 8, 0}) b += static_cast<char>((v >> shift) & 0xff);
+  }
+  b += std::string("\x10\0\0\0", 4);  // 16-bit grey, no interlace
+  b += std::string(4, '\0');          // CRC
+  return b;
+}
+
+TEST(SceneLoader, AnImageIsSizedFromItsHeaderBeforeItIsDecoded) {
+  const test::ScratchDir dir("scene_loader_png");
+  const std::string scene = (dir / "img.yaml").string();
+  const std::string height = "height: {image: h.png, mm_per_px: 0.1, height_scale_mm: 0.01}";
+  // A header that claims 60000 x 60000 (7.2 GB of 16-bit pixels) and no pixel data: OpenCV
+  // would fail an internal assertion; the loader refuses it from the header.
+  std::ofstream(dir / "h.png", std::ios::binary) << png_header(60000, 60000);
+  std::string msg = error_of(replace_line(kValid, 4, height), scene);
+  EXPECT_TRUE(contains(msg, "img.yaml:4: height.image:")) << msg;
+  EXPECT_TRUE(contains(msg, "60000 x 60000 px: at most 8192 x 8192")) << msg;
+  // A real image one pixel too wide, which OpenCV would decode, is refused as well.
+  ASSERT_TRUE(cv::imwrite((dir / "h.png").string(), cv::Mat(1, 8193, CV_8UC1, cv::Scalar(7))));
+  msg = error_of(replace_line(kValid, 4, height), scene);
+  EXPECT_TRUE(contains(msg, "8193 x 1 px: at most 8192 x 8192")) << msg;
+  // At the cap it loads.
+  ASSERT_TRUE(cv::imwrite((dir / "h.png").string(), cv::Mat(1, 8192, CV_8UC1, cv::Scalar(7))));
+  const Scene s = load_scene_from_string(replace_line(kValid, 4, height), scene);
+  EXPECT_NEAR(s.height_mm(1.0, 0.0), 0.07, 1e-6);
+  // Not a PNG (a BMP under a .png name).
+  ASSERT_TRUE(cv::imwrite((dir / "h.bmp").string(), cv::Mat(2, 2, CV_8UC1, cv::Scalar(7))));
+  std::filesystem::rename(dir / "h.bmp", dir / "h.png");
+  msg = error_of(replace_line(kValid, 4, height), scene);
+  EXPECT_TRUE(contains(msg, "h.png' is not a PNG image")) << msg;
+}
+
 }  // namespace
 }  // namespace lf::sim
