@@ -1,12 +1,14 @@
 #include "scene_rebuild.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "lf/core/input_error.h"
 #include "lf/core/surface_profile.h"
+#include "lf/log/event_format.h"
 #include "lf/log/event_log_reader.h"
 #include "lf/sim/scene.h"
 #include "run_config_loader.h"
@@ -21,11 +23,20 @@ constexpr double kBinMm = 0.2;
 constexpr double kScanMarginMm = 20.0;
 constexpr double kHalfWidthMm = 45.0;
 
+/// printf into a string of whatever length it takes (a huge value prints 300 digits with %f).
 template <typename... Args>
 std::string fmt(const char* f, Args... args) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, args...);
-  return buf;
+  const int n = std::snprintf(nullptr, 0, f, args...);
+  std::string s(static_cast<std::size_t>(std::max(n, 0)), '\0');
+  std::snprintf(s.data(), s.size() + 1, f, args...);
+  return s;
+}
+
+/// v to `decimals` places, written in the fewest digits that read back as that double.
+std::string num(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double rounded = std::round(v * scale) / scale;
+  return format_number(std::isfinite(rounded) ? rounded : v);
 }
 
 /// The reference distance the recorded pre-run measured at the camera line, if it got there.
@@ -73,6 +84,13 @@ void rebuild_scene(const std::filesystem::path& run_dir, const std::filesystem::
     lowest_mm = std::min(lowest_mm, p.height_mm);
     highest_mm = std::max(highest_mm, p.height_mm);
   }
+  const std::string events = (run_dir / "events.jsonl").string();
+  for (const auto& p : points) {
+    if (!std::isfinite(p.x_mm) || !std::isfinite(p.height_mm)) {
+      throw InputError(events + ": a profile point rebuilt from it is not finite (x = " +
+                       format_number(p.x_mm) + " mm): its positions or readings are not usable");
+    }
+  }
   const double length_mm = cfg.controller.scan_length_mm;
   const double x_lo = std::min(-kScanMarginMm, std::floor(points.front().x_mm) - 1);
   const double x_hi = std::max(length_mm + kScanMarginMm, std::ceil(points.back().x_mm) + 1);
@@ -85,14 +103,24 @@ void rebuild_scene(const std::filesystem::path& run_dir, const std::filesystem::
        fmt(" (%zu laser readings in ", rebuilt.samples.size()) +
        fmt("%.1f mm bins; Z %.1f +- %.1f counts per laser mm from the pre-run)\"\n", kBinMm,
            std::abs(rebuilt.z_calibration.slope), rebuilt.z_calibration.slope_stderr);
-  y += fmt("scan: {start_x_mm: 0, length_mm: %.17g, track_y_mm: 0}\n", length_mm);
-  y += fmt("grid: {mm_per_px: 0.1, x_range_mm: [%g, %g], y_range_mm: [%g, %g]}\n", x_lo, x_hi,
-           -kHalfWidthMm, kHalfWidthMm);
+  y += "scan: {start_x_mm: 0, length_mm: " + format_number(length_mm) + ", track_y_mm: 0}\n";
+  y += "grid: {mm_per_px: 0.1, x_range_mm: [" + format_number(x_lo) + ", " + format_number(x_hi) +
+       "], y_range_mm: [" + format_number(-kHalfWidthMm) + ", " + format_number(kHalfWidthMm) +
+       "]}\n";
   y += "height:\n  generator: profile\n  profile_mm:\n";
+  // x to 1 um and heights to 0.1 um: the bins are 0.2 mm apart, the readings noisier than that.
   for (const auto& p : points) {
-    y += fmt("    - [%.3f, %.4f]\n", p.x_mm, p.height_mm - lowest_mm);
+    y += "    - [" + num(p.x_mm, 3) + ", " + num(p.height_mm - lowest_mm, 4) + "]\n";
   }
   y += "materials: [table]\nsurface:\n  base: table\n";
+  // The run's values must make a scene that loads (a profile kilometres long, heights beyond
+  // the loader's limits): said about the run, before anything is written.
+  try {
+    sim::load_scene_from_string(y, scene_path.string());
+  } catch (const InputError& e) {
+    throw InputError(run_dir.string() + ": the scene rebuilt from this run would not load (" +
+                     e.what() + ")");
+  }
 
   if (scene_path.has_parent_path()) std::filesystem::create_directories(scene_path.parent_path());
   {

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <type_traits>
 
 #include "lf/core/input_error.h"
+#include "lf/core/thesis_log_replay.h"
+#include "lf/io/ild1302.h"
 
 namespace lf::app {
 namespace {
@@ -51,6 +54,8 @@ std::vector<CsvRow> read_csv(const fs::path& path, const std::vector<std::string
   if (!in) throw InputError(path.string() + ": cannot open");
   std::string text;
   if (!std::getline(in, text)) throw InputError(path.string() + ":1: empty file (no header)");
+  // A spreadsheet's UTF-8 byte order mark is not part of the first column's name.
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
   const auto header = split_line(text, path.string() + ":1");
   for (const auto& col : required) {
     if (std::find(header.begin(), header.end(), col) == header.end()) {
@@ -94,6 +99,35 @@ T number(const fs::path& path, const CsvRow& row, const std::string& col) {
   const auto v = optional_number<T>(path, row, col);
   if (!v) throw InputError(where(path, row, col) + ": empty");
   return *v;
+}
+
+/// v unless it lies outside [lo, hi]; `why` says where the range comes from.
+template <typename T>
+T in_range(const fs::path& path, const CsvRow& row, const std::string& col, T v, double lo,
+           double hi, const std::string& why) {
+  if (!(static_cast<double>(v) >= lo && static_cast<double>(v) <= hi)) {
+    std::ostringstream os;
+    os.precision(12);
+    os << where(path, row, col) << ": " << v << " is out of range, must be " << lo << " to " << hi
+       << " (" << why << ")";
+    throw InputError(os.str());
+  }
+  return v;
+}
+
+template <typename T>
+std::optional<T> in_range(const fs::path& path, const CsvRow& row, const std::string& col,
+                          std::optional<T> v, double lo, double hi, const std::string& why) {
+  if (v) in_range(path, row, col, *v, lo, hi, why);
+  return v;
+}
+
+/// Rows numbered 1, 2, ... in file order, as the README says they are.
+void check_index(const fs::path& path, const CsvRow& row, int index, int previous) {
+  if (index != previous + 1) {
+    throw InputError(where(path, row, "index") + ": " + std::to_string(index) + " after " +
+                     std::to_string(previous) + " (rows are numbered 1, 2, ... in log order)");
+  }
 }
 
 fs::path sibling(const fs::path& prefix, const std::string& suffix) {
@@ -143,9 +177,26 @@ ThesisRunLog read_thesis_run(const fs::path& prefix) {
        read_csv(cal, {"index", "displacement_mm", "zstage_steps", "raw_count", "flag"})) {
     ThesisCalibrationRow r;
     r.index = number<int>(cal, row, "index");
+    check_index(cal, row, r.index, log.calibration.empty() ? 0 : log.calibration.back().index);
     r.displacement_mm = number<double>(cal, row, "displacement_mm");
-    r.zstage_steps = number<std::int64_t>(cal, row, "zstage_steps");
-    r.raw_count = number<int>(cal, row, "raw_count");
+    // The Standa controller counts steps from 0 in a signed 32-bit register; the positions
+    // start at 1000000 (RIG.md).
+    r.zstage_steps =
+        in_range(cal, row, "zstage_steps", number<std::int64_t>(cal, row, "zstage_steps"), 0,
+                 2147483647.0, "a Z stage position in steps");
+    r.raw_count = in_range(cal, row, "raw_count", number<int>(cal, row, "raw_count"),
+                           ild1302::kRawMin, ild1302::kRawMax, "the sensor's valid 12-bit counts");
+    // The printed distance is the raw count's, to cout's 6 significant digits.
+    const double from_raw = thesis_sensor_distance_mm(r.raw_count);
+    const double half_digit = 0.5 * std::pow(10.0, std::floor(std::log10(from_raw)) - 5);
+    if (!(std::abs(r.displacement_mm - from_raw) <= half_digit * (1 + 1e-9))) {
+      std::ostringstream os;
+      os.precision(9);
+      os << where(cal, row, "displacement_mm") << ": " << r.displacement_mm
+         << " is not the distance of raw_count " << r.raw_count << " (" << from_raw
+         << " mm, printed to 6 digits)";
+      throw InputError(os.str());
+    }
     r.flag = row.fields.at("flag");
     log.calibration.push_back(r);
   }
@@ -154,9 +205,15 @@ ThesisRunLog read_thesis_run(const fs::path& prefix) {
   for (const auto& row : read_csv(ref, {"index", "x_mm", "adjust_mm", "velocity", "flag"})) {
     ThesisRefocusRow r;
     r.index = number<int>(ref, row, "index");
-    r.x_mm = optional_number<double>(ref, row, "x_mm");
-    r.adjust_mm = optional_number<double>(ref, row, "adjust_mm");
-    r.velocity = optional_number<std::int64_t>(ref, row, "velocity");
+    check_index(ref, row, r.index, log.refocus.empty() ? 0 : log.refocus.back().index);
+    // The X stage's 490 mm travel; the Z stage's 100 mm (RIG.md).
+    r.x_mm = in_range(ref, row, "x_mm", optional_number<double>(ref, row, "x_mm"), -490, 490,
+                      "a scan position on the X stage's 490 mm travel");
+    r.adjust_mm = in_range(ref, row, "adjust_mm", optional_number<double>(ref, row, "adjust_mm"),
+                           -100, 100, "an adjustment on the Z stage's 100 mm travel");
+    // V = int(0.75 * tv): the speed the program sent, a count of steps per second (RIG.md).
+    r.velocity = in_range(ref, row, "velocity", optional_number<std::int64_t>(ref, row, "velocity"),
+                          0, 1e6, "a printed stage speed");
     r.flag = row.fields.at("flag");
     // Without the audit: clean rows only (fixed rows may have used the law).
     r.testable = r.flag.empty() && r.adjust_mm && r.velocity;
@@ -190,11 +247,21 @@ ThesisRunLog read_thesis_run(const fs::path& prefix) {
   if (fs::is_regular_file(summary, ec)) {
     for (const auto& row : read_csv(summary, {"run", "printed_zsteps_per_mm"})) {
       if (row.fields.at("run") == log.name) {
-        log.printed_z_steps_per_mm = number<int>(summary, row, "printed_zsteps_per_mm");
+        log.printed_z_steps_per_mm =
+            in_range(summary, row, "printed_zsteps_per_mm",
+                     number<int>(summary, row, "printed_zsteps_per_mm"), 1, 100000,
+                     "Z steps per mm, 1555 on the thesis's flat table");
       }
     }
   }
-  if (log.calibration.empty()) throw InputError(cal.string() + ": no rows");
+  // Steps per mm need two readings; a run without refocus rows has nothing to replay.
+  if (log.calibration.size() < 2) {
+    throw InputError(
+        cal.string() + ": " +
+        (log.calibration.empty() ? std::string("no rows") : std::string("a single row")) +
+        ": the pre-run's Z steps per mm need at least two");
+  }
+  if (log.refocus.empty()) throw InputError(ref.string() + ": no rows (no refocus events)");
   return log;
 }
 

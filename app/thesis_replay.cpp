@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lf/core/controller_config.h"
+#include "lf/core/input_error.h"
 
 namespace lf::app {
 namespace {
@@ -37,7 +38,16 @@ std::string first_clause(const std::string& flag) {
   return colon == std::string::npos ? flag : flag.substr(0, colon);
 }
 
+/// Why a run's own rows give no steps per mm (the thesis's -1), in words.
+std::string too_few_stored(const ThesisRunReplay& r) {
+  return "its own rows give none: " + std::to_string(r.own_stored) + " of its " +
+         std::to_string(r.calibration_rows) +
+         " readings stored (a reading is kept only below the last stored one), and steps per mm "
+         "need two";
+}
+
 std::string explain_z(const ThesisRunReplay& r) {
+  if (r.own_z < 0 && !r.printed_z) return too_few_stored(r) + "; no printed value (no summary.csv)";
   if (!r.printed_z) return "no printed value to compare with (no summary.csv)";
   const std::string printed = std::to_string(*r.printed_z);
   const std::string in_use = r.whole_step_z == r.printed_z
@@ -53,7 +63,7 @@ std::string explain_z(const ThesisRunReplay& r) {
            "the last stored one, " + print_g(r.carried->last_stored_mm) +
            " mm), so the normal-speed value is reused; " + in_use;
   }
-  std::string s = "its own rows give " + std::to_string(r.own_z);
+  std::string s = r.own_z < 0 ? too_few_stored(r) : "its own rows give " + std::to_string(r.own_z);
   if (r.carried) {
     s += " and the list carried over from " + r.carried->from + " gives " +
          std::to_string(r.carried->z) + " (" + std::to_string(r.carried->stored) + " of " +
@@ -134,6 +144,14 @@ ThesisRunReplay replay_thesis_run(const ThesisRunLog& log, const ThesisRunLog* n
   r.whole_step_z = whole_step_steps_per_mm(testable_a, 100, 10000);
   r.z_in_use = r.printed_z ? *r.printed_z : r.whole_step_z.value_or(r.own_z);
   r.z_explanation = explain_z(r);
+  if (r.z_in_use < 1) {
+    throw InputError(log.name +
+                     "_calibration.csv: no Z steps per mm to replay the adjustments "
+                     "with: " +
+                     r.z_explanation +
+                     ", and the adjustments are whole numbers of "
+                     "steps at no steps per mm from 100 to 10000");
+  }
 
   r.ticks = log.speed == "high" ? params.ticks_high : params.ticks_normal;
   r.x_counts_per_s =

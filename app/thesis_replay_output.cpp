@@ -73,8 +73,10 @@ void print_thesis_replay(std::ostream& out, const std::string& source,
              "spacing mm (median, range)", "thesis policy");
   for (const auto& r : runs) {
     const std::string printed = r.printed_z ? std::to_string(*r.printed_z) : "-";
-    out << fmt("%-13s %10s %11d %-17s %-16s %-12s %-18s %-28s x%.2f, %d at max\n", r.name.c_str(),
-               printed.c_str(), r.own_z, z_carried(r).c_str(), least_squares(r).c_str(),
+    // The thesis's -1 for too few stored readings is no steps per mm: the text below says why.
+    const std::string own = r.own_z < 0 ? "none" : std::to_string(r.own_z);
+    out << fmt("%-13s %10s %11s %-17s %-16s %-12s %-18s %-28s x%.2f, %d at max\n", r.name.c_str(),
+               printed.c_str(), own.c_str(), z_carried(r).c_str(), least_squares(r).c_str(),
                fmt("%d/%d", r.reproduced_testable, r.testable).c_str(), implied(r).c_str(),
                spacing(r).c_str(), r.thesis_speed_ratio, r.thesis_at_max);
   }

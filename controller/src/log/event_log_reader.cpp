@@ -234,6 +234,29 @@ Output parse_output(const Value& v) {
   return out;
 }
 
+// Times are from the run's start: no run is this long (sim.max_time_s's limit; the rig stops
+// after 30 min). A time beyond it is corrupt, such as INT64_MAX.
+constexpr Duration kMaxRunTime = std::chrono::hours(24 * 12);
+
+/// The inputs that arrive in time order: each stage's and the laser's own thread, the camera,
+/// and the harness's clock (timer ticks and operator requests).
+std::size_t time_source(const Input& input) {
+  if (const auto* a = std::get_if<AxisState>(&input)) return a->axis == AxisId::kX ? 0 : 1;
+  if (std::holds_alternative<DisplacementSample>(input)) return 2;
+  if (std::holds_alternative<LineStats>(input)) return 3;
+  return 4;
+}
+
+constexpr std::array<std::string_view, 5> kTimeSourceNames = {
+    "X stage state", "Z stage state", "laser sample", "camera line", "tick or operator request"};
+
+std::string seconds(Time t) {
+  std::ostringstream os;
+  os.precision(12);
+  os << to_seconds(t) << " s";
+  return os.str();
+}
+
 }  // namespace
 
 EventRecord parse_event_record(std::string_view line) {
@@ -260,6 +283,11 @@ EventLog parse_event_log(std::string_view text, const std::string& name_for_erro
   EventLog log;
   std::size_t start = 0;
   std::size_t line_no = 0;
+  struct Seen {
+    Time t;
+    std::size_t line;
+  };
+  std::array<std::optional<Seen>, kTimeSourceNames.size()> last_time;
   while (start < text.size()) {
     ++line_no;
     const std::size_t nl = text.find('\n', start);
@@ -286,6 +314,26 @@ EventLog parse_event_log(std::string_view text, const std::string& name_for_erro
       throw InputError(where + "record n=" + std::to_string(r.index) +
                        " out of sequence (expected n=" + std::to_string(log.records.size()) + ")");
     }
+    const Time t = time_of(r.input);
+    const char* t_key =
+        std::holds_alternative<DisplacementSample>(r.input) ? "in.t_arrival" : "in.t";
+    if (t.time_since_epoch() > kMaxRunTime || t.time_since_epoch() < -kMaxRunTime) {
+      throw InputError(where + t_key + ": " + seconds(t) + " is not a time of a run (more than " +
+                       seconds(Time(kMaxRunTime)) + " from its start)");
+    }
+    if (const auto* laser = std::get_if<DisplacementSample>(&r.input);
+        laser && laser->t_sample > laser->t_arrival) {
+      throw InputError(where + "in.t: " + seconds(laser->t_sample) +
+                       ", after the sample arrived (in.t_arrival " + seconds(t) + ")");
+    }
+    auto& last = last_time[time_source(r.input)];
+    if (last && t < last->t) {
+      throw InputError(where + t_key + ": " + seconds(t) + " is before the previous " +
+                       std::string(kTimeSourceNames[time_source(r.input)]) + "'s " +
+                       seconds(last->t) + " (line " + std::to_string(last->line) +
+                       "): time never goes backwards");
+    }
+    last = Seen{t, line_no};
     log.records.push_back(std::move(r));
   }
   return log;
