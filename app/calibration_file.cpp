@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "run_config.h"
 #include "yaml_file.h"
@@ -315,13 +316,7 @@ void write_calibration_file(const std::string& path, const CalibrationFile& f) {
   out << YAML::EndMap;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o << out.c_str() << "\n";
-    if (!o) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  fs::rename(tmp, target);
+  write_file_atomically(target, std::string(out.c_str()) + "\n");
 }
 
 void apply_calibration(const CalibrationFile& f, CalibrationBelief& b) {

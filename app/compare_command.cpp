@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -16,12 +15,14 @@
 #include "compare_run.h"
 #include "compare_table.h"
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/sim/scene.h"
 #include "oracle_config.h"
 #include "plot_scripts.h"
 #include "progress_bar.h"
 #include "run_calibration.h"
 #include "run_config.h"
+#include "run_folder.h"
 
 namespace lf::app {
 namespace {
@@ -34,7 +35,8 @@ struct CompareOptions {
   std::vector<std::string> controllers = kControllers;
   std::vector<std::string> speeds = kSpeeds;
   int seeds = 1;
-  std::string out_dir = "runs/compare";
+  std::optional<std::string> out_dir;  ///< default: runs/compare, or runs/compare_2 ... when taken
+  bool force = false;
   int jobs = 0;  ///< 0: as many as help, up to 2
   bool no_vibration_artifacts = false;
   std::optional<std::string> calibration;
@@ -85,6 +87,8 @@ CompareOptions parse(const std::vector<std::string>& args) {
       o.seeds = positive_int(a, need_value(args, i), 1000);
     } else if (a == "--out") {
       o.out_dir = need_value(args, i);
+    } else if (a == "--force") {
+      o.force = true;
     } else if (a == "--jobs") {
       o.jobs = positive_int(a, need_value(args, i), 64);
     } else if (a == "--no-vibration-artifacts") {
@@ -137,12 +141,6 @@ class CompareProgress {
   std::vector<double> current_;
 };
 
-void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(p.string() + ": write failed");
-}
-
 }  // namespace
 
 void print_compare_help() {
@@ -161,7 +159,10 @@ options:
                                           (default none, thesis, thesis-compat, oracle)
   --speeds LIST       comma-separated: normal, high                           (default both)
   --seeds N           seeds 1..N for each combination                          (default 1)
-  --out DIR           output folder                                    (default runs/compare)
+  --out DIR           output folder (default runs/compare, or runs/compare_2 ... when taken);
+                      an existing DIR is refused
+  --force             replace an existing --out DIR that is a compare folder of ours (nothing
+                      in it but the tables, the plots and run folders)
   --jobs N            runs at the same time (default: up to 2, as many as help)
   --no-vibration-artifacts
                       the oracles keep vibration below the visible threshold (see scan --help)
@@ -221,7 +222,10 @@ int run_compare_command(const std::vector<std::string>& args) {
       }
     }
   }
-  const std::filesystem::path out_dir(opt.out_dir);
+  // The whole compare is one folder written as DIR.partial and renamed when the tables are done.
+  RunFolder folder(opt.out_dir ? std::filesystem::path(*opt.out_dir) : first_free_name("runs/compare"),
+                   opt.force, compare_kind());
+  const std::filesystem::path& out_dir = folder.work_path();
   std::error_code ec;
   std::filesystem::create_directories(out_dir / "runs", ec);
   if (ec) throw std::runtime_error(out_dir.string() + ": cannot create: " + ec.message());
@@ -264,15 +268,17 @@ int run_compare_command(const std::vector<std::string>& args) {
   std::string title = "linefocus compare:";
   for (const auto& n : names) title += " " + n;
   title += " (" + std::to_string(opt.seeds) + (opt.seeds == 1 ? " seed)" : " seeds)");
-  write_file(out_dir / "compare.csv", compare_csv(rows));
-  write_file(out_dir / "compare.md", compare_markdown(rows, title));
+  write_file_atomically(out_dir / "compare.csv", compare_csv(rows));
+  write_file_atomically(out_dir / "compare.md", compare_markdown(rows, title));
+  folder.commit();
+  const std::filesystem::path& final_dir = folder.final_path();
   std::cout << title << "\n\n" << compare_console(rows);
   for (const auto& note : above_oracle_notes(rows)) std::cout << "\nnote: " << note << "\n";
   char buf[128];
   std::snprintf(buf, sizeof buf, "\n%zu runs in %.1f s on %d thread%s; ", jobs.size(), wall_s,
                 threads, threads == 1 ? "" : "s");
-  std::cout << buf << "tables in " << (out_dir / "compare.md").string() << " and "
-            << (out_dir / "compare.csv").string() << "\n";
+  std::cout << buf << "tables in " << (final_dir / "compare.md").string() << " and "
+            << (final_dir / "compare.csv").string() << "\n";
   int failed = 0;
   for (const auto& r : results) {
     if (r.ok) continue;
@@ -280,7 +286,7 @@ int run_compare_command(const std::vector<std::string>& args) {
     std::cerr << "linefocus: run " << names[r.job.scene] << " " << r.job.controller << " "
               << r.job.speed << " seed " << r.job.seed << " failed: " << r.error << "\n";
   }
-  if (opt.plots && !run_plot_script("plot_compare.py", out_dir)) return 1;
+  if (opt.plots && !run_plot_script("plot_compare.py", final_dir)) return 1;
   return failed > 0 ? 1 : 0;
 }
 

@@ -39,7 +39,7 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   std::optional<sim::OracleOptions> oracle_opts;
   if (oracle) oracle_opts = oracle_options(cfg, job.controller, no_vibration_artifacts);
 
-  RunFolder folder(folder_path);
+  RunFolder folder(folder_path, false);
   {
     std::ofstream c(folder.file("config.yaml"));
     c << resolved_config_yaml(cfg);
@@ -63,6 +63,7 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
 
   CompareResult out;
   out.job = job;
+  events.flush();
   out.metrics = writer.finish(result);
   if (probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
   out.ok = result.final_state == ControllerState::kDone;

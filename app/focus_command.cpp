@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "embedded_scene.h"
 #include "focus_options.h"
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/sim/scene.h"
 
 namespace lf::app {
@@ -77,7 +79,7 @@ const char* phase_name(SweepPhase p) {
 }
 
 void write_curve(const std::string& path, const sim::FocusSweepRunResult& r) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "phase,z_mm,value,z_focal_mm,defocus_mm\n";
   for (std::size_t i = 0; i < r.curve.size(); ++i) {
     const double zf = r.curve_z_focal_mm[i];
@@ -85,7 +87,7 @@ void write_curve(const std::string& path, const sim::FocusSweepRunResult& r) {
       << fmt("%.17g", r.curve[i].value) << "," << fmt("%.17g", zf) << ","
       << fmt("%.17g", zf - r.true_focus_mm) << "\n";
   }
-  if (!f) throw std::runtime_error(path + ": write failed");
+  write_file_atomically(path, f.str());
 }
 
 void print_summary(const sim::FocusSweepRunResult& r, const FocusOptions& o, double wall_s) {

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "focus_options.h"
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/sim/passive_scan.h"
 #include "lf/sim/scene.h"
 #include "plot_scripts.h"
@@ -90,7 +92,7 @@ PassiveOptions parse(const std::vector<std::string>& args) {
 }
 
 void write_csv(const std::filesystem::path& path, const sim::PassiveScanResult& r) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "line,x_mm,surface_mm,defocus_mm";
   for (const auto& name : r.measure_names) f << "," << name;
   f << "\n";
@@ -101,7 +103,7 @@ void write_csv(const std::filesystem::path& path, const sim::PassiveScanResult& 
     for (double v : l.values) f << "," << (std::isnan(v) ? std::string("nan") : fmt("%.17g", v));
     f << "\n";
   }
-  if (!f) throw std::runtime_error(path.string() + ": write failed");
+  write_file_atomically(path, f.str());
 }
 
 // Pearson correlation of the measure with |defocus| over the lines that have a value.
@@ -182,10 +184,8 @@ int run_passive_command(const std::vector<std::string>& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_csv(out / "passive.csv", r);
   sim::write_passive_image_png(r, cfg.rig.camera.pixels, (out / "passive_image.png").string());
-  {
-    std::ofstream w(out / "window.txt");
-    w << opt.scan.image.window.first_px << ":" << opt.scan.image.window.end_px << "\n";
-  }
+  write_file_atomically(out / "window.txt", std::to_string(opt.scan.image.window.first_px) + ":" +
+                                                std::to_string(opt.scan.image.window.end_px) + "\n");
 
   std::cout << "linefocus passive: " << scene.name << " (" << describe(opt.scan.image) << ", "
             << opt.scan.window_lines << "-line window, seed " << cfg.sim.seed << ")\n";

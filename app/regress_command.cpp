@@ -12,6 +12,7 @@
 
 #include "compare_table.h"
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/sim/scan_run.h"
 #include "metric_direction.h"
@@ -162,9 +163,7 @@ int run_regress_command(const std::vector<std::string>& args) {
       }
     }
     std::filesystem::create_directories(std::filesystem::path(baseline_path).parent_path());
-    std::ofstream out(baseline_path);
-    out << y.str();
-    if (!out) throw std::runtime_error(baseline_path + ": write failed");
+    write_file_atomically(baseline_path, y.str());
     std::cout << "regress: baseline rewritten: " << baseline_path << " (" << keys.size() << " runs)\n";
     return 0;
   }

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "run_replay.h"
 #include "scene_rebuild.h"
 #include "thesis_log_files.h"
@@ -77,9 +78,7 @@ int replay_thesis(const fs::path& path, const ReplayOptions& o) {
   if (o.fit) joint = joint_fit(runs, params);
   print_thesis_replay(std::cout, path.string(), runs, params, joint);
   const fs::path yaml = o.out ? fs::path(*o.out) : fs::path("replay.yaml");
-  std::ofstream f(yaml);
-  f << thesis_replay_yaml(path.string(), runs, params, joint);
-  if (!f) throw std::runtime_error(yaml.string() + ": write failed");
+  write_file_atomically(yaml, thesis_replay_yaml(path.string(), runs, params, joint));
   std::cout << "\nwrote " << yaml.string() << "\n";
   return 0;
 }

@@ -20,6 +20,8 @@ bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOp
     o.calibration = need_value(args, i);
   } else if (a == "--out") {
     o.out_dir = need_value(args, i);
+  } else if (a == "--force") {
+    o.force = true;
   } else if (a == "--no-cube") {
     o.no_cube = true;
   } else {
@@ -38,6 +40,11 @@ std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg) 
   }
   check_config(cfg);
   return warnings;
+}
+
+std::filesystem::path run_folder_path(const RunOptions& o, const std::string& default_name) {
+  if (o.out_dir) return *o.out_dir;
+  return first_free_name(std::filesystem::path("runs") / default_name);
 }
 
 }  // namespace lf::app

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "run_config.h"
+#include "run_folder.h"
 
 namespace lf::app {
 
@@ -18,6 +19,7 @@ struct RunOptions {
   std::vector<std::string> settings;  ///< --set KEY=VALUE, in order
   std::optional<std::string> calibration;
   std::optional<std::string> out_dir;
+  bool force = false;  ///< --force: an existing run folder of ours at --out may be replaced
   bool no_cube = false;
 };
 
@@ -29,5 +31,9 @@ bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOp
 /// controller's beliefs, except for thesis-compat, which is the thesis's code with the thesis's
 /// values; then the keys against each other (check_config). Returns the calibration's warnings.
 std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg);
+
+/// The run folder for --out (refused when it exists, unless --force and it is a run folder), or
+/// for the default name runs/<default_name>, suffixed _2, _3 ... where a previous run has it.
+std::filesystem::path run_folder_path(const RunOptions& o, const std::string& default_name);
 
 }  // namespace lf::app

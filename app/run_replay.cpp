@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/log/event_log_reader.h"
 #include "lf/runtime/replay_harness.h"
@@ -175,9 +176,7 @@ int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream&
     y << YAML::Key << "max_abs_mm" << YAML::Value << format_number(targets.max_abs_mm);
     y << YAML::EndMap;
     y << YAML::EndMap;
-    std::ofstream f(*options.out_yaml);
-    f << y.c_str() << "\n";
-    if (!f) throw std::runtime_error(options.out_yaml->string() + ": write failed");
+    write_file_atomically(*options.out_yaml, std::string(y.c_str()) + "\n");
   }
   if (what_if) return 0;
   return result.identical == n ? 0 : 1;

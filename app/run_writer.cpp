@@ -72,7 +72,9 @@ void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t>
   row += (std::isnan(r.laser_mm) ? std::string() : n(r.laser_mm)) + ",";
   row += (std::isnan(r.laser_true_mm) ? std::string() : n(r.laser_true_mm)) + ",";
   row += n(r.z_stage_mm) + (r.paused ? ",1\n" : ",0\n");
-  if (std::fputs(row.c_str(), lines_csv_) < 0) {
+  // One flush per row: a killed run leaves whole rows only, one per line written (a line takes
+  // 10-30 ms of scan; the flush is one system call).
+  if (std::fputs(row.c_str(), lines_csv_) < 0 || std::fflush(lines_csv_) != 0) {
     throw std::runtime_error(folder_.file("lines.csv").string() + ": write failed");
   }
   if (cube_ && !bil.empty() && !r.paused) {

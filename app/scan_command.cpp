@@ -116,7 +116,11 @@ options:
                       focus' does (Z sweep, contrast peak) and start the scan from there instead
                       of assuming it is in focus: rig.focus_offset_mm then only says where the
                       camera starts the sweep, and config.yaml records the offset it ended at
-  --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>)
+  --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>, with _2, _3
+                      ... appended when a previous run has that name); an existing DIR is
+                      refused
+  --force             replace an existing --out DIR, and only when it is a run folder of ours
+                      (nothing in it but the files a run writes); the swap is atomic
   --no-cube           skip rendering the hyperspectral cube (metrics and logs only, fast; no
                       sharpness ratio, which needs rendered lines)
   --no-vibration-artifacts
@@ -191,7 +195,7 @@ int run_scan_command(const std::vector<std::string>& args) {
       oracle ? opt.run.controller : std::string(to_string(cfg.controller.policy));
   const std::string run_name =
       scene.name + "-" + controller_name + "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
-  const std::filesystem::path out = opt.run.out_dir ? *opt.run.out_dir : "runs/" + run_name;
+  const std::filesystem::path out = run_folder_path(opt.run, run_name);
   if (embedded && cfg.sim.render_cube) {
     std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
               << "to stay small; --set camera.bands=160 gives the full cube\n";
@@ -199,7 +203,7 @@ int run_scan_command(const std::vector<std::string>& args) {
 
   for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
 
-  RunFolder folder(out);
+  RunFolder folder(out, opt.run.force);
   {
     std::ofstream c(folder.file("config.yaml"));
     c << resolved_config_yaml(cfg);
@@ -229,6 +233,7 @@ int run_scan_command(const std::vector<std::string>& args) {
   bar.finish();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  events.flush();
   const sim::RunMetrics m = writer.finish(result);
   if (cfg.sim.render_cube && probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
   if (result.final_state != ControllerState::kDone) {

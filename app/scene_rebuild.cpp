@@ -8,6 +8,7 @@
 
 #include "lf/core/input_error.h"
 #include "lf/core/surface_profile.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/log/event_log_reader.h"
 #include "lf/sim/scene.h"
@@ -123,12 +124,10 @@ void rebuild_scene(const std::filesystem::path& run_dir, const std::filesystem::
   }
 
   if (scene_path.has_parent_path()) std::filesystem::create_directories(scene_path.parent_path());
-  {
-    std::ofstream f(scene_path, std::ios::binary);
-    f << y;
-    if (!f) throw std::runtime_error(scene_path.string() + ": write failed");
-  }
-  sim::load_scene(scene_path.string());  // what we wrote must load (throws InputError otherwise)
+  // What we write must load (load_scene throws InputError otherwise); it is checked under the
+  // temporary name, so a scene that does not load is never left under the final one.
+  write_file_atomically(scene_path, y,
+                        [](const std::filesystem::path& tmp) { sim::load_scene(tmp.string()); });
   out << "linefocus replay --to-scene: " << scene_path.string() << "\n";
   if (log.truncated_final_record) out << "  " << *log.truncated_final_record << "\n";
   out << fmt("  %zu laser readings -> %zu profile points, x %.1f..%.1f mm, heights 0..%.2f mm\n",

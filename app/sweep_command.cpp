@@ -11,6 +11,7 @@
 
 #include "compare_table.h"
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/sim/scan_run.h"
 #include "metric_direction.h"
@@ -290,9 +291,7 @@ int run_sweep_command(const std::vector<std::string>& args) {
   }
   std::filesystem::create_directories(opt.out);
   const std::filesystem::path path = std::filesystem::path(opt.out) / "sweep.csv";
-  std::ofstream out(path);
-  out << csv.str();
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
+  write_file_atomically(path, csv.str());
   std::cout << "wrote " << path.string() << "\n";
   return 0;
 }

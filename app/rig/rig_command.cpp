@@ -31,7 +31,9 @@ commands:
       --seed N            the twin's random seed (--emulate)              (default 1)
       --set KEY=VALUE     any 'linefocus scan --help-keys' key, repeatable
       --calibration FILE  as for 'linefocus scan'
-      --out DIR           run folder (default runs/rig-[emulated-]<scene>-<controller>-<speed>)
+      --out DIR           run folder (default runs/rig-[emulated-]<scene>-<controller>-<speed>,
+                          _2, _3 ... appended when taken); an existing DIR is refused
+      --force             replace an existing --out DIR that is a run folder of ours
       --no-cube           --emulate: do not render the twin's camera cube (metrics still come
                           from the world's true state)
       --fault KIND:S      --emulate: S seconds (0..1800) after the camera starts, inject

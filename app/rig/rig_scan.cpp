@@ -159,8 +159,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   const std::string controller_name(to_string(cfg.controller.policy));
   const std::string run_name = "rig-" + std::string(global.emulate ? "emulated-" : "") +
                                scene_name + "-" + controller_name + "-" + cfg.speed;
-  RunFolder folder(opt.run.out_dir ? std::filesystem::path(*opt.run.out_dir)
-                               : std::filesystem::path("runs/" + run_name));
+  RunFolder folder(run_folder_path(opt.run, run_name), opt.run.force);
   {
     // config.yaml stays what `linefocus replay` reads back; the rig's side goes next to it.
     std::ofstream c(folder.file("config.yaml"));
@@ -229,8 +228,9 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     r.lines = lines;
     r.max_z_speed_mm_s = max_z_speed;
     r.diagnostics = result.diagnostics;
+    events.flush();  // here, where a failure to write it is seen
     metrics = writer.finish(r);
-  }  // the event log is flushed and closed here, whatever happened
+  }  // the event log is closed here, whatever happened
 
   // Which cube lines a real camera took over ground already scanned, from the X positions in the
   // log (the same as 'linefocus rig cube-lines' does on a folder a run left when it died).

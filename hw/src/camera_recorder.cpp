@@ -45,10 +45,11 @@ CameraRecorderStats CameraRecorder::stats() const {
 
 void CameraRecorder::append(const CameraLine& line) {
   const RecordedLine recorded{line.frame_id, line.camera_time_ns, now_()};
-  cube_.append_line(line.bil);
+  // The journal's row first, flushed, then the line and the header's count: the journal covers
+  // every line the cube says it has at any moment (a row beyond the count is dropped on reading).
   journal_.append(recorded);
-  // Durable as often as the cube's header: the journal covers every line the cube says it has.
-  if (cube_.lines() % EnviWriter::kHeaderEveryLines == 0) journal_.flush();
+  journal_.flush();
+  cube_.append_line(line.bil);
   std::lock_guard lock(mutex_);
   ++stats_.lines;
 }

@@ -1,6 +1,7 @@
 #include "lf/hw/cube_lines_csv.h"
 
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -8,6 +9,7 @@
 #include "lf/core/input_error.h"
 #include "lf/hw/cube_line_positions.h"
 #include "lf/hw/cube_line_times.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 
 namespace lf::hw {
@@ -29,7 +31,7 @@ std::int64_t write_cube_lines(const std::filesystem::path& path,
   times.reserve(lines.size());
   for (const RecordedLine& l : lines) times.push_back(l.received);
   const std::vector<CubeLinePosition> at = cube_line_positions(times, x_states);
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "line,frame_id,camera_time_ns,t_s,x_counts,x_mm,paused\n";
   std::int64_t paused = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -40,8 +42,7 @@ std::int64_t write_cube_lines(const std::filesystem::path& path,
         << ',' << format_number(x_mm) << ',' << (at[i].repeat ? 1 : 0) << '\n';
     paused += at[i].repeat ? 1 : 0;
   }
-  out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
+  write_file_atomically(path, out.str());
   return paused;
 }
 

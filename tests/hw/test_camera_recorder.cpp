@@ -180,7 +180,7 @@ TEST(CameraRecorder, AFailingCameraEndsTheRecordingWithItsReason) {
 }
 
 TEST(CameraRecorder, TheJournalOnDiskCoversEveryLineTheCubesHeaderCounts) {
-  // A program that dies mid-scan leaves the cube's header as last rewritten (every 64 lines)
+  // A program that dies mid-scan leaves the cube's header as last updated (after every line)
   // and the journal as last flushed: read while the recorder still runs, the journal must hold
   // at least as many lines as the header says.
   const lf::test::ScratchDir dir("recorder_journal");
@@ -192,7 +192,10 @@ TEST(CameraRecorder, TheJournalOnDiskCoversEveryLineTheCubesHeaderCounts) {
   recorder.command(CameraCommand{CameraCommand::Kind::kStart}, Time{});
   wait_until_exhausted(source);
   const auto header_lines = std::stoll(test::read_envi_header(dir / "cube.hdr").at("lines"));
-  EXPECT_EQ(header_lines, 64);
+  // The source is spent once the recorder has taken its last line: that one may still be on its
+  // way to the disk.
+  EXPECT_GE(header_lines, 69);
+  EXPECT_LE(header_lines, 70);
   const auto on_disk = read_cube_line_times(dir / "cube_line_times.csv");
   EXPECT_GE(static_cast<std::int64_t>(on_disk.size()), header_lines);
   for (std::size_t l = 0; l < on_disk.size(); ++l) {

@@ -5,6 +5,7 @@ its shape against lines.csv and the requested camera, and that its values vary.
 usage: check_envi_spectral.py LINEFOCUS_BINARY SOURCE_DIR WORK_DIR
 Exits 77 (ctest: skipped) when the spectral module is not installed."""
 import os
+import shutil
 import subprocess
 import sys
 
@@ -18,6 +19,8 @@ except ImportError as e:  # pragma: no cover
 binary, source, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
 out = os.path.join(work, "spectral-run")
+shutil.rmtree(out, ignore_errors=True)  # the last run's: linefocus refuses an existing --out
+shutil.rmtree(out + ".partial", ignore_errors=True)
 cmd = [binary, "scan", os.path.join(source, "scenes", "lego.yaml"), "--set", "camera.pixels=200",
        "--set", "camera.bands=24", "--out", out]
 subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)

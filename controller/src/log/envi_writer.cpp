@@ -1,7 +1,13 @@
 #include "lf/log/envi_writer.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <bit>
+#include <cerrno>
 #include <charconv>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -13,6 +19,9 @@ namespace {
 // The raw file is the samples' in-memory bytes; ENVI "byte order = 0" promises little-endian.
 static_assert(std::endian::native == std::endian::little,
               "EnviWriter writes memory order as byte order 0 (little-endian); add a byte swap");
+
+// Wide enough for any int64 line count.
+constexpr int kCountFieldWidth = 19;
 
 // Shortest text that parses back to the same double, so wavelengths round-trip exactly.
 std::string exact_text(double value) {
@@ -50,15 +59,16 @@ EnviWriter::EnviWriter(const std::string& path_without_ext, int pixels, int band
   }
   raw_.open(raw_path_, std::ios::binary | std::ios::trunc);
   if (!raw_) throw std::runtime_error("cannot create " + raw_path_);
-  write_header();
+  write_header(true);
 }
 
 EnviWriter::~EnviWriter() {
   try {
     finish();
   } catch (...) {
-    // Nothing sensible to do during unwinding; the last periodic header still describes a prefix.
+    // Nothing sensible to do during unwinding; the header still describes a prefix.
   }
+  if (header_fd_ >= 0) ::close(header_fd_);
 }
 
 void EnviWriter::append_line(std::span<const std::uint16_t> bil_line) {
@@ -73,11 +83,19 @@ void EnviWriter::append_line(std::span<const std::uint16_t> bil_line) {
              static_cast<std::streamsize>(bil_line.size_bytes()));
   if (!raw_) throw std::runtime_error("write failed: " + raw_path_);
   ++lines_;
-  if (lines_ % kHeaderEveryLines == 0) {
-    // Data first: the header must never claim lines the raw file does not hold yet.
-    raw_.flush();
-    if (!raw_) throw std::runtime_error("write failed: " + raw_path_);
-    write_header();
+  // Data first: the header must never claim lines the raw file does not hold yet. The flush hands
+  // the bytes to the system, where a killed process no longer loses them.
+  raw_.flush();
+  if (!raw_) throw std::runtime_error("write failed: " + raw_path_);
+  update_line_count();
+}
+
+void EnviWriter::update_line_count() {
+  char field[kCountFieldWidth + 1];
+  std::snprintf(field, sizeof field, "%-*lld", kCountFieldWidth, static_cast<long long>(lines_));
+  if (::pwrite(header_fd_, field, kCountFieldWidth, static_cast<off_t>(count_offset_bytes_)) !=
+      kCountFieldWidth) {
+    throw std::runtime_error("write failed: " + header_path_ + ": " + std::strerror(errno));
   }
 }
 
@@ -87,39 +105,61 @@ void EnviWriter::finish() {
   raw_.flush();
   raw_.close();
   if (raw_.fail()) throw std::runtime_error("write failed: " + raw_path_);
-  write_header();
+  write_header(false);
 }
 
-void EnviWriter::write_header() {
+void EnviWriter::write_header(bool padded) {
   // Written beside the header and renamed over it: a crash mid-write leaves the previous header,
   // never a truncated one (rename is atomic on POSIX file systems).
   const std::string tmp_path = header_path_ + ".tmp";
+  // The count comes right after "ENVI" and the width, so its field lies in the first disk sector
+  // (a sector is written whole or not at all), whatever the description's length.
+  std::string text = "ENVI\nsamples = " + std::to_string(pixels_) + "\nlines = ";
+  const std::size_t count_offset = text.size();
+  char count[kCountFieldWidth + 1];
+  if (padded) {
+    std::snprintf(count, sizeof count, "%-*lld", kCountFieldWidth, static_cast<long long>(lines_));
+  } else {
+    std::snprintf(count, sizeof count, "%lld", static_cast<long long>(lines_));
+  }
+  text += count;
+  text += "\nbands = " + std::to_string(bands_) + "\n";
+  text +=
+      "header offset = 0\n"
+      "file type = ENVI Standard\n"
+      "data type = 12\n"
+      "interleave = bil\n"
+      "byte order = 0\n";
+  text += "description = {" + description_ + "}\n";
+  text +=
+      "wavelength units = Nanometers\n"
+      "wavelength = {";
+  for (std::size_t b = 0; b < wavelengths_nm_.size(); ++b) {
+    text += (b == 0 ? "" : ", ") + exact_text(wavelengths_nm_[b]);
+  }
+  text += "}\n";
   {
-    std::ofstream out(tmp_path, std::ios::trunc);
+    std::ofstream out(tmp_path, std::ios::trunc | std::ios::binary);
     if (!out) throw std::runtime_error("cannot create " + tmp_path);
-    out << "ENVI\n"
-        << "description = {" << description_ << "}\n"
-        << "samples = " << pixels_ << "\n"
-        << "lines = " << lines_ << "\n"
-        << "bands = " << bands_ << "\n"
-        << "header offset = 0\n"
-        << "file type = ENVI Standard\n"
-        << "data type = 12\n"
-        << "interleave = bil\n"
-        << "byte order = 0\n"
-        << "wavelength units = Nanometers\n"
-        << "wavelength = {";
-    for (std::size_t b = 0; b < wavelengths_nm_.size(); ++b) {
-      out << (b == 0 ? "" : ", ") << exact_text(wavelengths_nm_[b]);
-    }
-    out << "}\n";
+    out << text;
     out.close();
     if (out.fail()) throw std::runtime_error("write failed: " + tmp_path);
+  }
+  if (header_fd_ >= 0) {
+    ::close(header_fd_);
+    header_fd_ = -1;
   }
   std::error_code error;
   std::filesystem::rename(tmp_path, header_path_, error);
   if (error) {
     throw std::runtime_error("cannot write " + header_path_ + ": " + error.message());
+  }
+  if (padded) {
+    count_offset_bytes_ = static_cast<long long>(count_offset);
+    header_fd_ = ::open(header_path_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (header_fd_ < 0) {
+      throw std::runtime_error("cannot open " + header_path_ + ": " + std::strerror(errno));
+    }
   }
 }
 

@@ -10,14 +10,16 @@
 
 namespace lf {
 
-/// Writes <path>.raw and <path>.hdr. The header is rewritten every kHeaderEveryLines lines with
-/// the lines written so far (and the raw data flushed first), so a run that crashes leaves a cube
-/// whose header describes a readable prefix. Throws std::runtime_error naming the file on any
-/// I/O failure.
+/// Writes <path>.raw and <path>.hdr. After every line the raw data is handed to the system and the
+/// header's line count updated in place: the header is written once with the count second, in a
+/// field of fixed width padded with spaces (which ENVI readers skip), and each update overwrites
+/// only that field, one small write inside the file's first disk sector. A run killed at any
+/// moment so leaves a header that names N lines over a raw file holding N whole lines, or N and
+/// part or all of the next one: the header is never behind by more than one line, and never
+/// ahead. finish() writes the header anew without the padding. Throws std::runtime_error naming
+/// the file on any I/O failure.
 class EnviWriter {
  public:
-  static constexpr std::int64_t kHeaderEveryLines = 64;
-
   /// Creates (truncates) both files and writes a header with 0 lines. wavelengths_nm must have
   /// one entry per band (std::invalid_argument otherwise).
   EnviWriter(const std::string& path_without_ext, int pixels, int bands,
@@ -40,7 +42,10 @@ class EnviWriter {
   const std::string& header_path() const { return header_path_; }
 
  private:
-  void write_header();
+  /// The whole header through a temporary file and a rename; padded: the count's field at fixed
+  /// width, kept open for update_line_count().
+  void write_header(bool padded);
+  void update_line_count();
 
   std::string raw_path_;
   std::string header_path_;
@@ -51,6 +56,8 @@ class EnviWriter {
   std::ofstream raw_;
   std::int64_t lines_ = 0;
   bool finished_ = false;
+  int header_fd_ = -1;                ///< the padded header, open for the count's updates
+  long long count_offset_bytes_ = 0;  ///< where the count's field starts in it
 };
 
 }  // namespace lf

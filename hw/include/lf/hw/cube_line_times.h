@@ -2,9 +2,8 @@
 // cube_line_times.csv, the camera's journal in a rig scan: one row per line as it went into the
 // cube,
 //   line,frame_id,camera_time_ns,t_s
-// (t_s on the run's clock, as events.jsonl's). CameraRecorder writes it as lines arrive and
-// flushes it whenever the cube's header is rewritten (EnviWriter::kHeaderEveryLines), so that a
-// run that dies keeps, for the cube's readable lines, when each one came: with the X positions in
+// (t_s on the run's clock, as events.jsonl's). CameraRecorder writes and flushes each row before
+// the line goes into the cube and the header counts it, so that a run that dies keeps, for the cube's readable lines, when each one came: with the X positions in
 // events.jsonl that tells which lines repeat ground already scanned ('linefocus rig cube-lines').
 #include <cstdint>
 #include <filesystem>
