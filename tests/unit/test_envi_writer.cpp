@@ -130,13 +130,14 @@ TEST(EnviWriterDeathTest, CrashLeavesAReadablePrefix) {
         std::_Exit(3);
       },
       ::testing::ExitedWithCode(3), "");
-  // The last periodic header was at 64 lines; the raw file holds at least that much.
-  EXPECT_EQ(header_lines(dir / "cube.hdr"), 64);
-  EXPECT_GE(fs::file_size(dir / "cube.raw"), 64u * kPixels * kBands * 2);
-  // ...and the prefix is the right data: first sample of line 63.
+  // The header's count is updated after every line: it names all 70, and the raw file holds
+  // exactly them (each line reached the system before its count).
+  EXPECT_EQ(header_lines(dir / "cube.hdr"), 70);
+  EXPECT_EQ(fs::file_size(dir / "cube.raw"), 70u * kPixels * kBands * 2);
+  // ...and the prefix is the right data: first sample of line 69.
   const auto raw = read_bytes(dir / "cube.raw");
-  const std::size_t at = 63u * kPixels * kBands * 2;
-  EXPECT_EQ(raw[at] | (raw[at + 1] << 8), 63 * 1000 + 300);
+  const std::size_t at = 69u * kPixels * kBands * 2;
+  EXPECT_EQ(raw[at] | (raw[at + 1] << 8), (69 * 1000 + 300) % 65536);  // as coded, in 16 bits
 }
 
 TEST(EnviWriter, ErrorsNameThePath) {
