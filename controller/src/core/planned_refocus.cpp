@@ -23,7 +23,8 @@ PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResul
       pause_and_adjust_(pause_and_adjust),
       sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)),
       map_(TrackMapParams{}),
-      vibration_(config.vibration, config.camera_gsd_mm) {
+      vibration_(config.vibration, config.camera_gsd_mm),
+      travel_(config) {
   // The calibrated Z stage in focal-plane mm (the pre-run's counts per mm are final by now).
   const CalibrationBelief& cal = config.calibration;
   const double cpm = counts_per_mm();
@@ -60,10 +61,8 @@ double PlannedRefocus::focal_mm(double z_counts) const {
   return (static_cast<double>(prerun_.z_initial_counts) - z_counts) / counts_per_mm();
 }
 
-std::int64_t PlannedRefocus::counts_of(double focal) const {
-  const auto c =
-      std::llround(static_cast<double>(prerun_.z_initial_counts) - focal * counts_per_mm());
-  return std::clamp<std::int64_t>(c, config_.z_low_counts, config_.z_high_counts);
+std::optional<ZTarget> PlannedRefocus::z_target(double focal) const {
+  return travel_.target(static_cast<double>(prerun_.z_initial_counts) - focal * counts_per_mm());
 }
 
 void PlannedRefocus::sharpen(std::vector<double>& f, double from_mm, SharpenRamps which) const {
@@ -274,11 +273,13 @@ bool PlannedRefocus::starts_now(const ZPlan& plan, const PlanParams& params) {
 
 void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
                                double target_focal_mm, Output& out, bool cut_short) {
-  const std::int64_t target = counts_of(target_focal_mm);
-  if (target == obs.z_counts) return;
+  const std::optional<ZTarget> z = z_target(target_focal_mm);
+  if (!z || z->counts == obs.z_counts) return;
+  const std::int64_t target = z->counts;
   const double move_counts = static_cast<double>(target - obs.z_counts);
   out.commands.push_back(set_speed(AxisId::kZ, setting));
-  out.commands.push_back(move_absolute(AxisId::kZ, target));
+  push_z_move(*z, travel_, obs.t,
+              pause_and_adjust_ ? "pause-and-adjust refocus" : "planned refocus", out);
   target_counts_ = target;
   sent_t_ = obs.t;
   seen_moving_ = false;

@@ -55,7 +55,8 @@ std::optional<double> fitted_speed_counts_per_s(const std::vector<std::pair<doub
 
 }  // namespace
 
-ScanController::ScanController(const ControllerConfig& config) : config_(config) {}
+ScanController::ScanController(const ControllerConfig& config)
+    : config_(config), z_travel_(config) {}
 ScanController::~ScanController() = default;
 
 ControllerState ScanController::state() const {
@@ -76,7 +77,7 @@ Output ScanController::handle(const Input& input) {
         if constexpr (std::is_same_v<T, AxisState>) {
           on_axis(in);
         } else if constexpr (std::is_same_v<T, DisplacementSample>) {
-          laser_ = in;
+          laser_ = screened(in, out);
         } else if constexpr (std::is_same_v<T, TimerTick>) {
           on_tick(in.t, out);
         } else if constexpr (std::is_same_v<T, OperatorRequest>) {
@@ -88,6 +89,7 @@ Output ScanController::handle(const Input& input) {
         }
       },
       input);
+  guard_z_moves(time_of(input), out);
   out.state = state();
   const bool active = phase_ != Phase::kIdle && phase_ != Phase::kDone && phase_ != Phase::kFault;
   if (active && (std::holds_alternative<TimerTick>(input) ||
@@ -145,11 +147,23 @@ void ScanController::start(Time t, Output& out) {
     stop(out, Phase::kFault, "no stage position received before the start");
     return;
   }
+  if (!z_travel_.contains(z_state_->position_counts)) {
+    // The pre-run returns Z to where it starts and every refocus aims relative to it: a start
+    // outside the travel could be neither, so the operator moves Z inside first.
+    stop(out, Phase::kFault,
+         "Z is at " + std::to_string(z_state_->position_counts) +
+             " counts, outside controller.z_low_counts..z_high_counts " +
+             std::to_string(z_travel_.low_counts()) + ".." +
+             std::to_string(z_travel_.high_counts()) + ": move it inside before the scan");
+    return;
+  }
   prerun_.x_initial_counts = x_state_->position_counts;
   prerun_.z_initial_counts = z_state_->position_counts;
   out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
-  out.commands.push_back(
-      move_absolute(AxisId::kZ, prerun_.z_initial_counts + config_.prerun_z_travel_counts));
+  // Near the travel's end the calibration move is cut short: fewer pairs, the same fit.
+  push_z_move(
+      z_travel_.target(saturating_add(prerun_.z_initial_counts, config_.prerun_z_travel_counts)),
+      z_travel_, t, "pre-run Z calibration move", out);
   out.diagnostics.push_back(make_diagnostic("phase", t, {}, "pre-run: Z steps/mm calibration"));
   phase_ = Phase::kZDown;
 }
@@ -158,6 +172,7 @@ void ScanController::stop(Output& out, Phase end_phase, const std::string& why) 
   out.commands.push_back(stop_axis(AxisId::kX));
   out.commands.push_back(stop_axis(AxisId::kZ));
   out.commands.push_back(CameraCommand{CameraCommand::Kind::kStop});
+  count_rejected_readings(out);
   Diagnostic d;
   d.name = end_phase == Phase::kFault ? "fault" : "done";
   d.text = why;
@@ -182,7 +197,8 @@ void ScanController::on_tick(Time t, Output& out) {
         }
       } else {
         out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
-        out.commands.push_back(move_absolute(AxisId::kZ, prerun_.z_initial_counts));
+        push_z_move(z_travel_.target(prerun_.z_initial_counts), z_travel_, t, "pre-run Z return",
+                    out);
         phase_ = Phase::kZUp;
       }
       break;

@@ -15,6 +15,7 @@ ThesisCompatRefocus::ThesisCompatRefocus(const ControllerConfig& config,
       laser_offset_mm_(static_cast<int>(config.calibration.laser_offset_mm)),
       z_steps_per_mm_(static_cast<int>(prerun.z_steps_per_mm)),
       law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b},
+      travel_(config),
       prerun_(prerun),
       x_last_refocus_counts_(x_last_refocus_counts) {}
 
@@ -28,8 +29,12 @@ void ThesisCompatRefocus::add_sample(const ScanObservation& obs) {
        laser_offset_mm_) *
       1000);
   const double displacement_in_mm = displacement - prerun_.reference_distance_mm;
-  point.zfinal_position =
-      static_cast<int>(static_cast<double>(obs.z_counts) + displacement_in_mm * z_steps_per_mm_);
+  // The thesis's int cast, saturated where the thesis program's would be undefined; NaN (which
+  // passes the `< 1` test) gives no point.
+  const auto zfinal =
+      saturating_int(static_cast<double>(obs.z_counts) + displacement_in_mm * z_steps_per_mm_);
+  if (!zfinal) return;
+  point.zfinal_position = *zfinal;
   points_.push_back(point);
 }
 
@@ -42,14 +47,19 @@ void ThesisCompatRefocus::refocus(const ScanObservation& obs, Output& out) {
   }
   x_last_refocus_counts_ = xcur;
   if (points_.empty()) return;
-  std::int64_t zfinal = zcur;
+  std::int64_t zfinal_requested = zcur;
   // Truncated to whole mm before comparing (defect 2).
   const int target_xpos = static_cast<int>(
       static_cast<double>(xcur - prerun_.x_initial_counts) / x_steps_per_mm_ - refocus_dist_mm_);
   while (!points_.empty() && points_.front().xpos_in_um >= target_xpos * 1000) {
-    zfinal = points_.front().zfinal_position;
+    zfinal_requested = points_.front().zfinal_position;
     points_.pop_front();
   }
+  // Not in the thesis: inside the travel before the step count, the speed and the last-sent
+  // target are taken from it, so they all describe the move sent; the same as the thesis
+  // wherever no clamp is needed.
+  const ZTarget target = travel_.target(zfinal_requested);
+  const std::int64_t zfinal = target.counts;
   const std::int64_t number_of_steps = std::llabs(zcur - zfinal);
   if (!(std::abs(static_cast<double>(number_of_steps) / z_steps_per_mm_) > 0.5)) return;
 
@@ -62,7 +72,7 @@ void ThesisCompatRefocus::refocus(const ScanObservation& obs, Output& out) {
   if (!adjust) return;
 
   out.commands.push_back(set_speed(AxisId::kZ, speed.commanded));
-  out.commands.push_back(move_absolute(AxisId::kZ, zfinal));
+  push_z_move(target, travel_, obs.t, "thesis-compat refocus", out);
   Diagnostic d;
   d.name = "refocus";
   d.values = {

@@ -12,6 +12,7 @@ ThesisRefocus::ThesisRefocus(const ControllerConfig& config, const PreRunResult&
       prerun_(prerun),
       law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b},
       z_motion_(config.calibration.z_motion()),
+      travel_(config),
       sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)) {}
 
 void ThesisRefocus::add_sample(const ScanObservation& obs) {
@@ -42,7 +43,11 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
     targets_.pop_front();
   }
   if (!z_target) return;
-  const auto target_counts = static_cast<std::int64_t>(std::llround(*z_target));
+  // Inside the travel before anything is decided, so that the dead-band, the re-command test and
+  // the speed see the move that is sent, and last_sent_counts_ what was.
+  const std::optional<ZTarget> target = travel_.target(*z_target);
+  if (!target) return;
+  const std::int64_t target_counts = target->counts;
   const double move_counts = static_cast<double>(target_counts - obs.z_counts);
   if (std::abs(move_counts) / prerun_.z_steps_per_mm <= config_.deadband_mm) return;
   if (obs.z_moving && last_sent_counts_ &&
@@ -59,7 +64,7 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
           : z_motion_.setting_for_move(move_counts, time_s, obs.z_moving,
                                        config_.speed_setting_min, config_.speed_setting_max);
   out.commands.push_back(set_speed(AxisId::kZ, setting));
-  out.commands.push_back(move_absolute(AxisId::kZ, target_counts));
+  push_z_move(*target, travel_, obs.t, "thesis refocus", out);
   last_sent_counts_ = target_counts;
   Diagnostic d;
   d.name = "refocus";

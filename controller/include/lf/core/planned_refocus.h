@@ -54,6 +54,7 @@
 #include "lf/core/track_height_map.h"
 #include "lf/core/vibration_forecast.h"
 #include "lf/core/z_trajectory_planner.h"
+#include "lf/core/z_travel.h"
 
 namespace lf {
 
@@ -73,7 +74,8 @@ class PlannedRefocus final : public RefocusPolicy {
 
   double counts_per_mm() const;  ///< Z counts per mm of focal-plane height
   double focal_mm(double z_counts) const;
-  std::int64_t counts_of(double focal_mm) const;
+  /// The Z counts that put the focal plane at focal_mm, inside the travel; nullopt for NaN.
+  std::optional<ZTarget> z_target(double focal_mm) const;
   double x_speed_mm_s() const;
   /// f: map heights every kEdgeGridMm from from_mm. Its ramps made steps, its rises placed from
   /// the readings and its vertical falls made steps (step_sharpening.h).
@@ -137,6 +139,7 @@ class PlannedRefocus final : public RefocusPolicy {
   TrackHeightMap map_;
   VibrationForecast vibration_;  ///< the camera's rocking as the belief bounds it
   PlanStage stage_;  ///< the calibrated Z stage; speeds of settings min..max, non-decreasing
+  ZTravel travel_;
 
   Mode mode_ = Mode::kFollowing;
   Time next_plan_t_{};

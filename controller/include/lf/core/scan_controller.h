@@ -3,6 +3,9 @@
 // steps/mm against the laser, reads the reference distance at the camera line and maps the blind
 // area while measuring the X speed, then the scan with continuous refocusing by the chosen policy.
 // Pure: time arrives in the inputs, nothing here reads a clock or touches a device.
+// Safety: a laser reading no sensor could give (laser_plausibility.h) counts as a dropout, and
+// no Z move leaves [z_low_counts, z_high_counts] (z_travel.h): each clamp is logged as z_clamped,
+// the first one also as a warning.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -15,6 +18,7 @@
 #include "lf/core/refocus_policy.h"
 #include "lf/core/scan_observation.h"
 #include "lf/core/steps_per_mm.h"
+#include "lf/core/z_travel.h"
 #include "lf/io/events.h"
 
 namespace lf {
@@ -29,6 +33,11 @@ class ScanController final : public Controller {
   Output handle(const Input& input) override;
 
   ControllerState state() const override;
+  /// [z_low_counts, z_high_counts]: every Z move_absolute this controller sends lies inside.
+  std::optional<std::pair<std::int64_t, std::int64_t>> z_command_range() const override;
+  /// Laser readings marked valid that were no distance (not finite, or beyond
+  /// kPlausibleDistanceMm) and so were taken as dropouts.
+  std::int64_t rejected_laser_readings() const { return rejected_laser_readings_; }
   /// Valid once the pre-run is over.
   const PreRunResult& prerun() const { return prerun_; }
   const ControllerConfig& config() const { return config_; }
@@ -48,6 +57,12 @@ class ScanController final : public Controller {
   };
 
   void on_axis(const AxisState& s);
+  /// The reading as the controller takes it: a dropout where it is no distance.
+  DisplacementSample screened(const DisplacementSample& in, Output& out);
+  /// At the end: how many readings screened() rejected, if any.
+  void count_rejected_readings(Output& out) const;
+  /// Clamps any Z move the policies let through, and warns once about clamps.
+  void guard_z_moves(Time t, Output& out);
   void on_tick(Time t, Output& out);
   void start(Time t, Output& out);
   void stop(Output& out, Phase end_phase, const std::string& why);
@@ -76,6 +91,7 @@ class ScanController final : public Controller {
   std::int64_t blind_area_counts() const;
 
   ControllerConfig config_;
+  ZTravel z_travel_;  ///< from config_; throws on an empty travel before anything runs
   Phase phase_ = Phase::kIdle;
   std::optional<AxisState> x_state_, z_state_;
   DisplacementSample laser_;
@@ -96,6 +112,8 @@ class ScanController final : public Controller {
   std::int64_t x_reference_counts_ = 0;  ///< X with the spot on the camera line's start
   std::int64_t survey_end_counts_ = 0;   ///< where the move back ends: past it if surveying
   std::unique_ptr<RefocusPolicy> refocus_;
+  std::int64_t rejected_laser_readings_ = 0;
+  bool warned_z_clamped_ = false;
 };
 
 }  // namespace lf

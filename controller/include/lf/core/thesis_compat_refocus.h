@@ -2,13 +2,15 @@
 // XAutoFocus::update and addDisplacementValue (thesis 7.8.1, lines 184-295), defects included:
 // integer-mm refocus trigger (fires at 4 mm for a 3 mm period), target position truncated to whole
 // mm, integer laser offset and X steps/mm, the 0.75 factor, the speed clamp, an invalid laser value
-// as 0 filtered by `< 1`, the last-sent target updated even when nothing is sent.
+// as 0 filtered by `< 1`, the last-sent target updated even when nothing is sent. Not the
+// thesis's: targets are clamped to the Z travel (z_travel.h), which changes nothing inside it.
 #include <cstdint>
 #include <deque>
 
 #include "lf/core/controller_config.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/velocity_law.h"
+#include "lf/core/z_travel.h"
 
 namespace lf {
 
@@ -30,6 +32,7 @@ class ThesisCompatRefocus final : public RefocusPolicy {
   int laser_offset_mm_;
   int z_steps_per_mm_;
   VelocityLaw law_;
+  ZTravel travel_;
   const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   std::int64_t x_last_refocus_counts_;
   std::int64_t z_last_sent_counts_ = 0;

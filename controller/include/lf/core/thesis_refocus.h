@@ -15,6 +15,7 @@
 #include "lf/core/refocus_policy.h"
 #include "lf/core/velocity_law.h"
 #include "lf/core/z_motion_model.h"
+#include "lf/core/z_travel.h"
 
 namespace lf {
 
@@ -33,6 +34,7 @@ class ThesisRefocus final : public RefocusPolicy {
   const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   VelocityLaw law_;
   ZMotionModel z_motion_;  ///< empty: the law above
+  ZTravel travel_;
   double sin_tilt_;
   std::optional<double> last_refocus_s_mm_;
   std::optional<std::int64_t> last_sent_counts_;
