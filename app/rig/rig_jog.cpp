@@ -1,6 +1,8 @@
 // `linefocus rig jog`: one axis, by a relative amount or to an absolute position, inside the
 // rig file's limits (Z: the safe range); waits until the stage stops and prints where it is.
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -26,26 +28,70 @@ class StateInbox final : public Inbox {
   std::optional<AxisState> state;
 };
 
-double number(const std::string& option, const std::string& v) {
-  try {
-    std::size_t used = 0;
-    const double d = std::stod(v, &used);
-    if (used == v.size() && std::isfinite(d)) return d;
-  } catch (const std::exception&) {
+/// A --to or --by value, with the text the user gave for messages.
+struct JogValue {
+  std::string option;
+  std::string text;
+  double value = 0.0;  ///< inf or NaN where the text names no finite double ("inf", "1e309")
+};
+
+JogValue jog_value(const std::string& option, const std::string& v) {
+  // strtod rather than stod: a number too large for a double is infinite here, refused below
+  // with the range, where stod throws and would call it no number.
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || std::isspace(static_cast<unsigned char>(v.front())) ||
+      end != v.c_str() + v.size()) {
+    throw InputError(option + " " + v + ": not a number");
   }
-  throw InputError(option + " " + v + ": not a number");
+  return {option, v, d};
+}
+
+/// Refuses a target outside lo..hi, or a value that is not finite, naming the value as the user
+/// gave it and the range in the jog's units. start: where the stage is, for --by (nullopt before
+/// it is read).
+void check_jog_target(const JogValue& v, double target_counts, const char* axis, std::int64_t lo,
+                      std::int64_t hi, const char* range_name, bool in_mm, double counts_per_mm,
+                      std::optional<std::int64_t> start) {
+  const bool finite = std::isfinite(v.value) && std::isfinite(target_counts);
+  if (finite && std::round(target_counts) >= static_cast<double>(lo) &&
+      std::round(target_counts) <= static_cast<double>(hi)) {
+    return;
+  }
+  const std::string unit = in_mm ? " mm" : "";
+  const std::string counts = std::to_string(lo) + ".." + std::to_string(hi) + " counts";
+  const std::string range =
+      std::string("the ") + range_name + " " +
+      (in_mm ? fmt("%.3f", static_cast<double>(lo) / counts_per_mm) + ".." +
+                   fmt("%.3f", static_cast<double>(hi) / counts_per_mm) + " mm (" + counts + ")"
+             : counts);
+  std::string problem;
+  if (!std::isfinite(v.value)) {
+    problem =
+        " is not a finite number: give one that keeps " + std::string(axis) + " within " + range;
+  } else if (!start) {
+    problem = " is outside " + range;
+  } else {
+    const double scale = in_mm ? counts_per_mm : 1.0;
+    const char* f = in_mm ? "%+.3f" : "%+.0f";
+    problem = " from " + std::to_string(*start) + " counts would leave " + range + ": " + v.option +
+              " " + fmt(f, static_cast<double>(lo - *start) / scale) + ".." +
+              fmt(f, static_cast<double>(hi - *start) / scale) + unit + " from here";
+  }
+  throw InputError("rig jog: " + std::string(axis) + " " + v.option + " " + v.text + unit +
+                   problem);
 }
 
 }  // namespace
 
 int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& args) {
   std::optional<AxisId> axis;
-  std::optional<double> by, to;
+  std::optional<JogValue> by, to;
   bool in_mm = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--by") by = number(a, need_value(args, i));
-    else if (a == "--to") to = number(a, need_value(args, i));
+    if (a == "--by") by = jog_value(a, need_value(args, i));
+    else if (a == "--to") to = jog_value(a, need_value(args, i));
     else if (a == "--mm") in_mm = true;
     else if ((a == "x" || a == "z") && !axis) axis = a == "x" ? AxisId::kX : AxisId::kZ;
     else throw InputError("rig jog: unexpected argument " + a + " (see 'linefocus rig --help')");
@@ -58,6 +104,18 @@ int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& 
   const std::int64_t lo = *axis == AxisId::kX ? rig.x.limit_min_counts : rig.z_safe_min_counts;
   const std::int64_t hi = *axis == AxisId::kX ? rig.x.limit_max_counts : rig.z_safe_max_counts;
   const char* name = *axis == AxisId::kX ? "x" : "z";
+  const char* range_name = *axis == AxisId::kZ ? "z_safe_range" : "x limits";
+  const double scale = in_mm ? st.counts_per_mm : 1.0;
+  // In double until it is known to lie in the range: no conversion to counts can overflow. An
+  // absolute target is refused before any device is opened.
+  if (to) {
+    check_jog_target(*to, to->value * scale, name, lo, hi, range_name, in_mm, st.counts_per_mm,
+                     std::nullopt);
+  }
+  if (by && !std::isfinite(by->value)) {
+    check_jog_target(*by, by->value, name, lo, hi, range_name, in_mm, st.counts_per_mm,
+                     std::nullopt);
+  }
 
   const hw::RealtimeClock clock;
   std::optional<sim::Scene> scene;
@@ -84,14 +142,13 @@ int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& 
     return *got.state;
   };
   const AxisState start = read();
-  const double scale = in_mm ? st.counts_per_mm : 1.0;
-  const auto target = static_cast<std::int64_t>(
-      std::llround(by ? static_cast<double>(start.position_counts) + *by * scale : *to * scale));
-  if (target < lo || target > hi) {
-    throw InputError("rig jog: " + std::string(name) + " target " + std::to_string(target) +
-                     " counts is outside " + std::to_string(lo) + ".." + std::to_string(hi) +
-                     (*axis == AxisId::kZ ? " (z_safe_range)" : " (x limits)"));
+  const double target_counts =
+      by ? static_cast<double>(start.position_counts) + by->value * scale : to->value * scale;
+  if (by) {
+    check_jog_target(*by, target_counts, name, lo, hi, range_name, in_mm, st.counts_per_mm,
+                     start.position_counts);
   }
+  const auto target = static_cast<std::int64_t>(std::round(target_counts));
   const std::atomic<bool>& interrupted = install_interrupt_flag();
   link.axis->command(set_speed(*axis, st.jog_speed), clock.now());
   link.axis->command(move_absolute(*axis, target), clock.now());
