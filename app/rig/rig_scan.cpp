@@ -1,5 +1,6 @@
 // `linefocus rig scan`: one scan through the real drivers and the real-time harness, on real
 // ports or on the emulated world, writing the same run folder as `linefocus scan`.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -151,6 +152,17 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     cfg.scene_path = "(real rig)";
   }
   const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
+  // The controller keeps Z inside the rig file's safe range too, not only inside its own travel:
+  // the Z driver clamps a target beyond it, which would move Z where no plan expects it. Narrowed
+  // here, config.yaml records the range the controller worked in, and replay sees the same.
+  ControllerConfig& controller_cfg = cfg.controller;
+  controller_cfg.z_low_counts = std::max(controller_cfg.z_low_counts, rig.z_safe_min_counts);
+  controller_cfg.z_high_counts = std::min(controller_cfg.z_high_counts, rig.z_safe_max_counts);
+  if (controller_cfg.z_low_counts >= controller_cfg.z_high_counts) {
+    throw InputError("controller.z_low_counts..z_high_counts does not overlap the rig file's "
+                     "z_safe_range " + std::to_string(rig.z_safe_min_counts) + ".." +
+                     std::to_string(rig.z_safe_max_counts));
+  }
   // The twin's camera renders only in the emulated world; on real ports the rig file's camera
   // (if any) writes its own cube.
   cfg.sim.render_cube = global.emulate && !opt.run.no_cube;

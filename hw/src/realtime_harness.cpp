@@ -62,46 +62,59 @@ RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* i
   const Time t_start = clock_.now();
   const Time start_deadline = t_start + params_.startup_timeout;
   bool started = false, seen_x = false, seen_z = false;
-  for (;;) {
-    if (interrupt && interrupt->load()) {
-      result.end = RealtimeResult::End::kInterrupted;
-      result.end_reason = "interrupted by the operator";
-      break;
-    }
-    if (const auto fault = alarm.fault()) {
-      result.end = RealtimeResult::End::kDeviceFault;
-      result.end_reason = *fault;
-      break;
-    }
-    Time now = clock_.now();
-    if (now - t_start > params_.max_duration) {
-      result.end = RealtimeResult::End::kTimeLimit;
-      result.end_reason = "the run took longer than its time limit";
-      break;
-    }
-    if (!started && ((seen_x && seen_z) || now >= start_deadline)) {
-      started = true;
-      dispatch(OperatorRequest{OperatorRequest::Kind::kStartScan, now});
-    }
-    auto deadline = clock_.to_wall(now) + kLoopPeriod;
-    if (wake_at) deadline = std::min(deadline, clock_.to_wall(*wake_at));
-    if (auto in = inbox.pop_until(deadline)) {
-      if (const auto* s = std::get_if<AxisState>(&*in)) {
-        (s->axis == AxisId::kX ? seen_x : seen_z) = true;
+  try {
+    for (;;) {
+      if (interrupt && interrupt->load()) {
+        result.end = RealtimeResult::End::kInterrupted;
+        result.end_reason = "interrupted by the operator";
+        break;
       }
-      dispatch(*in);
+      if (const auto fault = alarm.fault()) {
+        result.end = RealtimeResult::End::kDeviceFault;
+        result.end_reason = *fault;
+        break;
+      }
+      Time now = clock_.now();
+      if (now - t_start > params_.max_duration) {
+        result.end = RealtimeResult::End::kTimeLimit;
+        result.end_reason = "the run took longer than its time limit";
+        break;
+      }
+      if (!started && ((seen_x && seen_z) || now >= start_deadline)) {
+        started = true;
+        dispatch(OperatorRequest{OperatorRequest::Kind::kStartScan, now});
+      }
+      auto deadline = clock_.to_wall(now) + kLoopPeriod;
+      if (wake_at) deadline = std::min(deadline, clock_.to_wall(*wake_at));
+      if (auto in = inbox.pop_until(deadline)) {
+        if (const auto* s = std::get_if<AxisState>(&*in)) {
+          (s->axis == AxisId::kX ? seen_x : seen_z) = true;
+        }
+        dispatch(*in);
+      }
+      now = clock_.now();
+      if (wake_at && now >= *wake_at) {
+        wake_at.reset();
+        dispatch(TimerTick{now});
+      }
+      if (started && finished(result.final_state)) {
+        result.end = result.final_state == ControllerState::kDone
+                         ? RealtimeResult::End::kDone
+                         : RealtimeResult::End::kControllerFault;
+        break;
+      }
     }
-    now = clock_.now();
-    if (wake_at && now >= *wake_at) {
-      wake_at.reset();
-      dispatch(TimerTick{now});
+  } catch (...) {
+    // A controller or device that throws mid-run (a broken invariant, the Session refusing a Z
+    // target outside the travel) must not leave a move running: every axis stops, the camera
+    // too, and the threads end before the error goes on to the caller.
+    for (auto& w : stages) w->emergency_stop();
+    if (capturing && devices_.camera) {
+      devices_.camera->command(CameraCommand{CameraCommand::Kind::kStop}, clock_.now());
     }
-    if (started && finished(result.final_state)) {
-      result.end = result.final_state == ControllerState::kDone
-                       ? RealtimeResult::End::kDone
-                       : RealtimeResult::End::kControllerFault;
-      break;
-    }
+    for (auto& w : stages) w->finish();
+    if (laser) laser->finish();
+    throw;
   }
 
   if (result.end != RealtimeResult::End::kDone &&

@@ -190,6 +190,38 @@ TEST(RealtimeHarness, ZTargetOutsideTheSafeRangeIsNeverSent) {
   EXPECT_NE(r.warnings[1].text.find("outside the safe range"), std::string::npos);
 }
 
+/// The scripted controller that promises a Z range and then breaks the promise: the Session
+/// refuses that output by throwing.
+class PromiseBreakingController final : public Controller {
+ public:
+  explicit PromiseBreakingController(std::vector<std::int64_t> z_targets)
+      : inner_(std::move(z_targets), 1000000) {}
+  Output handle(const Input& in) override { return inner_.handle(in); }
+  ControllerState state() const override { return inner_.state(); }
+  std::optional<std::pair<std::int64_t, std::int64_t>> z_command_range() const override {
+    return std::make_pair(kSafeMin, kSafeMax);
+  }
+
+ private:
+  ScriptedController inner_;
+};
+
+TEST(RealtimeHarness, AControllerThatThrowsStopsEveryAxisFirst) {
+  EmulatedBench bench;
+  // The start's long move (to kStart + 20000, at the slow speed still running), then on the
+  // first tick a target past the promised range.
+  PromiseBreakingController controller({kSafeMax + 1});
+  EXPECT_THROW(bench.run(controller, log_path("throws")), std::logic_error);
+  // The move under way was stopped, and no move past the range reached the stage.
+  EXPECT_TRUE(got_stop(bench.x_emu));
+  EXPECT_TRUE(got_stop(bench.z_emu));
+  for (const auto& req : requests(bench.z_emu)) {
+    if (req.name == "move") {
+      EXPECT_LE(*req.position, kSafeMax);
+    }
+  }
+}
+
 TEST(RealtimeHarness, UnpluggedLaserStopsEveryAxis) {
   EmulatedBench bench;
   ScriptedController controller({}, 1000000);

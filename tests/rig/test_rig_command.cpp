@@ -85,6 +85,11 @@ TEST(RigEmulate, ScanCompletesWritesTheRunFolderAndReplays) {
   // 400000-count scan move would be clamped, with a warning, at every scan).
   EXPECT_EQ(r.err.find("outside the safe range"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(dir / "run" / "harness.yaml").find("outside the safe range"), std::string::npos);
+  // The controller worked inside the rig's safe Z range (the thesis rig's 1000000 +- 45 mm x
+  // 1561 counts/mm, narrower than its own default travel of +- 50 mm), as config.yaml records.
+  const std::string config = slurp(dir / "run" / "config.yaml");
+  EXPECT_NE(config.find("z_low_counts: " + std::to_string(1000000 - 45 * 1561)), std::string::npos);
+  EXPECT_NE(config.find("z_high_counts: " + std::to_string(1000000 + 45 * 1561)), std::string::npos);
   // The run replays through a fresh controller with identical outputs.
   const Ran replay = run("replay run", dir);
   EXPECT_EQ(replay.code, 0) << replay.err;
