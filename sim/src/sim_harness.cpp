@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <deque>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "lf/sim/twin_world.h"
@@ -98,6 +100,16 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
     if (world.capturing() && z_driver_) {
       Output driven;
       z_driver_->step(to_seconds(now), driven);
+      // The oracles move Z past the controller: they are held to the controller's range as the
+      // Session holds the controller.
+      const auto range = session.controller().z_command_range();
+      if (const auto outside = z_move_outside(driven, range)) {
+        throw std::logic_error("the Z driver commanded Z move_absolute " +
+                               std::to_string(*outside) + " counts, outside the controller's Z " +
+                               "range " + std::to_string(range->first) + ".." +
+                               std::to_string(range->second) + " (t = " +
+                               std::to_string(to_seconds(now)) + " s)");
+      }
       for (const auto& c : driven.commands) {
         pending.push_back({now + duration_from_seconds(rig_.timing.command_latency_s), c});
       }

@@ -84,6 +84,45 @@ double speed_mm_s(const sim::StageParams& p, double setting) {
 }
 const double kScanMmS = speed_mm_s(sim::RigConfig::default_x_stage(), 150);  // normal speed
 
+/// A Z driver that, once the camera starts, sends Z to a target it is given.
+class FixedTargetDriver final : public sim::ZDriver {
+ public:
+  explicit FixedTargetDriver(std::int64_t target_counts) : target_(target_counts) {}
+  void start(double, const sim::StageModel&, const sim::StageModel&, double) override {}
+  void step(double, Output& out) override {
+    if (sent_) return;
+    sent_ = true;
+    out.commands.push_back(move_absolute(AxisId::kZ, target_));
+  }
+
+ private:
+  std::int64_t target_;
+  bool sent_ = false;
+};
+
+TEST(Oracle, AZDriverIsHeldToTheControllersZRange) {
+  const sim::Scene scene =
+      sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/tilted_wood.yaml");
+  ControllerConfig controller;
+  controller.policy = FocusPolicy::kNone;
+  controller.scan_length_mm = 5.0;
+  sim::RigConfig rig;
+  sim::SimParams params;
+  params.render_cube = false;
+  for (const std::int64_t target : {controller.z_high_counts, controller.z_high_counts + 1}) {
+    ScanController c(controller);
+    Session session(c, nullptr);
+    FixedTargetDriver driver(target);
+    sim::SimHarness harness(scene, rig, params);
+    harness.set_z_driver(&driver);
+    if (target <= controller.z_high_counts) {
+      EXPECT_NO_THROW(harness.run(session, nullptr)) << target;
+    } else {
+      EXPECT_THROW(harness.run(session, nullptr), std::logic_error) << target;
+    }
+  }
+}
+
 TEST(Oracle, FollowsARampWithinTheZSpeedLimitEverywhere) {
   // 10 mm rise per 21 mm of scan at ~2.1 mm/s: Z must move ~1.0 mm/s, well inside the 0.4..5.8
   // mm/s of settings 50..1000. The only errors are the lag while Z speeds up from rest, at most
