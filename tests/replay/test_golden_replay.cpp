@@ -12,7 +12,7 @@
 #include "lf/runtime/replay_harness.h"
 #include "lf/runtime/session.h"
 #include "lf/sim/scene.h"
-#include "lf/sim/sim_harness.h"
+#include "recorded_run.h"
 #include "replay_test_dir.h"
 #include "run_cli.h"
 
@@ -39,36 +39,25 @@ TEST(GoldenReplay, EveryGoldenLogReplaysIdentically) {
 
 // The invariant in process, for every policy: record a run, replay it, nothing differs.
 TEST(GoldenReplay, ASimulatedRunReplaysIdenticallyInProcess) {
-  struct Recorder final : EventSink {
-    std::vector<EventRecord> records;
-    void record(const Input& in, const Output& out) override {
-      records.push_back({records.size(), in, out});
-    }
-  };
   const sim::Scene scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
   for (FocusPolicy policy :
        {FocusPolicy::kNone, FocusPolicy::kThesis, FocusPolicy::kThesisCompat}) {
     ControllerConfig config;
     config.policy = policy;
     config.scan_length_mm = 30;  // over the first step
-    sim::SimParams params;
-    params.render_cube = false;
-    Recorder recorder;
-    ScanController controller(config);
-    Session session(controller, &recorder);
-    sim::SimHarness(scene, sim::RigConfig{}, params).run(session, nullptr);
-    const ReplayResult r = replay_events(config, recorder.records);
-    EXPECT_EQ(r.dispatched, recorder.records.size());
-    EXPECT_EQ(r.identical, recorder.records.size()) << to_string(policy);
+    const std::vector<EventRecord> records = test::record_sim_run(scene, config);
+    const ReplayResult r = replay_events(config, records);
+    EXPECT_EQ(r.dispatched, records.size());
+    EXPECT_EQ(r.identical, records.size()) << to_string(policy);
     EXPECT_FALSE(r.first_divergence) << to_string(policy);
     // A different config diverges, and the divergence says where.
     config.refocus_period_mm = 2;
-    const ReplayResult changed = replay_events(config, recorder.records);
+    const ReplayResult changed = replay_events(config, records);
     if (policy != FocusPolicy::kNone) {
       ASSERT_TRUE(changed.first_divergence) << to_string(policy);
-      EXPECT_LT(changed.identical, recorder.records.size());
+      EXPECT_LT(changed.identical, records.size());
       EXPECT_EQ(changed.first_divergence->expected,
-                recorder.records[changed.first_divergence->index].output);
+                records[changed.first_divergence->index].output);
     }
   }
 }

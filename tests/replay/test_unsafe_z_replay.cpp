@@ -19,7 +19,7 @@
 #include "lf/runtime/replay_harness.h"
 #include "lf/runtime/session.h"
 #include "lf/sim/scene.h"
-#include "lf/sim/sim_harness.h"
+#include "recorded_run.h"
 #include "replay_test_dir.h"
 #include "run_cli.h"
 
@@ -28,23 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Recorder final : EventSink {
-  std::vector<EventRecord> records;
-  void record(const Input& in, const Output& out) override {
-    records.push_back({records.size(), in, out});
-  }
-};
-
 /// A short thesis run over the lego scene's first step, recorded.
 std::vector<EventRecord> recorded_run(const ControllerConfig& config) {
-  const sim::Scene scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
-  sim::SimParams params;
-  params.render_cube = false;
-  Recorder recorder;
-  ScanController controller(config);
-  Session session(controller, &recorder);
-  sim::SimHarness(scene, sim::RigConfig{}, params).run(session, nullptr);
-  return recorder.records;
+  return test::record_sim_run(sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml"),
+                              config);
 }
 
 /// The valid laser inputs recorded in the scan between from_s and to_s after its start.
