@@ -58,3 +58,15 @@ set_tests_properties(plots_from_fresh_runs PROPERTIES SKIP_RETURN_CODE 77 LABELS
 # Regression runs against the checked-in baseline (ctest -L regression).
 add_test(NAME regression COMMAND $<TARGET_FILE:linefocus> regress)
 set_tests_properties(regression PROPERTIES LABELS regression)
+
+# controller/core and controller/io stay pure (no clock, thread, RNG, file or OpenCV), and the
+# check that says so fails on a planted #include <chrono>.
+add_test(NAME unit.ControllerPurity
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/purity/check_controller_purity.cmake)
+add_test(NAME unit.ControllerPurityCheckFailsOnAPlantedClock
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/test-work/purity-plant
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/purity/plant_check.cmake)
+set_tests_properties(unit.ControllerPurity unit.ControllerPurityCheckFailsOnAPlantedClock
+  PROPERTIES LABELS unit)
