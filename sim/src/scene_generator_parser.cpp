@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scene_yaml.h"
+#include "terrain_yaml.h"
 
 namespace lf::sim::scene_yaml {
 namespace {
@@ -137,8 +138,10 @@ HeightGenerator parse_generator(const Context& ctx, const YAML::Node& n, const S
     return ProfileGenerator{
         parse_profile_points(ctx, r.require("profile_mm"), r.path("profile_mm"))};
   }
+  if (name == "terrain") return parse_terrain(ctx, n, s);
   fail(ctx, gn.Mark(), "height.generator",
-       "unknown generator '" + name + "' (known: flat, plane, block, lego, arm, stone, profile)");
+       "unknown generator '" + name +
+           "' (known: flat, plane, block, lego, arm, stone, profile, terrain)");
 }
 
 }  // namespace lf::sim::scene_yaml

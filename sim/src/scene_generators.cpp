@@ -195,6 +195,7 @@ struct GeneratorEval {
   double operator()(const ArmGenerator& g) const { return arm_height_mm(g, x_mm, y_mm); }
   double operator()(const StoneGenerator& g) const { return stone_height_mm(g, x_mm, y_mm); }
   double operator()(const ProfileGenerator& g) const { return profile_height_mm(g, x_mm, y_mm); }
+  double operator()(const TerrainGenerator& g) const { return terrain_height_mm(g, x_mm, y_mm); }
 };
 }  // namespace
 

@@ -9,6 +9,8 @@
 #include <variant>
 #include <vector>
 
+#include "lf/sim/terrain_generator.h"
+
 namespace lf::sim {
 
 /// Smooth deterministic value noise in [-1, 1]: a hashed random value on a square lattice of
@@ -108,8 +110,11 @@ struct ProfileGenerator {
   std::vector<std::pair<double, double>> points_x_mm_height_mm;  ///< >= 2, x increasing
 };
 
-using HeightGenerator = std::variant<FlatGenerator, PlaneGenerator, BlockGenerator, LegoGenerator,
-                                     ArmGenerator, StoneGenerator, ProfileGenerator>;
+/// `terrain`: seeded relief of an object on the table (fractal, scarps, plateaus, tile, dome),
+/// for evaluation sets no one on the project shaped; formulas in lf/sim/terrain_generator.h.
+using HeightGenerator =
+    std::variant<FlatGenerator, PlaneGenerator, BlockGenerator, LegoGenerator, ArmGenerator,
+                 StoneGenerator, ProfileGenerator, TerrainGenerator>;
 
 double flat_height_mm(const FlatGenerator& g, double x_mm, double y_mm);
 double plane_height_mm(const PlaneGenerator& g, double x_mm, double y_mm);
