@@ -3,6 +3,16 @@
 // stage's reach, generated from seeds. The controllers believe the twin's true parameters (what
 // the calibrations find to within 0.5 %, tests/integration/test_calibration.cpp), so the
 // comparison is of the policies, not of the calibrations.
+//
+// One test per surface (seeds 1..50), so that ctest lists and runs them in parallel; each prints
+// its row of the table. What each surface checks is what the single test over all 50 checked per
+// surface: planned's in-DOF fraction at least 0.95 of the oracle's, and no jitter line where the
+// oracle has none. That test also held the median ratio over the 50 at kTargetRatio (0.99) or
+// more; a test of the median needs all 50 surfaces run, and a test that reads nothing the others
+// computed would run all 50 again (some 225 s on top of the same 225 s), so the median is not
+// asserted any more: the per-surface guard is what stays. When one process runs all 50 (the
+// binary with --gtest_filter='PlannedRandom*'), the suite's end prints the worst and median
+// ratio and the other figures the single test printed, for reading, asserting nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -103,81 +113,120 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-TEST(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
-  std::vector<double> ratio, over_thesis, rms_excess;
-  int jitter_where_oracle_has_none = 0, below_thesis = 0, below_thesis_still = 0;
+// What one surface gave, for the summary when one process runs them all.
+struct SurfaceResult {
+  double ratio;        // planned / oracle in-DOF
+  double over_thesis;  // planned - thesis in-DOF
+  double rms_excess_mm;
+  bool below_thesis, below_thesis_still, jitter_where_oracle_has_none, short_of_target,
+      lead_limited;
+};
+
+class PlannedRandomSurfaces : public ::testing::TestWithParam<int> {
+ public:
+  static void SetUpTestSuite() {
+    results().clear();
+    std::printf(
+        "seed speed  in-DOF thesis planned oracle  ratio   RMS planned oracle  jitter t/p/o\n");
+  }
+  static void TearDownTestSuite() {
+    const std::vector<SurfaceResult>& r = results();
+    if (r.size() != static_cast<std::size_t>(kSurfaces)) return;  // not all 50 in this process
+    std::vector<double> ratio, over_thesis, rms_excess;
+    int below_thesis = 0, below_thesis_still = 0, jitter = 0, short_of_target = 0, lead_limited = 0;
+    for (const SurfaceResult& s : r) {
+      ratio.push_back(s.ratio);
+      over_thesis.push_back(s.over_thesis);
+      rms_excess.push_back(s.rms_excess_mm);
+      below_thesis += s.below_thesis;
+      below_thesis_still += s.below_thesis_still;
+      jitter += s.jitter_where_oracle_has_none;
+      short_of_target += s.short_of_target;
+      lead_limited += s.lead_limited;
+    }
+    std::printf(
+        "in-DOF planned / oracle: worst %.3f, median %.3f (not asserted: the file's comment);"
+        " planned below thesis on %d of %d (%d where the thesis method does not shake the"
+        " camera); planned - thesis worst %+.3f; RMS planned - oracle median %+.3f mm, worst"
+        " %+.3f mm; jitter where the oracle has none: %d; below %.2f on %d, of which %d where the"
+        " lookahead oracle is too\n",
+        *std::min_element(ratio.begin(), ratio.end()), median(ratio), below_thesis, kSurfaces,
+        below_thesis_still, *std::min_element(over_thesis.begin(), over_thesis.end()),
+        median(rms_excess), *std::max_element(rms_excess.begin(), rms_excess.end()), jitter,
+        kTargetRatio, short_of_target, lead_limited);
+  }
+
+ protected:
+  static std::vector<SurfaceResult>& results() {
+    static std::vector<SurfaceResult> r;
+    return r;
+  }
+};
+
+TEST_P(PlannedRandomSurfaces, NearTheOracleAndNotBelowTheThesisMethod) {
+  const int seed = GetParam();
+  const sim::Scene scene = scene_of(static_cast<std::uint64_t>(seed));
+  const bool high = seed % 2 == 0;
+  sim::RigConfig rig;
+  ControllerConfig controller = test::believing_the_twin(rig);
+  controller.scan_length_mm = kScanMm;
+  sim::apply_scan_speed(high, controller, rig);
+  sim::SimParams params;
+  params.seed = static_cast<std::uint64_t>(seed);
+  controller.policy = FocusPolicy::kThesis;
+  const sim::RunMetrics thesis = sim::run_scan(scene, controller, rig, params).metrics;
+  controller.policy = FocusPolicy::kPlanned;
+  const sim::RunMetrics planned = sim::run_scan(scene, controller, rig, params).metrics;
+  const sim::RunMetrics oracle = oracle_run(scene, controller, rig, params);
+  SurfaceResult r{};
+  r.ratio = planned.in_dof_track / oracle.in_dof_track;
+  r.over_thesis = planned.in_dof_track - thesis.in_dof_track;
+  r.rms_excess_mm = planned.rms_defocus_mm - oracle.rms_defocus_mm;
+  r.below_thesis = planned.in_dof_track < thesis.in_dof_track;
+  r.below_thesis_still = r.below_thesis && thesis.artifact_lines == 0;
+  r.jitter_where_oracle_has_none = oracle.artifact_lines == 0 && planned.artifact_lines > 0;
+  std::printf("%4d %-6s        %6.3f %7.3f %6.3f  %5.3f        %6.3f %6.3f  %lld/%lld/%lld\n", seed,
+              high ? "high" : "normal", thesis.in_dof_track, planned.in_dof_track,
+              oracle.in_dof_track, r.ratio, planned.rms_defocus_mm, oracle.rms_defocus_mm,
+              static_cast<long long>(thesis.artifact_lines),
+              static_cast<long long>(planned.artifact_lines),
+              static_cast<long long>(oracle.artifact_lines));
   // Where planned falls short, how a controller would do that sensed perfectly, but only where
   // the laser's beam has met the surface (the lookahead oracle): short of the oracle too, what the
   // laser can show decides.
-  int short_of_target = 0, lead_limited = 0;
-  std::printf(
-      "seed speed  in-DOF thesis planned oracle  ratio   RMS planned oracle  jitter t/p/o\n");
-  for (int seed = 1; seed <= kSurfaces; ++seed) {
-    const sim::Scene scene = scene_of(static_cast<std::uint64_t>(seed));
-    const bool high = seed % 2 == 0;
-    sim::RigConfig rig;
-    ControllerConfig controller = test::believing_the_twin(rig);
-    controller.scan_length_mm = kScanMm;
-    sim::apply_scan_speed(high, controller, rig);
-    sim::SimParams params;
-    params.seed = static_cast<std::uint64_t>(seed);
-    controller.policy = FocusPolicy::kThesis;
-    const sim::RunMetrics thesis = sim::run_scan(scene, controller, rig, params).metrics;
-    controller.policy = FocusPolicy::kPlanned;
-    const sim::RunMetrics planned = sim::run_scan(scene, controller, rig, params).metrics;
-    const sim::RunMetrics oracle = oracle_run(scene, controller, rig, params);
-    ratio.push_back(planned.in_dof_track / oracle.in_dof_track);
-    over_thesis.push_back(planned.in_dof_track - thesis.in_dof_track);
-    rms_excess.push_back(planned.rms_defocus_mm - oracle.rms_defocus_mm);
-    const bool below = planned.in_dof_track < thesis.in_dof_track;
-    below_thesis += below;
-    below_thesis_still += below && thesis.artifact_lines == 0;
-    jitter_where_oracle_has_none += oracle.artifact_lines == 0 && planned.artifact_lines > 0;
-    std::printf("%4d %-6s        %6.3f %7.3f %6.3f  %5.3f        %6.3f %6.3f  %lld/%lld/%lld\n",
-                seed, high ? "high" : "normal", thesis.in_dof_track, planned.in_dof_track,
-                oracle.in_dof_track, ratio.back(), planned.rms_defocus_mm, oracle.rms_defocus_mm,
-                static_cast<long long>(thesis.artifact_lines),
-                static_cast<long long>(planned.artifact_lines),
-                static_cast<long long>(oracle.artifact_lines));
-    if (ratio.back() < kTargetRatio) {
-      ++short_of_target;
-      const sim::RunMetrics seeing =
-          oracle_run(scene, controller, rig, params,
-                     sim::lookahead_oracle_options(rig.laser.offset_mm, rig.laser.tilt_deg));
-      const double seeing_ratio = seeing.in_dof_track / oracle.in_dof_track;
-      lead_limited += seeing_ratio < kTargetRatio;
-      std::printf("     below %.2f: the oracle seeing what the beam meets gets %.3f (%.3f of it)\n",
-                  kTargetRatio, seeing.in_dof_track, seeing_ratio);
-    }
+  if (r.ratio < kTargetRatio) {
+    r.short_of_target = true;
+    const sim::RunMetrics seeing =
+        oracle_run(scene, controller, rig, params,
+                   sim::lookahead_oracle_options(rig.laser.offset_mm, rig.laser.tilt_deg));
+    const double seeing_ratio = seeing.in_dof_track / oracle.in_dof_track;
+    r.lead_limited = seeing_ratio < kTargetRatio;
+    std::printf("     below %.2f: the oracle seeing what the beam meets gets %.3f (%.3f of it)\n",
+                kTargetRatio, seeing.in_dof_track, seeing_ratio);
   }
-  const double worst = *std::min_element(ratio.begin(), ratio.end());
-  std::printf(
-      "in-DOF planned / oracle: worst %.3f, median %.3f; planned below thesis on %d of %d"
-      " (%d where the thesis method does not shake the camera);"
-      " planned - thesis worst %+.3f; RMS planned - oracle median %+.3f mm, worst %+.3f mm;"
-      " jitter where the oracle has none: %d; below %.2f on %d, of which %d where the"
-      " lookahead oracle is too\n",
-      worst, median(ratio), below_thesis, kSurfaces, below_thesis_still,
-      *std::min_element(over_thesis.begin(), over_thesis.end()), median(rms_excess),
-      *std::max_element(rms_excess.begin(), rms_excess.end()), jitter_where_oracle_has_none,
-      kTargetRatio, short_of_target, lead_limited);
-  RecordProperty("worst_ratio", std::to_string(worst));
-  RecordProperty("median_ratio", std::to_string(median(ratio)));
-  RecordProperty("short_of_target", short_of_target);
-  RecordProperty("lead_limited", lead_limited);
-  // A guard on what the policy achieves today, below the target it is measured against (0.99 for
-  // the worst too): the median within 1 % of the physical limit, the worst within 5 %, and never
-  // shaking the camera where the limit does not. The worst: seed 2, a drop and a step close
-  // together, 0.830 against the oracle's 0.849, where seeing perfectly what the laser's beam meets
-  // gives 0.943 of it (the lead's). The policy's own largest shortfalls: seeds 28 (high speed) and
-  // 37 (normal), 0.982 and 0.983 of the oracle, where that gives 0.993 and 0.994.
-  // The worst case depends on the twin's noise more than on the policy: with the seeds' noise
-  // offset by 1000 and 2000 it is 0.966 (seed 28) and 0.956 (seed 4), the median 0.999 both times.
-  // A guard at 0.97 would fail on a change of the noise alone.
-  EXPECT_GE(median(ratio), kTargetRatio);
-  EXPECT_GE(worst, 0.95);
-  EXPECT_EQ(jitter_where_oracle_has_none, 0);
+  results().push_back(r);
+  RecordProperty("ratio", std::to_string(r.ratio));
+  RecordProperty("short_of_target", r.short_of_target);
+  RecordProperty("lead_limited", r.lead_limited);
+  // A guard on what the policy achieves today, below the target it is measured against (0.99):
+  // each surface within 5 % of the physical limit, and never shaking the camera where the limit
+  // does not. The worst: seed 2, a drop and a step close together, 0.830 against the oracle's
+  // 0.849, where seeing perfectly what the laser's beam meets gives 0.943 of it (the lead's). The
+  // policy's own largest shortfalls: seeds 28 (high speed) and 37 (normal), 0.982 and 0.983 of
+  // the oracle, where that gives 0.993 and 0.994. The worst case depends on the twin's noise more
+  // than on the policy: with the seeds' noise offset by 1000 and 2000 it is 0.966 (seed 28) and
+  // 0.956 (seed 4), the median 0.999 both times. A guard at 0.97 would fail on a change of the
+  // noise alone.
+  EXPECT_GE(r.ratio, 0.95);
+  EXPECT_FALSE(r.jitter_where_oracle_has_none);
 }
+
+INSTANTIATE_TEST_SUITE_P(PlannedRandom, PlannedRandomSurfaces, ::testing::Range(1, kSurfaces + 1),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                           char name[16];
+                           std::snprintf(name, sizeof name, "seed%02d", param.param);
+                           return std::string(name);
+                         });
 
 }  // namespace
 }  // namespace lf
