@@ -35,6 +35,23 @@ bool better(const Cost& a, const Cost& b, double miss_cost_mm2) {
 constexpr Cost kUnreachable{std::numeric_limits<std::int64_t>::max() / 4, 0.0};
 bool reachable(const Cost& c) { return c.misses < kUnreachable.misses; }
 
+// Where the sum of squares of a with a.misses would about stop being better than b. Only when the
+// sum reaches it is better() asked again: adding lines only makes a cost worse, so a sum is cut
+// short once it is no longer better, and a threshold that is off by rounding only moves that cut
+// by a line or so (better() itself decides).
+double recheck_sq_mm2(const Cost& a, const Cost& b, double miss_cost_mm2) {
+  if (a.misses == b.misses) return b.sq_mm2;
+  if (!(a.misses < kMaxMisses && b.misses < kMaxMisses)) {
+    return a.misses < b.misses ? std::numeric_limits<double>::infinity()
+                               : -std::numeric_limits<double>::infinity();
+  }
+  if (miss_cost_mm2 > 0.0) {
+    return b.sq_mm2 - static_cast<double>(a.misses - b.misses) * miss_cost_mm2;
+  }
+  return a.misses < b.misses ? std::numeric_limits<double>::infinity()
+                             : -std::numeric_limits<double>::infinity();
+}
+
 // Arrival offsets from the surface, in units of the DOF.
 constexpr std::array<double, 9> kOffsetsDof{0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 0.95, -0.95};
 // Surface heights within this time of a knot bound the rest heights searched there.
@@ -80,13 +97,31 @@ class Planner {
   /// Index into stage_.speed_mm_s of the slowest setting that covers distance_mm in time_s using
   /// settings up to max_index; -1 if none does.
   int slowest_in_time(double distance_mm, double time_s, int max_index) const;
-  /// The same from the table: a move of `steps` z steps in `knots` knot periods.
-  int slowest(int steps, int knots) const {
-    return slowest_[static_cast<std::size_t>(steps) * static_cast<std::size_t>(max_knots_ + 1) +
-                    static_cast<std::size_t>(knots)];
+  std::size_t move_index(int steps, int knots) const {
+    return static_cast<std::size_t>(steps) * static_cast<std::size_t>(max_knots_ + 1) +
+           static_cast<std::size_t>(knots);
   }
+  /// The same from the table: a move of `steps` z steps in `knots` knot periods.
+  int slowest(int steps, int knots) const { return slowest_[move_index(steps, knots)]; }
+  /// The move the search tries for `steps` z steps in `knots` knot periods, where slowest >= 0.
+  const MoveProfile& move_of(int steps, int knots) const {
+    return moves_[move_index(steps, knots)];
+  }
+  /// The move towards the last surface cut off by the end: `steps` z steps at the fastest setting
+  /// allowed for its length (-1: none).
+  int end_index(int steps) const {
+    return steps * p_.z_step_mm > p_.vibration_free_move_mm ? vibration_index_ : full_index_;
+  }
+  MoveProfile end_move(int steps) const;
+  /// Adds to c the lines [from, until) along move, started at the knot being solved from z_mm
+  /// (sign: its direction), and tells whether the sum is better than best. The sum is cut short
+  /// once it is not, as lines only add to it.
+  bool scores_better(Cost& c, const Cost& best, std::size_t from, std::size_t until, double z_mm,
+                     double sign, const MoveProfile& move) const;
   void setup();
   void tabulate_settings();
+  /// The distinct rest heights at knot k that a move may end on, once k is solved.
+  void collect_targets(int k);
   void solve_knot(int k);
 
   std::span<const PlanLine> lines_;
@@ -102,7 +137,29 @@ class Planner {
   int vibration_index_ = 0;   ///< fastest setting allowed for long moves
   int max_knots_ = 0;         ///< longest move, in knot periods
   std::vector<int> slowest_;  ///< [steps][knots]: slowest_in_time for every move the search tries
-  std::vector<int> arrived_scratch_;
+  /// [steps][knots]: the move at the slowest setting, built once per plan instead of once per
+  /// candidate (the search tries each of them from many rest heights and knots).
+  std::vector<MoveProfile> moves_;
+  std::vector<MoveProfile> end_moves_;  ///< [steps]: end_move, tabulated as far as max steps
+  /// The rest heights towards the last surface (one per offset), and whether the travel has them.
+  std::array<int, kOffsetsDof.size()> end_j_{};
+  std::array<bool, kOffsetsDof.size()> end_j_allowed_{};
+  /// Per knot, the targets a move ending there tries: the offsets' heights in the window and
+  /// reachable, each once, in the offsets' order, with their values. They depend on the knot only,
+  /// not on where a move starts.
+  struct Target {
+    int j = 0;
+    Cost value;
+  };
+  std::vector<std::array<Target, kOffsetsDof.size()>> targets_;
+  std::vector<std::uint8_t> n_targets_;
+  /// The knot being solved: each line's time after it (from its first line on).
+  std::vector<double> since_knot_s_;
+  /// Targets already reached by a shorter move from the rest height being solved: marked with
+  /// that height's stamp, indexed from the lowest rest height of all windows.
+  std::vector<std::uint32_t> arrived_stamp_;
+  std::uint32_t stamp_ = 0;
+  int lowest_j_ = 0;
 };
 
 int Planner::slowest_in_time(double distance_mm, double time_s, int max_index) const {
@@ -178,23 +235,104 @@ void Planner::tabulate_settings() {
   const int span =
       *std::max_element(hi_.begin(), hi_.end()) - *std::min_element(lo_.begin(), lo_.end());
   max_steps = std::max(max_steps, span);
-  slowest_.assign(
-      static_cast<std::size_t>(max_steps + 1) * static_cast<std::size_t>(max_knots_ + 1), -1);
+  const std::size_t table_size =
+      static_cast<std::size_t>(max_steps + 1) * static_cast<std::size_t>(max_knots_ + 1);
+  slowest_.assign(table_size, -1);
+  const MoveProfile none(0.0, 1.0, stage_.accel_mm_s2, stage_.decel_mm_s2);
+  moves_.assign(table_size, none);
+  end_moves_.assign(static_cast<std::size_t>(max_steps + 1), none);
   for (int d = 1; d <= max_steps; ++d) {
     const double distance = d * p_.z_step_mm;
     const int fastest = distance > p_.vibration_free_move_mm ? vibration_index_ : full_index_;
     for (int m = 1; m <= max_knots_; ++m) {
       const int idx = slowest_in_time(distance, m * p_.knot_period_s - p_.settle_margin_s, fastest);
-      slowest_[static_cast<std::size_t>(d) * static_cast<std::size_t>(max_knots_ + 1) +
-               static_cast<std::size_t>(m)] = idx;
+      slowest_[move_index(d, m)] = idx;
+      if (idx >= 0) {
+        moves_[move_index(d, m)] =
+            MoveProfile(distance, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
+                        stage_.accel_mm_s2, stage_.decel_mm_s2);
+      }
     }
+    if (end_index(d) >= 0) end_moves_[static_cast<std::size_t>(d)] = end_move(d);
   }
+  lowest_j_ = *std::min_element(lo_.begin(), lo_.end());
+  arrived_stamp_.assign(
+      static_cast<std::size_t>(*std::max_element(hi_.begin(), hi_.end()) - lowest_j_ + 1), 0);
+  stamp_ = 0;
+  // Where the last surface lies is known before the search: its targets are the same from every
+  // rest height and knot.
+  for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
+    const double target_mm =
+        surface_at_knot_mm_[static_cast<std::size_t>(knots_)] + kOffsetsDof[o] * p_.dof_mm;
+    end_j_[o] = static_cast<int>(std::lround((target_mm - stage_.z0_mm) / p_.z_step_mm));
+    end_j_allowed_[o] = z_of(end_j_[o]) >= stage_.z_min_mm && z_of(end_j_[o]) <= stage_.z_max_mm;
+  }
+  targets_.assign(static_cast<std::size_t>(knots_) + 1, {});
+  n_targets_.assign(static_cast<std::size_t>(knots_) + 1, 0);
+}
+
+MoveProfile Planner::end_move(int steps) const {
+  return MoveProfile(steps * p_.z_step_mm,
+                     stage_.speed_mm_s[static_cast<std::size_t>(end_index(steps))],
+                     stage_.accel_mm_s2, stage_.decel_mm_s2);
+}
+
+bool Planner::scores_better(Cost& c, const Cost& best, std::size_t from, std::size_t until,
+                            double z_mm, double sign, const MoveProfile& move) const {
+  const double miss_cost_mm2 = p_.miss_cost_mm2;
+  const double dof_mm = p_.dof_mm;
+  // With a price per miss, each miss lowers the threshold by that price.
+  const bool priced = miss_cost_mm2 > 0.0 && c.misses < kMaxMisses && best.misses < kMaxMisses;
+  double recheck_sq = recheck_sq_mm2(c, best, miss_cost_mm2);
+  if (c.sq_mm2 >= recheck_sq && !better(c, best, miss_cost_mm2)) return false;
+  // The running sum in locals: written through c, it would be stored and loaded again per line
+  // (it may alias the lines' doubles).
+  double sq_mm2 = c.sq_mm2;
+  std::int64_t misses = c.misses;
+  const std::span<const double> since_s(since_knot_s_.data(), until - from);
+  const PlanLine* line = lines_.data() + from;
+  const bool whole = move.for_each_position(since_s, [&](std::size_t n, double position_mm) {
+    // As line_cost, summed in the same order.
+    const double d = std::abs(z_mm + sign * position_mm - line[n].surface_mm);
+    sq_mm2 += d * d;
+    if (!(d <= dof_mm)) {
+      ++misses;
+      recheck_sq = priced ? recheck_sq - miss_cost_mm2
+                          : recheck_sq_mm2({misses, sq_mm2}, best, miss_cost_mm2);
+    }
+    return !(sq_mm2 >= recheck_sq && !better({misses, sq_mm2}, best, miss_cost_mm2));
+  });
+  c = {misses, sq_mm2};
+  return whole && better(c, best, miss_cost_mm2);
+}
+
+void Planner::collect_targets(int k) {
+  const auto ku = static_cast<std::size_t>(k);
+  auto& targets = targets_[ku];
+  std::size_t n = 0;
+  for (const double offset : kOffsetsDof) {
+    const double target = surface_at_knot_mm_[ku] + offset * p_.dof_mm;
+    const int jb = static_cast<int>(std::lround((target - stage_.z0_mm) / p_.z_step_mm));
+    if (!in_window(k, jb) || !reachable(value(k, jb))) continue;
+    // Two offsets on one height: the search tries it once.
+    if (std::any_of(targets.begin(), targets.begin() + static_cast<std::ptrdiff_t>(n),
+                    [jb](const Target& t) { return t.j == jb; })) {
+      continue;
+    }
+    targets[n++] = {jb, value(k, jb)};
+  }
+  n_targets_[ku] = static_cast<std::uint8_t>(n);
 }
 
 void Planner::solve_knot(int k) {
   const auto ku = static_cast<std::size_t>(k);
   const std::size_t from = begin_[ku];
   const int max_knots = std::min(knots_ - k, max_knots_);
+  const double start_s = knot_s(k);
+  since_knot_s_.resize(lines_.size() - from);
+  for (std::size_t i = from; i < lines_.size(); ++i) {
+    since_knot_s_[i - from] = lines_[i].t_s - start_s;
+  }
   for (int j = lo_[ku]; j <= hi_[ku]; ++j) {
     const double z = z_of(j);
     Cost best = kUnreachable;
@@ -211,61 +349,48 @@ void Planner::solve_knot(int k) {
     }
     // Or heading for the last surface at the fastest setting allowed and being cut off by the
     // end: the stretch that no move can reach in time is then at least nearer to focus.
-    for (const double offset : kOffsetsDof) {
-      const double target_mm =
-          surface_at_knot_mm_[static_cast<std::size_t>(knots_)] + offset * p_.dof_mm;
-      const int jb = static_cast<int>(std::lround((target_mm - stage_.z0_mm) / p_.z_step_mm));
-      if (jb == j || z_of(jb) < stage_.z_min_mm || z_of(jb) > stage_.z_max_mm) continue;
-      const double distance = std::abs(jb - j) * p_.z_step_mm;
-      const int idx = distance > p_.vibration_free_move_mm ? vibration_index_ : full_index_;
+    for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
+      const int jb = end_j_[o];
+      if (jb == j || !end_j_allowed_[o]) continue;
+      const int steps = std::abs(jb - j);
+      const int idx = end_index(steps);
       if (idx < 0) continue;
-      const MoveProfile move(distance, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
-                             stage_.accel_mm_s2, stage_.decel_mm_s2);
-      if (knot_s(k) + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
+      const MoveProfile move = static_cast<std::size_t>(steps) < end_moves_.size()
+                                   ? end_moves_[static_cast<std::size_t>(steps)]
+                                   : end_move(steps);
+      if (start_s + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
       const double sign = jb > j ? 1.0 : -1.0;
       Cost c;
       c.sq_mm2 = p_.move_cost_mm2;
-      for (std::size_t i = from; i < lines_.size() && better(c, best, p_.miss_cost_mm2); ++i) {
-        c += line_cost(i, z + sign * move.position_mm(lines_[i].t_s - knot_s(k)));
-      }
-      if (better(c, best, p_.miss_cost_mm2)) {
+      if (scores_better(c, best, from, lines_.size(), z, sign, move)) {
         best = c;
         pick = {-1, jb, stage_.setting_min + idx};
       }
     }
     // Targets already reached by some shorter move: a duration outside the tried set is only
     // worth trying as the earliest arrival at a target.
-    std::vector<int>& arrived = arrived_scratch_;
-    arrived.clear();
+    ++stamp_;
     for (int m = 1; m <= max_knots; ++m) {
       const int kk = k + m;
       const auto kku = static_cast<std::size_t>(kk);
-      std::array<int, kOffsetsDof.size()> tried{};
-      std::size_t n_tried = 0;
-      for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
-        const double target = surface_at_knot_mm_[kku] + kOffsetsDof[o] * p_.dof_mm;
-        const int jb = static_cast<int>(std::lround((target - stage_.z0_mm) / p_.z_step_mm));
-        if (jb == j || !in_window(kk, jb) || !reachable(value(kk, jb))) continue;
-        if (std::find(tried.begin(), tried.begin() + n_tried, jb) != tried.begin() + n_tried) {
-          continue;
-        }
-        const int idx = slowest(std::abs(jb - j), m);
+      const bool always_tried = tried_duration(m);
+      const std::size_t until = begin_[kku];
+      for (std::size_t o = 0; o < n_targets_[kku]; ++o) {
+        const Target& target = targets_[kku][o];
+        const int jb = target.j;
+        if (jb == j) continue;
+        std::uint32_t& arrived = arrived_stamp_[static_cast<std::size_t>(jb - lowest_j_)];
+        // Seen is skipped here whether or not the move fits, and a skipped target is not marked.
+        if (!always_tried && arrived == stamp_) continue;
+        const int steps = std::abs(jb - j);
+        const int idx = slowest(steps, m);
         if (idx < 0) continue;
-        const double distance = std::abs(jb - j) * p_.z_step_mm;
-        const bool seen = std::find(arrived.begin(), arrived.end(), jb) != arrived.end();
-        if (!tried_duration(m) && seen) continue;
-        if (!seen) arrived.push_back(jb);
-        tried[n_tried++] = jb;
-        const MoveProfile move(distance, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
-                               stage_.accel_mm_s2, stage_.decel_mm_s2);
+        arrived = stamp_;
+        const MoveProfile& move = move_of(steps, m);
         const double sign = jb > j ? 1.0 : -1.0;
-        const double start_s = knot_s(k);
-        Cost c = value(kk, jb);
+        Cost c = target.value;
         c.sq_mm2 += p_.move_cost_mm2;
-        for (std::size_t i = from; i < begin_[kku] && better(c, best, p_.miss_cost_mm2); ++i) {
-          c += line_cost(i, z + sign * move.position_mm(lines_[i].t_s - start_s));
-        }
-        if (better(c, best, p_.miss_cost_mm2)) {
+        if (scores_better(c, best, from, until, z, sign, move)) {
           best = c;
           pick = {kk, jb, stage_.setting_min + idx};
         }
@@ -274,6 +399,7 @@ void Planner::solve_knot(int k) {
     value(k, j) = best;
     choice(k, j) = pick;
   }
+  collect_targets(k);
 }
 
 ZPlan Planner::run() {
