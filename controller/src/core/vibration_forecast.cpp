@@ -33,16 +33,30 @@ void kinematics(const std::vector<TimedMove>& moves, double t_s, double& accel, 
 
 VibrationForecast::Response VibrationForecast::response(const std::vector<TimedMove>& moves,
                                                         double from_s, double until_s) const {
+  // The stage's motion is the same at every phase of the ripple: found once per step.
+  struct Drive {
+    double accel_mm_s2, speed_mm_s;
+    bool ripple;
+  };
+  std::vector<Drive> drive;
+  drive.reserve(static_cast<std::size_t>(std::max(0.0, (until_s - from_s) / kDtS)) + 1);
+  bool any_ripple = false;
+  for (double t = from_s; t + kDtS <= until_s; t += kDtS) {
+    double accel = 0.0, speed = 0.0;
+    bool full = false;
+    kinematics(moves, t, accel, speed, full);
+    drive.push_back({accel, speed, full && speed != 0.0});
+    any_ripple = any_ripple || drive.back().ripple;
+  }
+  // The phase only shifts the ripple's clock: without ripple every phase swings alike.
+  const int phases = any_ripple ? kPhases : 1;
   Response r;
   const double period_s = 1.0 / params_.frequency_hz;
-  for (int phase = 0; phase < kPhases; ++phase) {
+  for (int phase = 0; phase < phases; ++phase) {
     VibrationModel m(params_);
     m.shift_ripple_clock(phase * period_s / kPhases);
-    for (double t = from_s; t + kDtS <= until_s; t += kDtS) {
-      double accel = 0.0, speed = 0.0;
-      bool full = false;
-      kinematics(moves, t, accel, speed, full);
-      m.advance(kDtS, accel, speed, full && speed != 0.0);
+    for (const Drive& d : drive) {
+      m.advance(kDtS, d.accel_mm_s2, d.speed_mm_s, d.ripple);
       r.peak_mm = std::max(r.peak_mm, std::abs(m.offset_mm()));
     }
     r.amplitude_at_end_mm = std::max(r.amplitude_at_end_mm, m.amplitude_mm());
