@@ -78,8 +78,10 @@ TargetDifference compare_targets(const std::vector<Output>& recorded,
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
     if (!a[i] || !b[i]) continue;
     ++d.compared;
-    const double diff_mm =
-        std::abs(static_cast<double>(*a[i] - *b[i])) / (counts_per_mm > 0 ? counts_per_mm : 1.0);
+    // In double: a recorded target may be anything a log holds (INT64_MIN from a controller that
+    // overflowed), and the difference of two int64 can overflow.
+    const double diff_mm = std::abs(static_cast<double>(*a[i]) - static_cast<double>(*b[i])) /
+                           (counts_per_mm > 0 ? counts_per_mm : 1.0);
     if (diff_mm > 0) ++d.differing;
     sum += diff_mm;
     d.max_abs_mm = std::max(d.max_abs_mm, diff_mm);

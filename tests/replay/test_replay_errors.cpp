@@ -57,6 +57,20 @@ TEST_F(ReplayErrors, AWrongValueIsNamed) {
   expect_input_error("replay run", "run/events.jsonl:1: in.pos: expected a whole number");
 }
 
+TEST_F(ReplayErrors, AStagePositionBeyond32BitsIsNamed) {
+  // XIMC and Zaber report 32-bit positions; 2^31 is one count past what any of them can say.
+  const std::size_t l = events_.find("\"pos\":");
+  ASSERT_NE(l, std::string::npos);
+  const std::size_t end = events_.find(',', l);
+  for (const char* pos : {"2147483648", "-9223372036854775808"}) {
+    std::string bad = events_;
+    bad.replace(l, end - l, std::string("\"pos\":") + pos);
+    test::write_file(dir_ / "run" / "events.jsonl", bad);
+    expect_input_error("replay run", std::string("run/events.jsonl:1: in.pos: ") + pos +
+                                         " counts is outside the 32-bit range");
+  }
+}
+
 TEST_F(ReplayErrors, ATruncatedFinalRecordIsReportedAndTheRestReplayed) {
   const std::size_t n = test::count_lines(events_);
   test::write_file(dir_ / "run" / "events.jsonl", events_.substr(0, events_.size() - 30));

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <string>
 #include <utility>
 
 #include "lf/core/input_error.h"
@@ -72,6 +75,17 @@ class Fields {
       fail(sub(key), e.what());
     }
   }
+  /// A stage position: every stage controller the rig speaks to (XIMC, Zaber) reports a 32-bit
+  /// position, so a log holding more is corrupt, and arithmetic on it could overflow.
+  std::int64_t stage_position(std::string_view key) {
+    const std::int64_t p = int64(key);
+    if (p < std::numeric_limits<std::int32_t>::min() ||
+        p > std::numeric_limits<std::int32_t>::max()) {
+      fail(sub(key), std::to_string(p) + " counts is outside the 32-bit range stage controllers "
+                                         "report");
+    }
+    return p;
+  }
   double number(std::string_view key) {
     try {
       return json::to_double(need(key));
@@ -128,7 +142,7 @@ Input parse_input(const Value& v) {
   if (type == "axis") {
     AxisState s;
     s.axis = f.choice<AxisId>("axis", enum_names<AxisId, 2>());
-    s.position_counts = f.int64("pos");
+    s.position_counts = f.stage_position("pos");
     s.moving = f.flag("moving");
     s.limit_low = f.flag("limit_low");
     s.limit_high = f.flag("limit_high");
