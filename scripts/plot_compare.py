@@ -20,6 +20,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_run  # noqa: E402
 from plot_run import plt, np  # noqa: E402
+from figure_file import save_figure
 
 COLOURS = {"none": "tab:gray", "thesis": "tab:blue", "thesis-compat": "tab:orange",
            "planned": "tab:red", "pause-and-adjust": "tab:purple",
@@ -86,7 +87,7 @@ def plot_excerpts(folder, scene, controllers):
     fig.suptitle("%s: excerpts, centre half of the camera line, scan downwards; red bar: track "
                  "out of focus" % scene, fontsize=10)
     out = os.path.join(folder, "excerpts_%s.png" % scene)
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, dpi=110)
     plt.close(fig)
     return out
 
@@ -137,7 +138,7 @@ def plot_bars(folder, rows):
                  fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.93))
     out = os.path.join(folder, "compare_bars.png")
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, dpi=110)
     plt.close(fig)
     return out
 

@@ -16,6 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_file import save_figure
 
 # The thesis's three in its colours (1D red, Laplacian blue, DWT green), bold; the others thin.
 THESIS = {"gradient": "r", "laplacian": "b", "dwt": "g",
@@ -81,7 +82,7 @@ def main():
     ax.legend(loc="lower left", fontsize=8, framealpha=0.8)
     fig.tight_layout()
     out = os.path.join(folder, "passive.png")
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, dpi=110)
     print("plot_passive: wrote " + out)
 
 

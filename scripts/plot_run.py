@@ -24,6 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_file import save_figure
 
 BAND_NM = 550.0
 
@@ -101,7 +102,7 @@ def plot_track(folder, lines, config, prerun, out):
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    save_figure(fig, out, dpi=120)
     plt.close(fig)
 
 
@@ -159,7 +160,7 @@ def plot_defocus(folder, lines, config, out):
     axes[-1][0].set_xlabel("scan position x of the camera line (mm)")
     axes[-1][0].set_xlim(x.min(), x.max())
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    save_figure(fig, out, dpi=120)
     plt.close(fig)
 
 
@@ -232,7 +233,7 @@ def plot_excerpt(folder, lines, config, out):
     ax.set_title("Excerpt: %s\n%s; red bar: track out of focus" % (run_title(folder, config), what),
                  fontsize=9)
     fig.colorbar(im, ax=ax, fraction=0.05, shrink=0.6, label="signal (DN, 1-99 % stretch)")
-    fig.savefig(out, dpi=120)
+    save_figure(fig, out, dpi=120)
     plt.close(fig)
     return True
 

@@ -14,6 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from figure_file import save_figure
 
 FIXED = {"scene", "speed", "is_default", "seeds", "failed"}
 
@@ -89,7 +90,7 @@ def main():
     fig.suptitle(f"sweep: {a.metric}")
     fig.tight_layout()
     out = a.out or os.path.join(a.sweep_dir, "sweep.png")
-    fig.savefig(out, dpi=90)
+    save_figure(fig, out, dpi=90)
     print(out)
 
 

@@ -1,10 +1,10 @@
 #include "lf/sim/line_quality_probe.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "lf/sim/line_defocus.h"
+#include "lf/sim/png_file.h"
 
 namespace lf::sim {
 namespace {
@@ -69,13 +69,7 @@ void LineQualityProbe::write_band_png(const std::string& path) const {
   // OpenCV only reads the buffer here; the Mat header needs a non-const pointer.
   const cv::Mat image(static_cast<int>(lines_), camera_.pixels, CV_16UC1,
                       const_cast<std::uint16_t*>(image_.data()));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  if (!ok) throw std::runtime_error(path + ": cannot write PNG");
+  write_png_file(image, path);
 }
 
 }  // namespace lf::sim

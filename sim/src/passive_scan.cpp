@@ -4,11 +4,11 @@
 #include <deque>
 #include <limits>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "lf/core/streaming_focus.h"
 #include "lf/core/thesis_compat_focus.h"
+#include "lf/sim/png_file.h"
 
 namespace lf::sim {
 
@@ -82,13 +82,7 @@ void write_passive_image_png(const PassiveScanResult& result, int pixels, const 
   for (std::size_t i = 0; i < total; ++i) {
     out.data[i] = cv::saturate_cast<std::uint8_t>(result.image[i] * scale);
   }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, out);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  if (!ok) throw std::runtime_error(path + ": cannot write PNG");
+  write_png_file(out, path);
 }
 
 }  // namespace lf::sim

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <cstddef>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
+
+#include "lf/sim/png_file.h"
 
 namespace lf::sim {
 namespace {
@@ -129,13 +130,7 @@ void Quicklook::write_png(const std::string& path) const {
       }
     }
   }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("cannot write quicklook " + path + ": " + e.what());
-  }
-  if (!ok) throw std::runtime_error("cannot write quicklook " + path);
+  write_png_file(image, path);
 }
 
 }  // namespace lf::sim

@@ -184,6 +184,8 @@ TEST(OutputSafety, AFullDiskLeavesNoFinalNameAndNoTemporaryFile) {
       {"sweep " + kLego + " --vary controller.deadband_mm=0.5 --out sw", "sw/sweep.csv"},
       {"compare " + kLego + " --controllers none --speeds normal --out cmp", "cmp"},
       {"calibrate x-steps --calibration cal.yaml", "cal.yaml"},
+      {"passive " + std::string(LF_SOURCE_DIR) + "/scenes/tilted_wood.yaml --out pas",
+       "pas/passive.csv"},
       {"replay " + std::string(LF_SOURCE_DIR) + "/data/thesis-logs/stone_normal -o thesis.yaml",
        "thesis.yaml"},
   };
