@@ -260,7 +260,10 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   // What the harness saw besides the controller: the end and every warning, for the operator.
   {
     std::string text = "end: \"" + end_name(result.end) + "\"\nreason: \"" + result.end_reason +
-                       "\"\nduration_s: " + format_number(result.duration_s) + "\nwarnings:\n";
+                       "\"\nduration_s: " + format_number(result.duration_s) +
+                       "\nslow_handles: " + std::to_string(result.slow_handles) +
+                       "\nworst_handle_ms: " + format_number(result.worst_handle_ms) +
+                       "\nwarnings:\n";
     for (const auto& w : result.warnings) {
       text += "  - {t_s: " + format_number(to_seconds(w.t)) + ", text: \"" + w.text + "\"}\n";
     }

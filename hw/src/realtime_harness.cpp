@@ -1,6 +1,8 @@
 #include "lf/hw/realtime_harness.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -57,7 +59,25 @@ RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* i
     if (out.wake_at) wake_at = out.wake_at;
     result.final_state = out.state;
   };
-  auto dispatch = [&](const Input& in) { route(session.dispatch(in), time_of(in)); };
+  // How long the controller takes with each input, on the wall clock: the one place the real-time
+  // loop can see that the controller falls behind its inputs.
+  auto timed_dispatch = [&](const Input& in) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Output out = session.dispatch(in);
+    const auto took = std::chrono::steady_clock::now() - t0;
+    const double took_ms = std::chrono::duration<double, std::milli>(took).count();
+    result.worst_handle_ms = std::max(result.worst_handle_ms, took_ms);
+    if (took > params_.handle_budget && result.slow_handles++ == 0) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the controller took %.2f ms with one input, longer than the laser's %.2f ms "
+                    "between readings: inputs wait meanwhile (the end of the run counts them all)",
+                    took_ms, std::chrono::duration<double, std::milli>(params_.handle_budget).count());
+      alarm.warn(clock_.now(), text);
+    }
+    return out;
+  };
+  auto dispatch = [&](const Input& in) { route(timed_dispatch(in), time_of(in)); };
 
   const Time t_start = clock_.now();
   const Time start_deadline = t_start + params_.startup_timeout;
@@ -133,6 +153,16 @@ RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* i
   // Drains every queue (the controller's final stops included) before the threads end.
   for (auto& w : stages) w->finish();
   if (laser) laser->finish();
+  if (result.slow_handles > 1) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "%lld controller inputs took longer than the laser's %.2f ms between readings, "
+                  "the longest %.2f ms",
+                  static_cast<long long>(result.slow_handles),
+                  std::chrono::duration<double, std::milli>(params_.handle_budget).count(),
+                  result.worst_handle_ms);
+    alarm.warn(clock_.now(), text);
+  }
   result.warnings = alarm.warnings();
   result.duration_s = to_seconds(clock_.now() - t_start);
   return result;

@@ -222,6 +222,43 @@ TEST(RealtimeHarness, AControllerThatThrowsStopsEveryAxisFirst) {
   }
 }
 
+/// The scripted controller, taking `each_tick` of wall time with every tick.
+class SlowController final : public Controller {
+ public:
+  SlowController(int ticks, std::chrono::milliseconds each_tick)
+      : inner_({}, ticks), each_tick_(each_tick) {}
+  Output handle(const Input& in) override {
+    if (std::holds_alternative<TimerTick>(in)) std::this_thread::sleep_for(each_tick_);
+    return inner_.handle(in);
+  }
+  ControllerState state() const override { return inner_.state(); }
+
+ private:
+  ScriptedController inner_;
+  std::chrono::milliseconds each_tick_;
+};
+
+TEST(RealtimeHarness, AnInputHandledSlowerThanTheLasersPeriodIsWarnedAndCounted) {
+  EmulatedBench bench;
+  // 6 ticks of 4 ms each: three times the 1.33 ms between the ILD1302's readings.
+  SlowController controller(6, 4ms);
+  const RealtimeResult r = bench.run(controller, log_path("slow"));
+  ASSERT_TRUE(r.ok()) << r.end_reason;
+  EXPECT_GE(r.slow_handles, 6);
+  EXPECT_GE(r.worst_handle_ms, 4.0);
+  // One warning at the first, one summary at the end with the count and the longest.
+  int first = 0, summary = 0;
+  for (const auto& w : r.warnings) {
+    first += w.text.find("longer than the laser's 1.33 ms between readings: inputs wait") !=
+             std::string::npos;
+    summary += w.text.find(std::to_string(r.slow_handles) +
+                           " controller inputs took longer than the laser's 1.33 ms") !=
+               std::string::npos;
+  }
+  EXPECT_EQ(first, 1);
+  EXPECT_EQ(summary, 1);
+}
+
 TEST(RealtimeHarness, UnpluggedLaserStopsEveryAxis) {
   EmulatedBench bench;
   ScriptedController controller({}, 1000000);

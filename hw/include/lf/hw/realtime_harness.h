@@ -12,6 +12,8 @@
 // interrupt. Then every axis gets a stop (queued commands are dropped), the controller is told
 // to stop, and run() returns with the reason.
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,10 @@ struct RealtimeParams {
   /// the controller faults for want of a position).
   Duration startup_timeout = std::chrono::seconds(3);
   Duration max_duration = std::chrono::minutes(30);
+  /// A controller input handled slower than this keeps the next ones waiting: the ILD1302 sends a
+  /// reading every 1/750 s (its scan rate, thesis Table 3). The run warns the first time and
+  /// counts the rest (RealtimeResult::slow_handles).
+  Duration handle_budget = std::chrono::nanoseconds(1'000'000'000 / 750);
 };
 
 /// The devices of one run. Everything must outlive the harness.
@@ -51,6 +57,8 @@ struct RealtimeResult {
   double duration_s = 0.0;
   std::vector<Diagnostic> diagnostics;  ///< everything the controller reported, in order
   std::vector<RunWarning> warnings;     ///< safe-range clamps and the like
+  std::int64_t slow_handles = 0;        ///< handle() calls longer than RealtimeParams::handle_budget
+  double worst_handle_ms = 0.0;         ///< the longest handle() call, wall clock
   bool ok() const { return end == End::kDone; }
 };
 
