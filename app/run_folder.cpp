@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "lf/log/atomic_file.h"
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 
 namespace lf::app {
 namespace {
@@ -21,12 +21,24 @@ namespace fs = std::filesystem;
 // rig_scan.cpp, the rig camera's journal), the plots scripts/plot_run.py adds, and
 // `rig cube-lines`' table.
 const std::set<std::string>& scan_run_files() {
-  static const std::set<std::string> files = {
-      "config.yaml", "rig.yaml",        "harness.yaml",   "events.jsonl",
-      "lines.csv",   "refocus.csv",     "prerun.yaml",    "metrics.yaml",
-      "cube.hdr",    "cube.raw",        "cube.hdr.tmp",   "quicklook.png",
-      "focus_band.png", "track.png",    "defocus.png",    "excerpt.png",
-      "cube_line_times.csv", "cube_lines.csv"};
+  static const std::set<std::string> files = {"config.yaml",
+                                              "rig.yaml",
+                                              "harness.yaml",
+                                              "events.jsonl",
+                                              "lines.csv",
+                                              "refocus.csv",
+                                              "prerun.yaml",
+                                              "metrics.yaml",
+                                              "cube.hdr",
+                                              "cube.raw",
+                                              "cube.hdr.tmp",
+                                              "quicklook.png",
+                                              "focus_band.png",
+                                              "track.png",
+                                              "defocus.png",
+                                              "excerpt.png",
+                                              "cube_line_times.csv",
+                                              "cube_lines.csv"};
   return files;
 }
 
@@ -35,7 +47,8 @@ std::string foreign_in_scan_run(const fs::path& dir) {
   if (!fs::is_directory(fs::symlink_status(dir, ec))) return dir.filename().string();
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_symlink(ec) || !entry.is_regular_file(ec) || (!scan_run_files().count(name) && !is_atomic_temp_name(name))) {
+    if (entry.is_symlink(ec) || !entry.is_regular_file(ec) ||
+        (!scan_run_files().count(name) && !is_atomic_temp_name(name))) {
       return name;
     }
   }
@@ -105,9 +118,8 @@ std::string foreign_in_compare(const fs::path& dir) {
       }
       continue;
     }
-    const bool ours = name == "compare.csv" || name == "compare.md" ||
-                      name == "compare_bars.png" || starts_ends(name, "excerpts_", ".png") ||
-                      is_atomic_temp_name(name);
+    const bool ours = name == "compare.csv" || name == "compare.md" || name == "compare_bars.png" ||
+                      starts_ends(name, "excerpts_", ".png") || is_atomic_temp_name(name);
     if (!ours || !entry.is_regular_file(ec)) return name;
   }
   if (ec) return "(unreadable: " + ec.message() + ")";
@@ -145,7 +157,8 @@ RunFolder::RunFolder(fs::path final_path, bool replace_previous, const OutputKin
   work_ = final_.string() + ".partial";
   if (holds_current_folder(final_)) {
     throw InputError(final_path.string() +
-                     ": is the current folder or holds it; name a new folder to write the " + kind.what + " in");
+                     ": is the current folder or holds it; name a new folder to write the " +
+                     kind.what + " in");
   }
   if (exists_at(final_)) check_replaceable(final_, replace_previous, kind, "");
   if (exists_at(work_)) {
@@ -159,7 +172,9 @@ RunFolder::RunFolder(fs::path final_path, bool replace_previous, const OutputKin
   if (!ec && !fs::create_directory(work_, ec) && !ec) {
     ec = std::make_error_code(std::errc::file_exists);
   }
-  if (ec) throw std::runtime_error(work_.string() + ": cannot create the " + kind.what + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error(work_.string() + ": cannot create the " + kind.what + ": " +
+                             ec.message());
 }
 
 RunFolder::~RunFolder() = default;  // an uncommitted folder keeps its .partial name on purpose
@@ -168,7 +183,9 @@ void RunFolder::commit() {
   if (!exists_at(final_)) {
     std::error_code ec;
     fs::rename(work_, final_, ec);
-    if (ec) throw std::runtime_error(final_.string() + ": cannot finish the " + kind_.what + ": " + ec.message());
+    if (ec)
+      throw std::runtime_error(final_.string() + ": cannot finish the " + kind_.what + ": " +
+                               ec.message());
     return;
   }
   // The final name appeared or was there (--force): look again, it may have changed meanwhile.
@@ -176,8 +193,8 @@ void RunFolder::commit() {
   // One atomic exchange: the final name holds the old folder, then the new one, never neither.
   if (::renameat2(AT_FDCWD, work_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) != 0) {
     throw std::runtime_error(final_.string() + ": cannot replace the previous " + kind_.what +
-                             ": " + std::strerror(errno) + " (the new one is in " +
-                             work_.string() + ")");
+                             ": " + std::strerror(errno) + " (the new one is in " + work_.string() +
+                             ")");
   }
   std::error_code ec;
   fs::remove_all(work_, ec);  // now the previous folder

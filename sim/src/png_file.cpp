@@ -18,8 +18,8 @@ void write_png_file(const cv::Mat& image, const std::string& path) {
     throw std::runtime_error(path + ": cannot encode PNG: " + e.what());
   }
   if (!ok) throw std::runtime_error(path + ": cannot encode PNG");
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                               bytes.size()));
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace lf::sim

@@ -1,8 +1,8 @@
 // Nothing the user owns is lost: --out never removes a foreign file, a rerun does not replace the
 // last run, a failed write leaves no file under its final name, and a run killed at any moment
 // leaves a cube whose header agrees with its data and logs made of whole records.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -194,8 +194,8 @@ TEST(OutputSafety, AFullDiskLeavesNoFinalNameAndNoTemporaryFile) {
     EXPECT_NE(r.exit_code, 0) << c.args << ": " << r.stderr_text;
     EXPECT_FALSE(fs::exists(dir / c.output)) << c.args << " left " << c.output;
     // The failure is the write's, said as such (EFBIG reads "File too large").
-    EXPECT_NE(r.stderr_text.find("File too large"), std::string::npos) << c.args << ": "
-                                                                        << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find("File too large"), std::string::npos)
+        << c.args << ": " << r.stderr_text;
   }
   for (const auto& f : leftovers(dir / "")) {
     // A compare that could not write keeps its unfinished folder, as a failed scan does; no file
@@ -267,8 +267,8 @@ pid_t spawn_linefocus(const std::vector<std::string>& args, const fs::path& dir)
 TEST(OutputSafety, ACubeScanKilledAtAnyMomentStaysConsistent) {
   const test::ScratchDir dir("kill_cube");
   // A small cube keeps each scan short; what is checked does not depend on its size.
-  const std::vector<std::string> base = {"scan",         kLego, "--speed", "high", "--set",
-                                         "camera.bands=8", "--set", "camera.pixels=400"};
+  const std::vector<std::string> base = {
+      "scan", kLego, "--speed", "high", "--set", "camera.bands=8", "--set", "camera.pixels=400"};
   auto args_for = [&](const std::string& out) {
     std::vector<std::string> a = base;
     a.insert(a.end(), {"--out", out});
