@@ -223,8 +223,9 @@ int run_compare_command(const std::vector<std::string>& args) {
     }
   }
   // The whole compare is one folder written as DIR.partial and renamed when the tables are done.
-  RunFolder folder(opt.out_dir ? std::filesystem::path(*opt.out_dir) : first_free_name("runs/compare"),
-                   opt.force, compare_kind());
+  RunFolder folder(
+      opt.out_dir ? std::filesystem::path(*opt.out_dir) : first_free_name("runs/compare"),
+      opt.force, compare_kind());
   const std::filesystem::path& out_dir = folder.work_path();
   std::error_code ec;
   std::filesystem::create_directories(out_dir / "runs", ec);

@@ -184,8 +184,9 @@ int run_passive_command(const std::vector<std::string>& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_csv(out / "passive.csv", r);
   sim::write_passive_image_png(r, cfg.rig.camera.pixels, (out / "passive_image.png").string());
-  write_file_atomically(out / "window.txt", std::to_string(opt.scan.image.window.first_px) + ":" +
-                                                std::to_string(opt.scan.image.window.end_px) + "\n");
+  const auto& window = opt.scan.image.window;
+  write_file_atomically(out / "window.txt", std::to_string(window.first_px) + ":" +
+                                                std::to_string(window.end_px) + "\n");
 
   std::cout << "linefocus passive: " << scene.name << " (" << describe(opt.scan.image) << ", "
             << opt.scan.window_lines << "-line window, seed " << cfg.sim.seed << ")\n";

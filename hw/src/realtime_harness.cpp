@@ -28,8 +28,8 @@ RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* i
   alarm.on_fault([&inbox] { inbox.notify(); });
   std::vector<std::unique_ptr<StageWorker>> stages;
   for (const auto& link : devices_.stages) {
-    stages.push_back(std::make_unique<StageWorker>(link, inbox, alarm, clock_,
-                                                   params_.stage_poll_period));
+    stages.push_back(
+        std::make_unique<StageWorker>(link, inbox, alarm, clock_, params_.stage_poll_period));
   }
   std::optional<LaserWorker> laser;
   if (devices_.laser) {
@@ -72,7 +72,8 @@ RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* i
       std::snprintf(text, sizeof text,
                     "the controller took %.2f ms with one input, longer than the laser's %.2f ms "
                     "between readings: inputs wait meanwhile (the end of the run counts them all)",
-                    took_ms, std::chrono::duration<double, std::milli>(params_.handle_budget).count());
+                    took_ms,
+                    std::chrono::duration<double, std::milli>(params_.handle_budget).count());
       alarm.warn(clock_.now(), text);
     }
     return out;

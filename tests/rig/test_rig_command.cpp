@@ -88,8 +88,10 @@ TEST(RigEmulate, ScanCompletesWritesTheRunFolderAndReplays) {
   // The controller worked inside the rig's safe Z range (the thesis rig's 1000000 +- 45 mm x
   // 1561 counts/mm, narrower than its own default travel of +- 50 mm), as config.yaml records.
   const std::string config = slurp(dir / "run" / "config.yaml");
-  EXPECT_NE(config.find("z_low_counts: " + std::to_string(1000000 - 45 * 1561)), std::string::npos);
-  EXPECT_NE(config.find("z_high_counts: " + std::to_string(1000000 + 45 * 1561)), std::string::npos);
+  for (const auto& [key, counts] : {std::pair{"z_low_counts: ", 1000000 - 45 * 1561},
+                                    std::pair{"z_high_counts: ", 1000000 + 45 * 1561}}) {
+    EXPECT_NE(config.find(key + std::to_string(counts)), std::string::npos) << key;
+  }
   // The run replays through a fresh controller with identical outputs.
   const Ran replay = run("replay run", dir);
   EXPECT_EQ(replay.code, 0) << replay.err;

@@ -3,8 +3,9 @@
 // cube,
 //   line,frame_id,camera_time_ns,t_s
 // (t_s on the run's clock, as events.jsonl's). CameraRecorder writes and flushes each row before
-// the line goes into the cube and the header counts it, so that a run that dies keeps, for the cube's readable lines, when each one came: with the X positions in
-// events.jsonl that tells which lines repeat ground already scanned ('linefocus rig cube-lines').
+// the line goes into the cube and the header counts it, so that a run that dies keeps, for the
+// cube's readable lines, when each one came: with the X positions in events.jsonl that tells
+// which lines repeat ground already scanned ('linefocus rig cube-lines').
 #include <cstdint>
 #include <filesystem>
 #include <fstream>

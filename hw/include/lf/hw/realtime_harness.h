@@ -57,8 +57,8 @@ struct RealtimeResult {
   double duration_s = 0.0;
   std::vector<Diagnostic> diagnostics;  ///< everything the controller reported, in order
   std::vector<RunWarning> warnings;     ///< safe-range clamps and the like
-  std::int64_t slow_handles = 0;        ///< handle() calls longer than RealtimeParams::handle_budget
-  double worst_handle_ms = 0.0;         ///< the longest handle() call, wall clock
+  std::int64_t slow_handles = 0;  ///< handle() calls longer than RealtimeParams::handle_budget
+  double worst_handle_ms = 0.0;   ///< the longest handle() call, wall clock
   bool ok() const { return end == End::kDone; }
 };
 
