@@ -196,7 +196,7 @@ def band_image(folder):
         # matplotlib scales a 16-bit PNG to 0..1: back to DN.
         return (plt.imread(png).astype(np.float32) * 65535.0,
                 "focus band %.0f nm (no cube rendered)" % BAND_NM)
-    return None, "no cube and no focus_band.png in the run"
+    return None, "no cube and no focus_band.png in the run: a --no-cube scan renders no image"
 
 
 def centre_half(image):
@@ -258,7 +258,8 @@ def main(argv):
     ok = plot_excerpt(folder, lines, config, os.path.join(folder, "excerpt.png"))
     print("plot_run.py: wrote track.png, defocus.png%s in %s" %
           (", excerpt.png" if ok else "", folder))
-    return 0 if ok else 1
+    # A run without an image (scan --no-cube) has no excerpt to draw: said above, not a failure.
+    return 0
 
 
 if __name__ == "__main__":

@@ -51,6 +51,14 @@ def main(binary, source, work):
         work)
     for name in ("track.png", "defocus.png", "excerpt.png"):
         check_png(os.path.join(work, "run", name))
+    # A run without a cube has no image for the excerpt: the other two plots, and exit 0.
+    run([binary, "scan", scene, "--no-cube", "--controller", "thesis", "--out", "nocube", "--plots"],
+        work)
+    for name in ("track.png", "defocus.png"):
+        check_png(os.path.join(work, "nocube", name))
+    if os.path.exists(os.path.join(work, "nocube", "excerpt.png")):
+        print("FAILED: a --no-cube run got an excerpt.png it has no image for")
+        sys.exit(1)
     run([binary, "compare", scene, "--controllers", "none,thesis-compat,oracle", "--out", "cmp",
          "--plots"], work)
     check_png(os.path.join(work, "cmp", "compare_bars.png"))
