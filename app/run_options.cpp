@@ -1,5 +1,7 @@
 #include "run_options.h"
 
+#include <filesystem>
+
 #include "calibration_file.h"
 #include "cli_args.h"
 #include "run_calibration.h"
@@ -34,7 +36,18 @@ std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg) 
   if (o.seed) cfg.sim.seed = *o.seed;
   for (const auto& s : o.settings) apply_setting(cfg, s, "--set");
   std::vector<std::string> warnings;
-  if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
+  // "--calibration none" asks for the thesis's values whatever the default file holds. A file
+  // named on the command line that is not there is a typo, not that wish: refused, as compare
+  // refuses it. Only the default file may be missing.
+  const bool none = o.calibration && *o.calibration == kNoCalibration;
+  if (o.calibration && !none && !std::filesystem::exists(*o.calibration)) {
+    throw InputError("--calibration " + *o.calibration +
+                     ": no such file (--calibration none runs on the thesis's values)");
+  }
+  if (none) {
+    cfg.calibration_file = kNoCalibration;
+    cfg.calibration_status = "none: the thesis's values";
+  } else if (cfg.controller.policy != FocusPolicy::kThesisCompat) {
     warnings = load_run_calibration(
         cfg, o.calibration ? *o.calibration : default_calibration_path(), o.settings);
   }

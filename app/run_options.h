@@ -27,6 +27,9 @@ struct RunOptions {
 /// true. Throws lf::InputError on a missing or bad value.
 bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOptions& o);
 
+/// --calibration none: the thesis's values, whatever the default calibration file holds.
+inline constexpr const char* kNoCalibration = "none";
+
 /// Seed and --set into cfg, then the calibration file (the run's own or the default) into the
 /// controller's beliefs, except for thesis-compat, which is the thesis's code with the thesis's
 /// values; then the keys against each other (check_config). Returns the calibration's warnings.

@@ -110,8 +110,10 @@ options:
                       repeatable; 'linefocus scan --help-keys' lists every key with its range
   --calibration FILE  calibration file from 'linefocus calibrate' (default
                       $XDG_CONFIG_HOME/linefocus/calibration.yaml, else
-                      ~/.config/linefocus/calibration.yaml); missing or stale: a warning and
-                      the thesis's values; thesis-compat always uses the thesis's values
+                      ~/.config/linefocus/calibration.yaml); a FILE named here must exist
+                      (exit 2); 'none': the thesis's values; the default file missing or
+                      stale: a warning and the thesis's values; thesis-compat always uses the
+                      thesis's values
   --initial-focus     before the pre-run, focus the camera on the start line as 'linefocus
                       focus' does (Z sweep, contrast peak) and start the scan from there instead
                       of assuming it is in focus: rig.focus_offset_mm then only says where the

@@ -2,6 +2,7 @@
 // and recording it, replay of that scan, the warnings for a missing or stale file, bad input.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -88,11 +89,20 @@ TEST(CalibrateCli, FollowsTheTruthAndFlagsAStaleFile) {
   EXPECT_TRUE(has(slurp(dir / "run" / "config.yaml"), "calibration_status: stale"));
 }
 
-TEST(CalibrateCli, AMissingFileWarnsAndUsesTheThesisValues) {
+TEST(CalibrateCli, AMissingDefaultFileWarnsAndUsesTheThesisValues) {
   const fs::path dir = work_dir("calibrate-missing");
-  const std::string file = (dir / "nowhere.yaml").string();
-  const auto scan = test::run_linefocus(
-      "scan " + kLego + " --no-cube --calibration " + file + " --out run", dir.string());
+  // The default file lives under $XDG_CONFIG_HOME: an empty one has none.
+  const std::string file = (dir / "linefocus" / "calibration.yaml").string();
+  const char* saved = std::getenv("XDG_CONFIG_HOME");
+  const std::string before = saved ? saved : "";
+  setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+  const auto scan =
+      test::run_linefocus("scan " + kLego + " --no-cube --out run", dir.string());
+  if (saved) {
+    setenv("XDG_CONFIG_HOME", before.c_str(), 1);
+  } else {
+    unsetenv("XDG_CONFIG_HOME");
+  }
   ASSERT_EQ(scan.exit_code, 0) << scan.stderr_text;
   EXPECT_TRUE(
       has(scan.stderr_text, "warning: no calibration file " + file + ": using the thesis's values"))
@@ -100,6 +110,17 @@ TEST(CalibrateCli, AMissingFileWarnsAndUsesTheThesisValues) {
   const std::string config = slurp(dir / "run" / "config.yaml");
   EXPECT_TRUE(has(config, "calibration_status: \"missing: the thesis's values\"")) << config;
   EXPECT_TRUE(has(config, "x_counts_per_mm: 631\n"));
+}
+
+TEST(CalibrateCli, AMissingNamedFileIsAUsageError) {
+  const fs::path dir = work_dir("calibrate-missing-named");
+  const std::string file = (dir / "nowhere.yaml").string();
+  const auto scan = test::run_linefocus(
+      "scan " + kLego + " --no-cube --calibration " + file + " --out run", dir.string());
+  EXPECT_EQ(scan.exit_code, 2) << scan.stderr_text;
+  EXPECT_TRUE(has(scan.stderr_text, "--calibration " + file + ": no such file")) << scan.stderr_text;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  EXPECT_FALSE(fs::exists(dir / "run.partial"));
 }
 
 TEST(CalibrateCli, BadInputIsAUsageError) {

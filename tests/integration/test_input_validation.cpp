@@ -170,17 +170,17 @@ TEST_F(InputValidation, TheRigFileRefusesQuotedAndInfiniteNumbers) {
 TEST_F(InputValidation, KeysThatWouldNeverEndAreRefused) {
   // 1e-300 s between lines: the scan would write lines until the disk is full.
   expect_refused("scan " + kFlat +
-                     " --no-cube --calibration none.yaml --out run "
+                     " --no-cube --calibration none --out run "
                      "--set camera.frame_period_s=1e-300",
                  {"--set camera.frame_period_s=1e-300: out of range, must be >= 0.001"});
   expect_refused("scan " + kFlat +
-                     " --no-cube --calibration none.yaml --out run "
+                     " --no-cube --calibration none --out run "
                      "--set calibration.x_counts_per_mm=1e-300",
                  {"calibration.x_counts_per_mm=1e-300: out of range"});
 }
 
 TEST_F(InputValidation, PairsOfKeysAreCheckedAgainstEachOther) {
-  const std::string scan = "scan " + kFlat + " --no-cube --calibration none.yaml --out run ";
+  const std::string scan = "scan " + kFlat + " --no-cube --calibration none --out run ";
   expect_refused(scan + "--set controller.z_low_counts=1100000",
                  {"controller.z_low_counts (1100000) must be below controller.z_high_counts "
                   "(1078050)"});

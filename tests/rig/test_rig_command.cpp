@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 const std::string kShort =
     " --speed high --set controller.scan_length_mm=3 --set controller.prerun_z_travel_counts=3000"
-    " --set camera.bands=8 --calibration /nonexistent/calibration.yaml";
+    " --set camera.bands=8 --calibration none";
 
 struct Ran {
   int code = -1;
