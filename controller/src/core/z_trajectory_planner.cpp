@@ -7,50 +7,17 @@
 #include <stdexcept>
 
 #include "lf/core/move_profile.h"
+#include "z_plan_cost.h"
 
 namespace lf {
 namespace {
 
-// Miss counts at or above this are unreachable states, compared as counts.
-constexpr std::int64_t kMaxMisses = std::numeric_limits<std::int64_t>::max() / 8;
-
-// Misses first, then the sum of squares; or, with a cost per miss, their weighted sum.
-struct Cost {
-  std::int64_t misses = 0;
-  double sq_mm2 = 0.0;
-  Cost& operator+=(const Cost& o) {
-    misses += o.misses;
-    sq_mm2 += o.sq_mm2;
-    return *this;
-  }
-};
-Cost operator+(Cost a, const Cost& b) { return a += b; }
-bool better(const Cost& a, const Cost& b, double miss_cost_mm2) {
-  if (miss_cost_mm2 > 0.0 && a.misses != b.misses && a.misses < kMaxMisses &&
-      b.misses < kMaxMisses) {
-    return static_cast<double>(a.misses - b.misses) * miss_cost_mm2 < b.sq_mm2 - a.sq_mm2;
-  }
-  return a.misses < b.misses || (a.misses == b.misses && a.sq_mm2 < b.sq_mm2);
-}
-constexpr Cost kUnreachable{std::numeric_limits<std::int64_t>::max() / 4, 0.0};
-bool reachable(const Cost& c) { return c.misses < kUnreachable.misses; }
-
-// Where the sum of squares of a with a.misses would about stop being better than b. Only when the
-// sum reaches it is better() asked again: adding lines only makes a cost worse, so a sum is cut
-// short once it is no longer better, and a threshold that is off by rounding only moves that cut
-// by a line or so (better() itself decides).
-double recheck_sq_mm2(const Cost& a, const Cost& b, double miss_cost_mm2) {
-  if (a.misses == b.misses) return b.sq_mm2;
-  if (!(a.misses < kMaxMisses && b.misses < kMaxMisses)) {
-    return a.misses < b.misses ? std::numeric_limits<double>::infinity()
-                               : -std::numeric_limits<double>::infinity();
-  }
-  if (miss_cost_mm2 > 0.0) {
-    return b.sq_mm2 - static_cast<double>(a.misses - b.misses) * miss_cost_mm2;
-  }
-  return a.misses < b.misses ? std::numeric_limits<double>::infinity()
-                             : -std::numeric_limits<double>::infinity();
-}
+using z_plan::better;
+using z_plan::Cost;
+using z_plan::kMaxMisses;
+using z_plan::kUnreachable;
+using z_plan::reachable;
+using z_plan::recheck_sq_mm2;
 
 // Arrival offsets from the surface, in units of the DOF.
 constexpr std::array<double, 9> kOffsetsDof{0.0, 0.25, -0.25, 0.5, -0.5, 0.75, -0.75, 0.95, -0.95};
