@@ -38,6 +38,18 @@ class ReplayErrors : public ::testing::Test {
     const std::size_t end = text.find('\n', start);
     return text.substr(0, start) + replacement + text.substr(end);
   }
+  // config.yaml with the deadband line's value replaced by `value` (the line is the golden run's).
+  std::string config_with_deadband(const std::string& value) const {
+    std::string text = config_;
+    const std::size_t at = text.find(kDeadband);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << "no '" << kDeadband << "' in config.yaml";
+    } else {
+      text.replace(at, std::string(kDeadband).size(), "deadband_mm: " + value);
+    }
+    return text;
+  }
+  static constexpr const char* kDeadband = "deadband_mm: 0.5";
   fs::path dir_;
   std::string events_, config_;
 };
@@ -107,11 +119,7 @@ TEST_F(ReplayErrors, AnUnknownConfigKeyIsNamedWithItsLine) {
 }
 
 TEST_F(ReplayErrors, ABadConfigValueIsNamed) {
-  std::string bad = config_;
-  const std::size_t at = bad.find("deadband_mm: 0.5");
-  ASSERT_NE(at, std::string::npos);
-  bad.replace(at, 16, "deadband_mm: lots");
-  test::write_file(dir_ / "run" / "config.yaml", bad);
+  test::write_file(dir_ / "run" / "config.yaml", config_with_deadband("lots"));
   expect_input_error("replay run", "controller.deadband_mm='lots': not a number");
   test::write_file(dir_ / "run" / "config.yaml", config_ + "speed: normal\n");
   expect_input_error("replay run", "speed: duplicate key");
@@ -181,12 +189,9 @@ TEST_F(ReplayErrors, ALaserSampleMeasuredAfterItArrivedIsNamed) {
 }
 
 TEST_F(ReplayErrors, AQuotedNumberOrASecondDocumentInTheConfigIsNamed) {
-  std::string quoted = config_;
-  const std::size_t at = quoted.find("deadband_mm: 0.5");
-  ASSERT_NE(at, std::string::npos);
-  quoted.replace(at, 16, "deadband_mm: \"0.5\"");
-  test::write_file(dir_ / "run" / "config.yaml", quoted);
-  const int line = static_cast<int>(test::count_lines(config_.substr(0, at))) + 1;
+  test::write_file(dir_ / "run" / "config.yaml", config_with_deadband("\"0.5\""));
+  const std::string before = config_.substr(0, config_.find(kDeadband));
+  const int line = static_cast<int>(test::count_lines(before)) + 1;
   expect_input_error("replay run", "run/config.yaml:" + std::to_string(line) +
                                        ": controller.deadband_mm: not a number: '0.5' is quoted");
   test::write_file(dir_ / "run" / "config.yaml", config_ + "---\nspeed: high\n");
