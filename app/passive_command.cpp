@@ -139,9 +139,10 @@ options:
   --measures A,B,...  which measures, comma-separated: gradient, laplacian, dwt, tenengrad,
                       brenner, laplacian-variance, normalized-variance        (default all)
   --lines N           window lines (and the gradient's moving average)       (default 20)
-  --thesis-compat     the thesis's MATLAB measures instead, defects included (RIG.md defect 5):
-                      gradient-compat, laplacian-compat, dwt-compat; give --lines 21
-                      --window 749:950 for its exact window (RIG.md F11 compares these)
+  --thesis-compat     the thesis's MATLAB measures instead, defects included
+                      (docs/thesis-method.md defect 5): gradient-compat, laplacian-compat,
+                      dwt-compat; give --lines 21 --window 749:950 for its exact window
+                      (docs/fidelity.md F11 compares these)
 )" << focus_image_options_help()
             << R"(  --seed N            random seed of the camera noise                     (default 1)
   --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=2 ('linefocus scan

@@ -180,7 +180,7 @@ ThesisRunLog read_thesis_run(const fs::path& prefix) {
     check_index(cal, row, r.index, log.calibration.empty() ? 0 : log.calibration.back().index);
     r.displacement_mm = number<double>(cal, row, "displacement_mm");
     // The Standa controller counts steps from 0 in a signed 32-bit register; the positions
-    // start at 1000000 (RIG.md).
+    // start at 1000000 (docs/rig.md).
     r.zstage_steps =
         in_range(cal, row, "zstage_steps", number<std::int64_t>(cal, row, "zstage_steps"), 0,
                  2147483647.0, "a Z stage position in steps");
@@ -206,12 +206,13 @@ ThesisRunLog read_thesis_run(const fs::path& prefix) {
     ThesisRefocusRow r;
     r.index = number<int>(ref, row, "index");
     check_index(ref, row, r.index, log.refocus.empty() ? 0 : log.refocus.back().index);
-    // The X stage's 490 mm travel; the Z stage's 100 mm (RIG.md).
+    // The X stage's 490 mm travel; the Z stage's 100 mm (docs/rig.md).
     r.x_mm = in_range(ref, row, "x_mm", optional_number<double>(ref, row, "x_mm"), -490, 490,
                       "a scan position on the X stage's 490 mm travel");
     r.adjust_mm = in_range(ref, row, "adjust_mm", optional_number<double>(ref, row, "adjust_mm"),
                            -100, 100, "an adjustment on the Z stage's 100 mm travel");
-    // V = int(0.75 * tv): the speed the program sent, a count of steps per second (RIG.md).
+    // V = int(0.75 * tv): the speed the program sent, a count of steps per second
+    // (docs/thesis-method.md).
     r.velocity = in_range(ref, row, "velocity", optional_number<std::int64_t>(ref, row, "velocity"),
                           0, 1e6, "a printed stage speed");
     r.flag = row.fields.at("flag");

@@ -11,11 +11,12 @@ namespace lf::app {
 namespace {
 
 // Thesis table 6: the pre-run X speeds printed at settings 150 and 450, counts/s. They are the
-// blind-area move over a whole number of 100 ms ticks (RIG.md defect 8); the tick counts are
-// recovered from them.
+// blind-area move over a whole number of 100 ms ticks (docs/thesis-method.md defect 8); the tick
+// counts are recovered from them.
 constexpr double kTable6NormalCountsPerS = 1323.0;
 constexpr double kTable6HighCountsPerS = 3906.0;
-// RIG.md "The thesis method": the text's velocity calibration, speed = a + b * counts/s.
+// docs/thesis-method.md, "During the scan": the text's velocity calibration,
+// speed = a + b * counts/s.
 constexpr VelocityLaw kTextLaw{-22.8728, 0.112553};
 
 std::vector<DistancePositionPair> pairs_of(const ThesisRunLog& log) {

@@ -15,7 +15,8 @@
 
 namespace lf::app {
 
-/// What the thesis program held during the logged runs (RIG.md, data/thesis-logs README).
+/// What the thesis program held during the logged runs (docs/thesis-method.md and
+/// data/thesis-logs/README.md).
 struct ThesisReplayParams {
   VelocityLaw law;                     ///< the law in force (CalibrationBelief's defaults)
   ThesisCompatArithmetic arithmetic;   ///< FOCUS_REFOCUS_DIST, FOCUS_XSTEPS_PER_MM

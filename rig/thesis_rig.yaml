@@ -1,4 +1,4 @@
-# The thesis rig (RIG.md, research/hw_protocols.md) for `linefocus rig --config`.
+# The thesis rig (docs/rig.md, docs/protocols.md) for `linefocus rig --config`.
 # Every key is optional: a missing one keeps the value shown here (the built-in thesis rig).
 # Positions are the stage controllers' native counts. The thesis sets every position to 1000000
 # at start-up (thesis 7.8.4): set the controllers' counters the same way (XIMC `zero` then a

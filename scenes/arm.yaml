@@ -1,9 +1,9 @@
-# A forearm with a fake wound of ketchup and mayonnaise (thesis 5.6.5; RIG.md F1, F9). The thesis
-# measures a 17 deg slope along the scan (the elbow lifted ~2 cm on top of the forearm's own taper)
-# and the normal-speed log (7.5.1) shows steady -1.0..-1.7 mm adjustments per ~4.15 mm refocus
-# (= tan 17 deg), a local rise near x = 79 and large drops at 87-91 mm: modelled as a bump at
-# x = 88 followed by the wound's deepest crater. The scan runs from the elbow towards the wrist.
-description: "Thesis 5.6.5/RIG.md: forearm sloping 17 deg along the scan (88 mm at x = 0 down to 45 mm at x = 140), radius 35 mm across, wound x 65-110 with 1-2 mm craters 3-8 mm wide and a 2.5 mm bump at x = 88"
+# A forearm with a fake wound of ketchup and mayonnaise (thesis 5.6.5; docs/fidelity.md F1, F9). The
+# thesis measures a 17 deg slope along the scan (the elbow lifted ~2 cm on top of the forearm's own
+# taper) and the normal-speed log (7.5.1) shows steady -1.0..-1.7 mm adjustments per ~4.15 mm
+# refocus (= tan 17 deg), a local rise near x = 79 and large drops at 87-91 mm: modelled as a bump
+# at x = 88 followed by the wound's deepest crater. The scan runs from the elbow towards the wrist.
+description: "Thesis 5.6.5, docs/rig.md: forearm sloping 17 deg along the scan (88 mm at x = 0 down to 45 mm at x = 140), radius 35 mm across, wound x 65-110 with 1-2 mm craters 3-8 mm wide and a 2.5 mm bump at x = 88"
 scan: {start_x_mm: 0, length_mm: 140, track_y_mm: 0}
 grid: {mm_per_px: 0.1, x_range_mm: [-20, 160], y_range_mm: [-45, 45]}
 height:

@@ -1,10 +1,11 @@
-# An irregular stone, scanned from one end down to the table (thesis 5.6.7, fig. 36; RIG.md F1,
-# F10). The track profile is built from the no-focus run of F10, relative to the start height
-# h0 = 21.5 mm: +3.5 mm near x = 12 (3.54 mm at 12.26), back to h0 at x = 30, 11.55 mm below h0 at
-# x = 47, then the drop to the table by x ~ 50. The crest is just before 12.3 mm so the flank where
-# the pre-run calibrates (the laser 13.65 mm ahead of the start) falls at ~0.2, the slope that
-# with the 15 deg tilt gives F1's +5..7 % steps/mm. Peak ~25 mm. Yellow veins on grey stone.
-description: "Thesis 5.6.7/RIG.md F10: stone 25 mm at its crest; track height rel. to the start +3.5 mm at x 10-12.3, 0 at 30, -11.5 at 47, table from ~51; ~50 mm wide"
+# An irregular stone, scanned from one end down to the table (thesis 5.6.7, fig. 36;
+# docs/fidelity.md F1, F10). The track profile is built from the no-focus run of F10, relative to
+# the start height h0 = 21.5 mm: +3.5 mm near x = 12 (3.54 mm at 12.26), back to h0 at x = 30,
+# 11.55 mm below h0 at x = 47, then the drop to the table by x ~ 50. The crest is just before
+# 12.3 mm so the flank where the pre-run calibrates (the laser 13.65 mm ahead of the start) falls
+# at ~0.2, the slope that with the 15 deg tilt gives F1's +5..7 % steps/mm. Peak ~25 mm. Yellow
+# veins on grey stone.
+description: "Thesis 5.6.7, docs/fidelity.md F10: stone 25 mm at its crest; track height rel. to the start +3.5 mm at x 10-12.3, 0 at 30, -11.5 at 47, table from ~51; ~50 mm wide"
 scan: {start_x_mm: 0, length_mm: 60, track_y_mm: 0}
 grid: {mm_per_px: 0.1, x_range_mm: [-20, 80], y_range_mm: [-45, 45]}
 height:

@@ -1,6 +1,6 @@
 # The wooden box with a piece of coloured paper fastened to it (thesis fig. 16): a contrast change
 # that fools passive focus measures while the height stays the same (paper thickness ignored).
-description: "Thesis fig. 16 / RIG.md: flat wood box (top 20 mm) with a red paper patch 10 x 24 mm at x 15-25"
+description: "Thesis fig. 16 / docs/rig.md: flat wood box (top 20 mm) with a red paper patch 10 x 24 mm at x 15-25"
 scan: {start_x_mm: 0, length_mm: 40, track_y_mm: 0}
 grid: {mm_per_px: 0.1, x_range_mm: [-20, 60], y_range_mm: [-45, 45]}
 height:

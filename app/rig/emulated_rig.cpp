@@ -12,7 +12,7 @@ namespace {
 
 // The world follows the wall clock in steps this long; the twin itself integrates at sim.dt_s.
 constexpr auto kWorldPeriod = std::chrono::milliseconds(1);
-// The ILD1302 outputs every raw sample (750 Hz, RIG.md), averaged by the sensor.
+// The ILD1302 outputs every raw sample (750 Hz, docs/rig.md), averaged by the sensor.
 constexpr auto kLaserPeriod = std::chrono::nanoseconds(1'000'000'000 / 750);
 
 /// 12-bit raw value the sensor sends for the twin's output: a reading outside 40..4055 is how

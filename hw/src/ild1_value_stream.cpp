@@ -68,7 +68,7 @@ Ild1Condition classify_ild1_value(std::uint16_t raw, Ild1Resolution resolution) 
     return Ild1Condition::kMeasured;
   }
   if (raw <= kLast14BitMeasured) return Ild1Condition::kMeasured;
-  // Error codes in the stream (hw_protocols.md §1.2.6, from the 1302 and 1402 drivers).
+  // Error codes in the stream (docs/protocols.md §1.2.6, from the 1302 and 1402 drivers).
   switch (raw) {
     case 16370:
       return Ild1Condition::kNoObject;

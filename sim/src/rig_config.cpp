@@ -6,11 +6,11 @@
 namespace lf::sim {
 
 StageParams RigConfig::default_x_stage() {
-  // Isel LF4 on an 8SMC1: 631 counts/mm (RIG.md), 490 mm travel. Setting 150 gives 2.1 mm/s and
-  // 450 about 6.2 mm/s (thesis 5.2). The gain (8.87 counts/s per setting unit) and the 50 mm/s^2
-  // ramps are chosen so the thesis's tick-counted pre-run sees the 8203-count blind-area move take
-  // 62 ticks at 150 and 21 at 450, exactly the values behind table 6's 1323.06 and 3906.19
-  // counts/s (RIG.md defect 8, fidelity target F4).
+  // Isel LF4 on an 8SMC1: 631 counts/mm (docs/rig.md), 490 mm travel. Setting 150 gives 2.1 mm/s
+  // and 450 about 6.2 mm/s (thesis 5.2). The gain (8.87 counts/s per setting unit) and the 50
+  // mm/s^2 ramps are chosen so the thesis's tick-counted pre-run sees the 8203-count blind-area
+  // move take 62 ticks at 150 and 21 at 450, exactly the values behind table 6's 1323.06 and
+  // 3906.19 counts/s (docs/thesis-method.md defect 8, fidelity target F4).
   StageParams p;
   p.counts_per_mm = 631.0;
   p.speed_gain_counts_per_s = 8.87;
@@ -33,7 +33,7 @@ StageParams RigConfig::default_z_stage() {
   // laser mm). Speed: the thesis's velocity law setting = -22.1491 + 0.112218 * counts/s read the
   // other way. Ramps 10 mm/s^2 up, 20 down: the factory profile's 2000 and 4000 full steps/s^2
   // (libximc 8MT175-100) on a 1 mm lead screw, the pitch that makes 1/8 steps match the laser
-  // calibration's ~1550 counts/mm (research/physics_data.md 3.1). With the 0.5 mm pitch's 5 and
+  // calibration's ~1550 counts/mm (docs/physics.md 3.1). With the 0.5 mm pitch's 5 and
   // 10 mm/s^2 the stage could not finish the thesis's logged high-speed arm adjustments
   // (1.1-1.7 mm every 0.7 s at settings 250-475) and would fall behind; with these it does.
   // 10 mm/s maximum.

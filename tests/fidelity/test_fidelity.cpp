@@ -1,5 +1,5 @@
-// One test per thesis observation (RIG.md F1-F10, F3 is replay's): each prints the simulated
-// figure next to the thesis's.
+// One test per thesis observation (docs/fidelity.md F1-F10, F3 is replay's): each prints the
+// simulated figure next to the thesis's.
 #include <gtest/gtest.h>
 
 #include <cstdio>

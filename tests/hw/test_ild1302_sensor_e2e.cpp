@@ -73,7 +73,7 @@ TEST(Ild1302SensorEndToEnd, OutOfRangeValuesAreNoTarget) {
   }
 }
 
-// 14-bit error codes from the stream (ILD1402 p.31; hw_protocols.md §1.2.6).
+// 14-bit error codes from the stream (ILD1402 p.31; docs/protocols.md §1.2.6).
 TEST(Ild1302SensorEndToEnd, FourteenBitErrorCodesBecomeStatuses) {
   Rig rig(16370, Ild1Resolution::k14Bit);
   rig.pump_for(30ms);
@@ -116,7 +116,7 @@ namespace lf::hw {
 namespace {
 
 // Command frames and replies over the line (ILD1402 manual p.43-52; reply/error layout
-// hw_protocols.md §1.2.3, error codes ILD22xx manual p.48).
+// docs/protocols.md §1.2.3, error codes ILD22xx manual p.48).
 TEST(Ild1302SensorEndToEnd, ConfigurationCommandsAreAcknowledged) {
   Rig rig(2331);
   const auto off =

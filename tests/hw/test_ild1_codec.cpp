@@ -1,5 +1,5 @@
 // optoNCDT 1302/1402 codec against byte vectors from the manuals and from working drivers
-// (restated in /work/shared/research/hw_protocols.md §1.2).
+// (restated in docs/protocols.md §1.2).
 #include <gtest/gtest.h>
 
 #include "lf/hw/ild1_commands.h"
@@ -72,7 +72,7 @@ TEST(Ild1ValueStream, TwelveBitRangeFromTheThesis) {
   EXPECT_EQ(to_distance_status(C::kUndefined), DistanceStatus::kError);
 }
 
-// 14-bit error codes (ILD1402 p.31; 1302/1402 drivers, hw_protocols.md §1.2.6).
+// 14-bit error codes (ILD1402 p.31; 1302/1402 drivers, docs/protocols.md §1.2.6).
 TEST(Ild1ValueStream, EveryFourteenBitErrorCode) {
   using C = Ild1Condition;
   struct Case {
@@ -100,7 +100,8 @@ TEST(Ild1ValueStream, EveryFourteenBitErrorCode) {
   }
 }
 
-// TX byte strings sent by the working 1302/1402 drivers (hw_protocols.md §1.2.4; ILD1402 p.43-52).
+// TX byte strings sent by the working 1302/1402 drivers (docs/protocols.md §1.2.4; ILD1402
+// p.43-52).
 TEST(Ild1Commands, FramesMatchTheManualAndDrivers) {
   EXPECT_EQ(encode_ild1_command(Ild1Command::kGetInfo),
             (Bytes{0x2B, 0x2B, 0x2B, 0x0D, 0x49, 0x4C, 0x44, 0x31, 0x20, 0x49, 0x00, 0x02}));
@@ -145,7 +146,7 @@ TEST(Ild1Replies, AcknowledgementsFromRealSensors) {
   EXPECT_EQ(parser.skipped_bytes(), 0u);
 }
 
-// Error reply: command | 0xC000, length 3, one code word (hw_protocols.md §1.2.3); every code.
+// Error reply: command | 0xC000, length 3, one code word (docs/protocols.md §1.2.3); every code.
 TEST(Ild1Replies, EveryErrorCode) {
   const std::pair<std::uint8_t, Ild1ErrorCode> codes[] = {
       {1, Ild1ErrorCode::kCommandUnknown},   {2, Ild1ErrorCode::kIncorrectParameterValue},

@@ -1,5 +1,5 @@
 // Standa 8SMC4/5 XIMC codec. Framing from the 8SMC5 manual "Protocol description" (p.209-210)
-// and libximc protosup.c; payload layouts from libximc protocol.xi (hw_protocols.md §2.2). CRCs
+// and libximc protosup.c; payload layouts from libximc protocol.xi (docs/protocols.md §2.2). CRCs
 // below were computed by hand with a separate bitwise CRC-16/MODBUS (init FFFF, poly A001).
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ TEST(XimcCrc, CatalogueCheckValue) {
   EXPECT_EQ(ximc_crc16({}), 0xFFFF);
 }
 
-// hw_protocols.md §2.2 test vector: move to 1000 steps, CRC 0x6708 stored little-endian.
+// docs/protocols.md §2.2 test vector: move to 1000 steps, CRC 0x6708 stored little-endian.
 TEST(XimcRequests, MoveTo1000Steps) {
   EXPECT_EQ(encode_ximc_move(1000), (Bytes{0x6D, 0x6F, 0x76, 0x65, 0xE8, 0x03, 0x00, 0x00, 0x00,
                                            0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x08, 0x67}));

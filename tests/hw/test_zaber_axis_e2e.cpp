@@ -1,5 +1,5 @@
 // ZaberAxis <-> pseudo-terminal <-> ZaberEmulator: the command lines on the wire are compared
-// with lines written out by hand (syntax and checksum: Zaber ASCII protocol, hw_protocols.md §4;
+// with lines written out by hand (syntax and checksum: Zaber ASCII protocol, docs/protocols.md §4;
 // checksums summed by hand), including targets outside the Z safe range.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Zaber ASCII codec. Message syntax from https://www.zaber.com/articles/ascii-protocol (reply
 // example "@01 0 OK IDLE -- 0"); checksum rule from the Zaber ASCII manual as restated in
-// hw_protocols.md §4 (test vectors "/1 0 get pos:AD", "@01 0 OK IDLE -- 0:8D"). Other
+// docs/protocols.md §4 (test vectors "/1 0 get pos:AD", "@01 0 OK IDLE -- 0:8D"). Other
 // checksums here were summed by hand: 256 - (byte sum mod 256).
 #include <gtest/gtest.h>
 
@@ -55,7 +55,7 @@ TEST(ZaberAscii, RejectionWithMessageId) {
   EXPECT_EQ(with_id.data, "42");
 }
 
-// Every reject reason listed in hw_protocols.md §4.
+// Every reject reason listed in docs/protocols.md §4.
 TEST(ZaberAscii, EveryRejection) {
   const std::pair<std::string_view, ZaberRejection> cases[] = {
       {"BADCOMMAND", ZaberRejection::kBadCommand},

@@ -61,7 +61,7 @@ TEST(CalibrateCli, AllWritesTheFileAScanLoadsRecordsAndReplays) {
   const auto tilt_at = config.find("laser_tilt_deg: ");
   ASSERT_NE(tilt_at, std::string::npos) << config;
   EXPECT_NEAR(std::stod(config.substr(tilt_at + 16)), 15.0, 0.3) << config;
-  // The twin's Z: 1561 counts per mm (RIG.md), found to within 0.5 %.
+  // The twin's Z: 1561 counts per mm (docs/rig.md), found to within 0.5 %.
   EXPECT_TRUE(has(config, "z_counts_per_mm: 156")) << config;
   EXPECT_TRUE(has(config, "setting_1000_counts_per_s: 9108."));
 

@@ -118,7 +118,7 @@ TEST_F(Compare, TheLookaheadOracleIsRecordedWithTheLaserLeadAndRatedAgainstTheOr
       std::stod(lookahead.at("in_dof_track_vs_oracle")),
       std::stod(lookahead.at("in_dof_track_mean")) / std::stod(oracle.at("in_dof_track_mean")),
       1e-9);
-  // Its run says who drove Z and how far ahead it saw: the twin's laser offset (RIG.md).
+  // Its run says who drove Z and how far ahead it saw: the twin's laser offset (docs/rig.md).
   const std::string config =
       slurp(dir_ / "c" / "runs" / "lego-oracle-lookahead-high-1" / "config.yaml");
   EXPECT_NE(config.find("driver: oracle-lookahead"), std::string::npos) << config;

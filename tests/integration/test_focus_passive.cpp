@@ -1,7 +1,7 @@
 // `linefocus focus` and `linefocus passive` end to end on the twin: the initial focus sweep ends
 // near the true focus from either side; the passive measures show the thesis's three findings
 // (section 4.2.1): they fall with defocus on tilted wood, spread on flat wood in the order of
-// RIG.md F11, and jump on a contrast change more than the whole tilt moves them.
+// docs/fidelity.md F11, and jump on a contrast change more than the whole tilt moves them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -137,8 +137,8 @@ TEST(PassiveFocus, EveryMeasureFallsWithDefocusOnTiltedWood) {
 }
 
 TEST(PassiveFocus, FlatWoodSpreadsInTheOrderOfF11) {
-  // RIG.md F11: the thesis's prototype (its window and its measures, defects included) varies
-  // on flat, in-focus wood with min/max about 30 % (1D), 45 % (Laplacian), 70 % (DWT).
+  // docs/fidelity.md F11: the thesis's prototype (its window and its measures, defects included)
+  // varies on flat, in-focus wood with min/max about 30 % (1D), 45 % (Laplacian), 70 % (DWT).
   const Passive p = run_passive("wood_flat.yaml", "--thesis-compat --lines 21 --window 749:950");
   const double g = p.spread("gradient-compat"), l = p.spread("laplacian-compat"),
                d = p.spread("dwt-compat");

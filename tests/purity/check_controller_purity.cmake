@@ -1,5 +1,5 @@
 # The controller's contract (lf/io) and algorithm (lf/core) are pure: no clock, thread, RNG, file
-# or OpenCV (DESIGN.md: "the contract and the algorithm have no clock, thread, RNG or file").
+# or OpenCV (docs/architecture.md, "The split").
 # Clocks and files live in controller/src/runtime and controller/src/log; randomness in sim/.
 #   cmake -DSOURCE_DIR=<repo> -P check_controller_purity.cmake
 # Fails, naming file and line, on a forbidden header or call. std::chrono's duration types are the

@@ -12,7 +12,7 @@ namespace lf {
 namespace {
 
 // The law in force during the logged runs and the tick-quantised pre-run X speeds:
-// 8203 counts over 62 and 21 ticks of 100 ms (RIG.md defect 8).
+// 8203 counts over 62 and 21 ticks of 100 ms (docs/thesis-method.md defect 8).
 const VelocityLaw kLaw{-22.1491, 0.112218};
 constexpr double kXspsNormal = 8203.0 * 1000 / 6200;
 constexpr double kXspsHigh = 8203.0 * 1000 / 2100;

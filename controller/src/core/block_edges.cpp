@@ -11,7 +11,7 @@
 namespace lf {
 namespace {
 
-// One step of the sensor's 12-bit output (RIG.md): a single reading is never better than this
+// One step of the sensor's 12-bit output (docs/rig.md): a single reading is never better than this
 // quantum / sqrt(12), whatever a short fit's residuals say.
 constexpr double kReadingFloorMm = 0.0498 / 3.4641;
 // A sample is on a plateau when within this fraction of the step from its level.

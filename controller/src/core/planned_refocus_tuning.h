@@ -8,7 +8,7 @@
 namespace lf::planned {
 
 
-// The 8SMC1's factory ramps (RIG.md), used while the Z ramps are not calibrated.
+// The 8SMC1's factory ramps (docs/rig.md), used while the Z ramps are not calibrated.
 constexpr double kFactoryAccelMmS2 = 5.0;
 constexpr double kFactoryDecelMmS2 = 10.0;
 // Thesis 5.6.6: full-step moves up to this long gave no visible artifact (0.5 px).

@@ -16,7 +16,7 @@ namespace {
 // 1 / (1 - k tan 15 deg) times as far as the camera line, so 3 mm reach 2.5 mm down to k = -0.8.
 constexpr double kReferenceSurveyMm = 3.0;
 // The survey is made where X moves at most this far per tick at the scan speed, as the 8SMC1 moves
-// it (RIG.md: settings 150 and 450 gave 1323 and 3906 counts/s, 8.8 counts/s per unit).
+// it (docs/rig.md: settings 150 and 450 gave 1323 and 3906 counts/s, 8.8 counts/s per unit).
 constexpr double kSurveyReadingMm = 0.4;
 constexpr double kXCountsPerSPerSetting = 8.8;
 

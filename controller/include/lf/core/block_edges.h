@@ -2,9 +2,9 @@
 // Edges of a flat block found in a laser sweep along X, each located to a fraction of the sample
 // spacing (not the first sample past a threshold, as the thesis did).
 //
-// The beam leans back towards the camera line as it goes down (RIG.md: tilted in the scan plane,
-// the spot ahead of the camera). So of a block's two end walls, the one facing the camera is in
-// the beam's shadow and the one facing away is lit:
+// The beam leans back towards the camera line as it goes down (docs/rig.md: tilted in the scan
+// plane, the spot ahead of the camera). So of a block's two end walls, the one facing the camera is
+// in the beam's shadow and the one facing away is lit:
 // - shadowed edge: the spot steps from the top straight to the table some height * tan(tilt)
 //   away; in between the reading is a mix of the two, half-way when half the spot is on the top
 //   and both reflect alike. The edge is where the reading crosses half the step, or where a fit

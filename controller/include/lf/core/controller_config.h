@@ -12,7 +12,8 @@
 namespace lf {
 
 /// What the controller believes about the rig. Until calibrations run, these are the thesis's
-/// values (RIG.md "Calibrations"; data/thesis-logs README for the fitted velocity law).
+/// values (docs/thesis-method.md "Calibrations"; data/thesis-logs README for the fitted velocity
+/// law).
 struct CalibrationBelief {
   double x_counts_per_mm = 631.0;  ///< horizontal stage, automatic calibration
   double laser_offset_mm = 13.65;  ///< laser spot ahead of the camera line, along x
@@ -44,8 +45,8 @@ struct CalibrationBelief {
   double z_decel_counts_per_s2 = 0.0;
   double z_latency_s = 0.0;  ///< command to motion
   double z_pause_s = 0.0;    ///< extra for a command during a move
-  /// X deceleration (RIG.md: the Isel stage's 50 mm/s^2): how far the camera line runs on after
-  /// a stop, which pause-and-adjust plans for.
+  /// X deceleration (docs/rig.md: the twin's Isel stage, 50 mm/s^2): how far the camera line runs
+  /// on after a stop, which pause-and-adjust plans for.
   double x_decel_mm_s2 = 50.0;
 
   /// The Z motion model those give; empty while the speeds are 0.

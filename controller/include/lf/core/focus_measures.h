@@ -1,7 +1,7 @@
 #pragma once
 // Passive focus measures on a focus window (gray_window.h): the thesis's three (section 2.3,
-// equations 4, 6 and 9, with the arithmetic of RIG.md defect 5 corrected) and the usual best
-// performers of the focus-measure literature (Pertuz et al. 2013; research/physics_data.md 4).
+// equations 4, 6 and 9, with the arithmetic of docs/thesis-method.md defect 5 corrected) and the
+// usual best performers of the focus-measure literature (Pertuz et al. 2013; docs/physics.md 4).
 // Every measure grows as the image gets sharper. Pure functions, no allocation except the
 // wavelet transform's.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The scan procedure of the thesis (RIG.md "The thesis method"): a pre-run that calibrates Z
+// The scan procedure of the thesis (docs/thesis-method.md): a pre-run that calibrates Z
 // steps/mm against the laser, reads the reference distance at the camera line and maps the blind
 // area while measuring the X speed, then the scan with continuous refocusing by the chosen policy.
 // Pure: time arrives in the inputs, nothing here reads a clock or touches a device.

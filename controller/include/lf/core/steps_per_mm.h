@@ -42,8 +42,8 @@ struct LinearFit {
 /// The thesis's pre-run on its flat table: 1555 Z counts per mm of laser reading (table 7).
 inline constexpr double kThesisFlatCountsPerLaserMm = 1555.0;
 /// How far the pre-run's Z counts per laser mm may lie from what flat ground gives and still be
-/// believed: a slope under the spot moves it 7-11 % in the thesis (table 7, RIG.md F1: up to
-/// 15 %), a few % after the tilt correction. A spot on an edge or a step while Z moves gives
+/// believed: a slope under the spot moves it 7-11 % in the thesis (table 7, docs/fidelity.md F1: up
+/// to 15 %), a few % after the tilt correction. A spot on an edge or a step while Z moves gives
 /// anything.
 inline constexpr double kPrerunCountsTolerance = 0.2;
 

@@ -3,10 +3,10 @@
 // run: laser distances and the stage positions at the time each reading was taken. Nothing here
 // knows the true surface; this is how a real object becomes a simulated one.
 //
-// Geometry (as in the rig, RIG.md): the beam is tilted tilt_deg from vertical in the scan plane,
-// crosses the focal plane laser_offset_mm ahead of the camera line at the reading standoff_mm,
-// and leans back towards the camera line as it goes down. Z counts grow downwards. A reading d
-// with the focal plane at height z_f then hits the surface at
+// Geometry (as in the rig, docs/rig.md): the beam is tilted tilt_deg from vertical in the scan
+// plane, crosses the focal plane laser_offset_mm ahead of the camera line at the reading
+// standoff_mm, and leans back towards the camera line as it goes down. Z counts grow downwards. A
+// reading d with the focal plane at height z_f then hits the surface at
 //   height = z_f + (standoff_mm - d) * cos(tilt),  x = x_fov + laser_offset_mm + (standoff_mm - d)
 //   * sin(tilt),
 // and the pre-run Z calibration (counts per laser mm, k) gives z_f = z_f0 - dz_counts * cos(tilt) /

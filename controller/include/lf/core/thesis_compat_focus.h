@@ -1,7 +1,8 @@
 #pragma once
 // The thesis's passive focus measures as its MATLAB prototype computed them for figures 14-16
-// (appendix 7.6.1-7.6.3), defects included (RIG.md defect 5), to reproduce its observations
-// (RIG.md F11). The correct measures are focus_measures.h and wavelet_focus.h.
+// (appendix 7.6.1-7.6.3), defects included (docs/thesis-method.md defect 5), to reproduce its
+// observations (docs/fidelity.md F11). The correct measures are focus_measures.h and
+// wavelet_focus.h.
 #include <string_view>
 
 #include "lf/core/gray_window.h"

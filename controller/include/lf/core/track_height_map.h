@@ -1,7 +1,7 @@
 #pragma once
 // The surface ahead of the camera line, as the laser has mapped it, made robust against the
-// readings the thesis trusted and should not have (RIG.md F6, F7): print edges that shift the
-// spot's centroid, specular patches and lamp light that blind the sensor, occluded valleys.
+// readings the thesis trusted and should not have (docs/fidelity.md F6, F7): print edges that shift
+// the spot's centroid, specular patches and lamp light that blind the sensor, occluded valleys.
 //
 // Readings are kept as (scan position of the spot, Z counts that focus there). An estimate at s is
 // the median of the valid readings within half_window_mm of s after a Hampel test (readings

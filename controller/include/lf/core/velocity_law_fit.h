@@ -49,8 +49,8 @@ struct LawRegion {
 LawRegion law_region(const std::vector<LoggedSpeed>& rows,
                      const ThesisCompatArithmetic& arithmetic);
 
-/// The thesis's tick-quantised pre-run X speed (RIG.md defect 8): the blind-area move of
-/// blind_area_counts took `ticks` timer ticks of tick_period_s.
+/// The thesis's tick-quantised pre-run X speed (docs/thesis-method.md defect 8): the blind-area
+/// move of blind_area_counts took `ticks` timer ticks of tick_period_s.
 double tick_quantised_counts_per_s(std::int64_t blind_area_counts, int ticks, double tick_period_s);
 
 /// A law found from a log alone: X speed fixed at the tick-quantised value, (a, b) the region.

@@ -1,6 +1,6 @@
 #pragma once
-// The 25 kg camera rocking on the vertical stage: a damped second-order mode (research/
-// physics_data.md section 3.4) driven by the stage's acceleration and, in full-step mode
+// The 25 kg camera rocking on the vertical stage: a damped second-order mode (docs/physics.md
+// section 3.4) driven by the stage's acceleration and, in full-step mode
 // (settings above 600), by step ripple. Its output is the camera's line-of-sight offset along the
 // scan at the object, which the camera model applies to each line (visible as line artifacts).
 //

@@ -1,9 +1,9 @@
 #pragma once
 // The wavelet focus measure of Kautsky et al. 2002 as the thesis writes it (equation 9, with the
-// squared norms that its code replaced by norms, RIG.md defect 5): the energy of the detail
-// sub-bands of a level-2 2-D DWT against the rest of the image energy. 4-tap Daubechies filters
-// (PyWavelets "db2", MATLAB/DIPUM "db4"), half-sample symmetric extension, the conventions of
-// PyWavelets' dwt2/wavedec2 in their default mode, so that library can check this one.
+// squared norms that its code replaced by norms, docs/thesis-method.md defect 5): the energy of the
+// detail sub-bands of a level-2 2-D DWT against the rest of the image energy. 4-tap Daubechies
+// filters (PyWavelets "db2", MATLAB/DIPUM "db4"), half-sample symmetric extension, the conventions
+// of PyWavelets' dwt2/wavedec2 in their default mode, so that library can check this one.
 #include <span>
 #include <vector>
 

@@ -7,7 +7,7 @@
 // - the cruise line reaches the start position latency + v / (2 a) after the command;
 // - after a stop command the stage runs on v * latency + v^2 / (2 d);
 // regressions of these over the settings give the acceleration, deceleration and latency. One
-// move is re-commanded half-way to measure the pause a new command causes (RIG.md: "the stage
+// move is re-commanded half-way to measure the pause a new command causes (docs/rig.md: "the stage
 // will pause slightly when issued a new command").
 #include <cstdint>
 #include <optional>

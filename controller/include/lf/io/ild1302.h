@@ -15,8 +15,8 @@ inline constexpr int kRawMax = 4055;
 inline constexpr double kRangeStartMm = 60.0;
 inline constexpr double kRangeMm = 200.0;
 
-/// The spot's 1/e^2 diameter: 2.1 mm at the start of the range, 2.3 mm at its end (thesis:358,
-/// research/physics_data.md), taken to grow linearly in between.
+/// The spot's 1/e^2 diameter: 2.1 mm at the start of the range, 2.3 mm at its end (thesis 3.2,
+/// docs/physics.md 2.3), taken to grow linearly in between.
 inline double spot_diameter_mm(double distance_mm) {
   const double frac = std::clamp((distance_mm - kRangeStartMm) / kRangeMm, 0.0, 1.0);
   return 2.1 + 0.2 * frac;

@@ -1,7 +1,7 @@
 #pragma once
 // Streams a hypercube to disk as ENVI (uint16, BIL, little-endian) one camera line at a time.
 // Lives beside the event log because both sim runs and hardware runs write cubes, and log/ is
-// the part of lf_controller allowed to touch files (DESIGN.md, Layout).
+// the part of lf_controller allowed to touch files (docs/architecture.md, "The split").
 #include <cstdint>
 #include <fstream>
 #include <span>

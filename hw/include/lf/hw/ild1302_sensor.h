@@ -33,7 +33,7 @@ class Ild1302Sensor final : public DisplacementSensor {
 
   /// Sends a command frame (ild1_commands.h) and waits for its reply, skipping stream bytes.
   /// nullopt when no reply for that command arrived in time. Stop the stream (DAT_OUT_OFF) before
-  /// configuring: value bytes can look like reply framing (hw_protocols.md §1.2.5).
+  /// configuring: value bytes can look like reply framing (docs/protocols.md §1.2.5).
   std::optional<Ild1Reply> exchange_command(const Bytes& frame, Duration timeout);
 
   std::uint64_t values_received() const { return values_; }

@@ -1,6 +1,6 @@
 #pragma once
 // optoNCDT 1302/1402 "ILD1" command and reply frames (ILD1402 manual §8, p.43-67; reply and
-// error layout as in hw_protocols.md §1.2.2-1.2.4). Words are 32-bit, sent MSB first.
+// error layout as in docs/protocols.md §1.2.2-1.2.4). Words are 32-bit, sent MSB first.
 //   command: 2B 2B 2B 0D | 49 4C 44 31 | CC CC LL LL | data words     (LL = data words + 2)
 //   reply:                 49 4C 44 31 | CC|80 CC LL LL | data words | 20 20 0D 0A
 //   error:   as a reply with CC|C0, LL = 3 and one data word holding the error code.
@@ -31,7 +31,7 @@ enum class Ild1Command : std::uint16_t {
 
 enum class Ild1AveragingType : std::uint32_t {
   kMoving = 0,  ///< N = 1..128 (p.51)
-  kMedian = 1,  ///< N in {3, 5, 7, 9}; the type code 1 is unverified (hw_protocols.md §9)
+  kMedian = 1,  ///< N in {3, 5, 7, 9}; the type code 1 is unverified (docs/protocols.md §9)
 };
 /// SET_BAUDRATE parameter (p.56); the reply still comes at the old rate.
 enum class Ild1Baud : std::uint32_t { k115200 = 0, k57600 = 1, k38400 = 2, k19200 = 3, k9600 = 4 };

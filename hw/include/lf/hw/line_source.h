@@ -1,7 +1,7 @@
 #pragma once
 // A push-broom camera seen as a source of scan lines. One frame is one line: the frame's width is
 // the spatial pixels and its height the spectral bands (the layout of area-sensor hyperspectral
-// cameras such as Specim FX or Resonon Pika, research/hw_protocols.md §5.1), so a frame in
+// cameras such as Specim FX or Resonon Pika, docs/protocols.md §5.1), so a frame in
 // row-major order is already one BIL line: bil[band * pixels + pixel].
 #include <cstdint>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Standa XIMC replies, controller -> host (8SMC5 manual p.209-210; layouts from libximc
-// protocol.xi, hw_protocols.md §2.2). A reply echoes the 4-letter command, then payload + CRC;
+// protocol.xi, docs/protocols.md §2.2). A reply echoes the 4-letter command, then payload + CRC;
 // `errc` (unknown command), `errd` (bad data/CRC) and `errv` (value out of range) are 4-byte
 // error replies. Zero bytes between replies are padding (the zero-resync of libximc).
 #include <cstdint>

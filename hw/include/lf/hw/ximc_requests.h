@@ -1,6 +1,6 @@
 #pragma once
 // Standa 8SMC4/8SMC5 XIMC binary protocol, host -> controller (8SMC5 manual p.209-210; field
-// layouts from libximc protocol.xi, restated in hw_protocols.md §2.2). A request is a 4-letter
+// layouts from libximc protocol.xi, restated in docs/protocols.md §2.2). A request is a 4-letter
 // ASCII command, then the little-endian payload and a CRC-16/MODBUS of the payload only;
 // requests without payload are the 4 letters alone. Line: 115200 baud, 8N2.
 #include <array>

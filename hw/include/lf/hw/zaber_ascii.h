@@ -1,6 +1,6 @@
 #pragma once
 // Zaber ASCII protocol (Zaber "ASCII protocol" article and wiki; checksum and reserved
-// characters as in hw_protocols.md §4). 115200 baud 8N1, one text line per message.
+// characters as in docs/protocols.md §4). 115200 baud 8N1, one text line per message.
 //   command: /[device] [axis] <command> [data][:CC]\n
 //   reply:   @<device 2 digits> <axis> [id] <OK|RJ> <BUSY|IDLE> <warning flag> <data>[:CC]\r\n
 // CC = two's complement of the byte sum (mod 256) of everything between the type character and

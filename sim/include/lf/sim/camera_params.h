@@ -1,6 +1,6 @@
 #pragma once
 // Parameters of the simulated push-broom camera (HySpex VNIR-1600 on the thesis rig). Numbers and
-// their basis: research/physics_data.md sections 1 and 6; RIG.md "Hardware".
+// their basis: docs/physics.md sections 1 and 5; docs/rig.md "Hardware".
 #include <string>
 #include <vector>
 

@@ -1,8 +1,8 @@
 #pragma once
-// The observations of the thesis the twin must reproduce (RIG.md "Observations the twin must
-// reproduce", F1-F10 without F3, which replay checks on the real logs). Each check runs the
-// matching scene in thesis-compat mode (and the other modes the observation names), measures the
-// simulated figure the way the thesis measured its own, and says whether it lies within the
+// The observations of the thesis the twin must reproduce (docs/fidelity.md, F1-F10 without F3,
+// which replay checks on the real logs, and F11, which the passive tests check). Each check runs
+// the matching scene in thesis-compat mode (and the other modes the observation names), measures
+// the simulated figure the way the thesis measured its own, and says whether it lies within the
 // tolerance. Shared by tests/fidelity and `linefocus fidelity`.
 #include <functional>
 #include <string>

@@ -6,7 +6,7 @@
 
 namespace lf::sim {
 
-/// Energy of the image gradient (GRAE, Subbarao et al. 1993; research/physics_data.md 4.1): per
+/// Energy of the image gradient (GRAE, Subbarao et al. 1993; docs/physics.md 4.1): per
 /// line, the sum over pixels of the squared difference to the next pixel across track plus the
 /// squared difference to the same pixel of the previous line along track, in DN^2. Defocus blur
 /// lowers it; comparing two renderings of the same scene tells how much sharpness was lost.

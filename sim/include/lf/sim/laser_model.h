@@ -6,7 +6,7 @@
 // reading is the distance along the beam. The receiver sits beside the emitter on the camera's
 // side, perpendicular to the beam, and sees the spot at the triangulation angle.
 //
-// Per raw sample (750 Hz), research/physics_data.md section 2.4:
+// Per raw sample (750 Hz), docs/physics.md section 2.4:
 // 1. the Gaussian spot (1/e^2 diameter 2.1 mm at the start of range to 2.3 mm at the end) is cast
 //    as a bundle of parallel sub-rays onto the height field;
 // 2. each hit is weighted by the spot profile, the surface's laser reflectance and whether the

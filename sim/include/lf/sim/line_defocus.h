@@ -8,7 +8,8 @@
 namespace lf::sim {
 
 /// A line of sight displaced by more than this many pixels shows as line jitter in the image
-/// (research/physics_data.md 3.4: 0.1 mrad of rocking at 300 mm moves the line ~0.5 px; RIG.md F8).
+/// (docs/physics.md 3.4: 0.1 mrad of rocking at 300 mm moves the line ~0.5 px; docs/fidelity.md
+/// F8).
 inline constexpr double kVisibleJitterPx = 0.5;
 
 struct LineDefocus {

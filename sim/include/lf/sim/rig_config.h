@@ -15,7 +15,7 @@ struct TimingParams {
   double tick_jitter_s = 0.0;        ///< each timer tick fires up to this much late (uniform)
 };
 
-/// Defaults: RIG.md and research/physics_data.md section 6.
+/// Defaults: docs/rig.md and docs/physics.md section 5.
 struct RigConfig {
   StageParams x = default_x_stage();
   StageParams z = default_z_stage();
