@@ -39,9 +39,7 @@ int adjustments(const std::vector<Output>& outputs) {
 /// The pre-run's Z counts per mm as the recorded run reported it (0 when it never got there).
 double recorded_z_steps_per_mm(const std::vector<EventRecord>& records) {
   for (const auto& r : records) {
-    for (const auto& d : r.output.diagnostics) {
-      if (d.name == "prerun") return d.value("z_steps_per_mm").value_or(0.0);
-    }
+    if (r.output.prerun) return r.output.prerun->z_steps_per_mm;
   }
   return 0.0;
 }

@@ -92,25 +92,24 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   std::fclose(lines_csv_);
   lines_csv_ = nullptr;
   std::string refocus = "t_s,x_mm,adjust_mm,speed_setting\n";
-  std::string prerun;
   for (const auto& d : result.diagnostics) {
     if (d.name == "refocus") {
       refocus += n(d.value("t_s").value_or(0)) + "," + n(d.value("x_mm").value_or(0)) + "," +
                  n(d.value("adjust_mm").value_or(0)) + "," +
                  std::to_string(static_cast<long long>(d.value("speed_setting").value_or(0))) +
                  "\n";
-    } else if (d.name == "prerun") {
-      prerun =
-          "z_steps_per_mm: " + n(d.value("z_steps_per_mm").value_or(0)) + "\n" +
-          "z_steps_per_mm_stderr: " + n(d.value("z_steps_per_mm_stderr").value_or(0)) + "\n" +
-          "x_counts_per_s: " + n(d.value("x_counts_per_s").value_or(0)) + "\n" +
-          "reference_distance_mm: " + n(d.value("reference_distance_mm").value_or(0)) + "\n" +
-          "reference_footprint_bias_mm: " + n(d.value("reference_footprint_bias_mm").value_or(0)) +
-          "\n";
     }
   }
+  std::string prerun = "{}\n";
+  if (const auto& p = result.prerun) {
+    prerun = "z_steps_per_mm: " + n(p->z_steps_per_mm) + "\n" +
+             "z_steps_per_mm_stderr: " + n(p->z_steps_per_mm_stderr) + "\n" +
+             "x_counts_per_s: " + n(p->x_counts_per_s) + "\n" +
+             "reference_distance_mm: " + n(p->reference_distance_mm) + "\n" +
+             "reference_footprint_bias_mm: " + n(p->reference_footprint_bias_mm.value_or(0)) + "\n";
+  }
   write_text(folder_.file("refocus.csv"), refocus);
-  write_text(folder_.file("prerun.yaml"), prerun.empty() ? "{}\n" : prerun);
+  write_text(folder_.file("prerun.yaml"), prerun);
   const sim::RunMetrics m = metrics_.result(result.diagnostics, result.max_z_speed_mm_s);
   std::string metrics = "in_dof_track: " + n(m.in_dof_track) + "\n";
   metrics += "in_dof_line: " + n(m.in_dof_line) + "\n";

@@ -245,15 +245,9 @@ int run_scan_command(const std::vector<std::string>& args) {
   }
   folder.commit();
 
-  double spm = 0, spm_err = 0, xsps = 0, dref = 0;
-  for (const auto& d : result.diagnostics) {
-    if (d.name == "prerun") {
-      spm = d.value("z_steps_per_mm").value_or(0);
-      spm_err = d.value("z_steps_per_mm_stderr").value_or(0);
-      xsps = d.value("x_counts_per_s").value_or(0);
-      dref = d.value("reference_distance_mm").value_or(0);
-    }
-  }
+  const PreRunSummary prerun = result.prerun.value_or(PreRunSummary{});
+  const double spm = prerun.z_steps_per_mm, spm_err = prerun.z_steps_per_mm_stderr;
+  const double xsps = prerun.x_counts_per_s, dref = prerun.reference_distance_mm;
   std::cout << "linefocus scan: " << scene.name << " (" << controller_name
             << ", " << cfg.speed << " speed, seed " << cfg.sim.seed << ")\n";
   std::cout << "  pre-run      Z " << fmt("%.1f", spm)

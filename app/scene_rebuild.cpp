@@ -43,9 +43,7 @@ std::string num(double v, int decimals) {
 /// The reference distance the recorded pre-run measured at the camera line, if it got there.
 std::optional<double> recorded_reference_mm(const std::vector<EventRecord>& records) {
   for (const auto& r : records) {
-    for (const auto& d : r.output.diagnostics) {
-      if (d.name == "prerun") return d.value("reference_distance_mm");
-    }
+    if (r.output.prerun) return r.output.prerun->reference_distance_mm;
   }
   return std::nullopt;
 }

@@ -239,6 +239,7 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     r.sim_time_s = result.duration_s;
     r.lines = lines;
     r.max_z_speed_mm_s = max_z_speed;
+    r.prerun = result.prerun;
     r.diagnostics = result.diagnostics;
     events.flush();  // here, where a failure to write it is seen
     metrics = writer.finish(r);
@@ -303,14 +304,9 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     return result.end == hw::RealtimeResult::End::kInterrupted ? 130 : 1;
   }
   folder.commit();
-  double spm = 0, xsps = 0, dref = 0;
-  for (const auto& d : result.diagnostics) {
-    if (d.name == "prerun") {
-      spm = d.value("z_steps_per_mm").value_or(0);
-      xsps = d.value("x_counts_per_s").value_or(0);
-      dref = d.value("reference_distance_mm").value_or(0);
-    }
-  }
+  const PreRunSummary prerun = result.prerun.value_or(PreRunSummary{});
+  const double spm = prerun.z_steps_per_mm, xsps = prerun.x_counts_per_s;
+  const double dref = prerun.reference_distance_mm;
   std::cout << "linefocus rig scan: " << scene_name << " (" << controller_name << ", "
             << cfg.speed << " speed, " << (global.emulate ? "emulated rig" : rig.path) << ")\n";
   std::cout << "  pre-run      Z " << fmt("%.1f", spm) << " counts/mm, X " << fmt("%.1f", xsps)

@@ -50,10 +50,9 @@ RealtimeResult RealtimeHarness::run(Session& session, const std::atomic<bool>* i
         if (devices_.camera) devices_.camera->command(*cc, now);
       }
     }
-    for (const auto& d : out.diagnostics) {
-      result.diagnostics.push_back(d);
-      if (d.name == "done" || d.name == "fault") result.end_reason = d.text;
-    }
+    for (const auto& d : out.diagnostics) result.diagnostics.push_back(d);
+    if (out.prerun) result.prerun = out.prerun;
+    if (out.end) result.end_reason = out.end->reason;
     // A sample's output carries no wake-up: the one asked for by the last tick still stands
     // (samples arrive between ticks here, unlike in sim where they come just before one).
     if (out.wake_at) wake_at = out.wake_at;

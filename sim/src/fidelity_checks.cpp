@@ -33,11 +33,9 @@ ScanRun run(const Scene& s, FocusPolicy policy, bool high, std::uint64_t seed = 
   return run_scan(s, c, rig, p);
 }
 
-double prerun_value(const ScanRun& r, const char* key) {
-  for (const auto& d : r.result.diagnostics) {
-    if (d.name == "prerun") return d.value(key).value_or(std::nan(""));
-  }
-  return std::nan("");
+/// A figure of the run's pre-run; NaN when it never finished.
+double prerun_value(const ScanRun& r, double PreRunSummary::*figure) {
+  return r.result.prerun ? (*r.result.prerun).*figure : std::nan("");
 }
 
 double median(std::vector<double> v) {
@@ -98,7 +96,8 @@ FidelityRow check_f1_prerun_steps_per_mm(const std::string& dir) {
     const Scene s = scene(dir, name);
     double sum = 0;
     for (int seed = 1; seed <= kSeeds; ++seed) {
-      sum += prerun_value(run(s, FocusPolicy::kThesisCompat, false, seed, 1.0), "z_steps_per_mm");
+      sum += prerun_value(run(s, FocusPolicy::kThesisCompat, false, seed, 1.0),
+                          &PreRunSummary::z_steps_per_mm);
     }
     return sum / kSeeds;
   };
@@ -129,10 +128,14 @@ FidelityRow check_f2_refocus_spacing(const std::string& dir) {
 FidelityRow check_f4_prerun_x_speed(const std::string& dir) {
   const Scene s = scene(dir, "flat");
   const RigConfig rig;
-  const double cn = prerun_value(run(s, FocusPolicy::kThesisCompat, false, 1, 1.0), "x_counts_per_s");
-  const double ch = prerun_value(run(s, FocusPolicy::kThesisCompat, true, 1, 1.0), "x_counts_per_s");
-  const double tn = prerun_value(run(s, FocusPolicy::kThesis, false, 1, 1.0), "x_counts_per_s");
-  const double th = prerun_value(run(s, FocusPolicy::kThesis, true, 1, 1.0), "x_counts_per_s");
+  const double cn = prerun_value(run(s, FocusPolicy::kThesisCompat, false, 1, 1.0),
+                                 &PreRunSummary::x_counts_per_s);
+  const double ch = prerun_value(run(s, FocusPolicy::kThesisCompat, true, 1, 1.0),
+                                 &PreRunSummary::x_counts_per_s);
+  const double tn =
+      prerun_value(run(s, FocusPolicy::kThesis, false, 1, 1.0), &PreRunSummary::x_counts_per_s);
+  const double th =
+      prerun_value(run(s, FocusPolicy::kThesis, true, 1, 1.0), &PreRunSummary::x_counts_per_s);
   const double true_n = rig.x.speed_gain_counts_per_s * 150 + rig.x.speed_offset_counts_per_s;
   const double true_h = rig.x.speed_gain_counts_per_s * 450 + rig.x.speed_offset_counts_per_s;
   FidelityRow row{"F4", "pre-run X counts/s at settings 150 / 450",
@@ -219,8 +222,10 @@ FidelityRow check_f9_arm_tracking(const std::string& dir) {
   const ScanRun n = run(s, FocusPolicy::kThesisCompat, false);
   const ScanRun h = run(s, FocusPolicy::kThesisCompat, true);
   // Outside the wound bump (x 80-100 mm), as the thesis reads its figure 29.
-  const double gn = max_track_laser_gap_mm(n, prerun_value(n, "reference_distance_mm"), 80, 100);
-  const double gh = max_track_laser_gap_mm(h, prerun_value(h, "reference_distance_mm"), 80, 100);
+  const double gn =
+      max_track_laser_gap_mm(n, prerun_value(n, &PreRunSummary::reference_distance_mm), 80, 100);
+  const double gh =
+      max_track_laser_gap_mm(h, prerun_value(h, &PreRunSummary::reference_distance_mm), 80, 100);
   FidelityRow row{"F9", "arm: largest gap between laser profile and stage (outside the bump)",
                   "~1.5 mm normal, ~2.2 mm high; tol +-50 %: 0.75-2.25 / 1.1-3.3",
                   fmt("%.2f mm normal, %.2f mm high", gn, gh), false};

@@ -56,9 +56,8 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
       wake_at.reset();
     }
     result.final_state = out.state;
-    for (const auto& d : out.diagnostics) {
-      if (d.name == "done" || d.name == "fault") result.end_reason = d.text;
-    }
+    if (out.prerun) result.prerun = out.prerun;
+    if (out.end) result.end_reason = out.end->reason;
   };
   auto dispatch = [&](const Input& in, Time now) { handle_output(session.dispatch(in), now); };
   auto poll_devices = [&](Time now) {

@@ -59,7 +59,7 @@ class ScriptedController final : public Controller {
   void stop(Output& out) {
     out.commands.push_back(stop_axis(AxisId::kX));
     out.commands.push_back(stop_axis(AxisId::kZ));
-    out.diagnostics.push_back({"done", {}, "script finished"});
+    out.end = RunEnd{RunEnd::Kind::kDone, "script finished"};
     state_ = ControllerState::kDone;
   }
   std::vector<std::int64_t> z_targets_;

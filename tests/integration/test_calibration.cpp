@@ -146,10 +146,7 @@ double prerun_z(const std::string& scene_file, const ControllerConfig& controlle
                 const sim::RigConfig& rig) {
   const sim::ScanRun run =
       sim::run_scan(scene(scene_file), controller, rig, sim::SimParams{}, false);
-  for (const auto& d : run.result.diagnostics) {
-    if (d.name == "prerun") return d.value("z_steps_per_mm").value_or(0.0);
-  }
-  return 0.0;
+  return run.result.prerun ? run.result.prerun->z_steps_per_mm : 0.0;
 }
 
 void expect_tilt_corrected_prerun(const Chain& c) {
@@ -186,8 +183,8 @@ PrerunCheck prerun_check(const sim::ScanRun& run) {
   PrerunCheck c;
   for (const auto& d : run.result.diagnostics) {
     if (d.name == "warning" && d.value("z_steps_per_mm_measured")) c.warning = &d;
-    if (d.name == "prerun") c.used = d.value("z_steps_per_mm").value_or(0.0);
   }
+  if (run.result.prerun) c.used = run.result.prerun->z_steps_per_mm;
   return c;
 }
 
@@ -232,10 +229,7 @@ struct Arrivals {
 
 Arrivals arrivals(const sim::ScanRun& run, const ControllerConfig& controller,
                   const sim::RigConfig& rig) {
-  double x_counts_per_s = 0;
-  for (const auto& d : run.result.diagnostics) {
-    if (d.name == "prerun") x_counts_per_s = d.value("x_counts_per_s").value_or(0);
-  }
+  const double x_counts_per_s = run.result.prerun ? run.result.prerun->x_counts_per_s : 0.0;
   const double period_s =
       controller.refocus_period_mm * controller.calibration.x_counts_per_mm / x_counts_per_s;
   Arrivals a;

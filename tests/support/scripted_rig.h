@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "lf/core/scan_controller.h"
@@ -72,6 +73,23 @@ struct ScriptedRig {
       deliver(t_s, TimerTick{time_from_seconds(t_s)});
       if (c.state() == ControllerState::kDone || c.state() == ControllerState::kFault) return;
     }
+  }
+
+  /// What the pre-run reported; nullopt when it never finished.
+  std::optional<PreRunSummary> prerun() const {
+    for (const auto& o : outputs) {
+      if (o.prerun) return o.prerun;
+    }
+    return std::nullopt;
+  }
+
+  /// Every end the controller reported (one, once it has ended).
+  std::vector<RunEnd> ends() const {
+    std::vector<RunEnd> out;
+    for (const auto& o : outputs) {
+      if (o.end) out.push_back(*o.end);
+    }
+    return out;
   }
 
   std::vector<Diagnostic> diagnostics(const std::string& name) const {

@@ -77,9 +77,15 @@ std::vector<Output> every_output() {
   refocus.values.emplace_back("text", 3.0);  // a value may be called text; the text is a string
   refocus.text = "quote \" and backslash \\ inside";
   Diagnostic bare;
-  bare.name = "done";
+  bare.name = "phase";
   o.diagnostics = {refocus, bare};
   out.push_back(o);
+  o.end = RunEnd{RunEnd::Kind::kFault, "a stage reported a fault"};
+  out.push_back(o);
+  Output ended;
+  ended.state = ControllerState::kDone;
+  ended.end = RunEnd{RunEnd::Kind::kDone, ""};
+  out.push_back(ended);
   return out;
 }
 
@@ -116,6 +122,41 @@ TEST(EventLogReader, EveryInputAndOutputRoundTripsExactly) {
       ++n;
     }
   }
+}
+
+TEST(EventLogReader, TheTypedResultsAreLoggedAsThePreRunAndEndRecords) {
+  const Input tick = TimerTick{ns(12500000000)};
+  Output o;
+  o.diagnostics = {make_diagnostic("warning", ns(12500000000), {}, "spot on an edge")};
+  o.prerun = PreRunSummary{ns(12500000000), 1555.5, 0.25, 1323.0625, 170.01, 0.0305};
+  o.end = RunEnd{RunEnd::Kind::kFault, "stopped"};
+  const std::string text = to_json_record(3, tick, o);
+  EXPECT_NE(text.find(R"("diagnostics":[{"name":"warning","t_s":12.5,"text":"spot on an )"
+                      R"(edge"},{"name":"prerun","t_s":12.5,"z_steps_per_mm":1555.5,)"
+                      R"("z_steps_per_mm_stderr":0.25,"x_counts_per_s":1323.0625,)"
+                      R"("reference_distance_mm":170.01,"reference_footprint_bias_mm":0.0305},)"
+                      R"({"name":"fault","text":"stopped"}])"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(parse_event_record(text).output, o);
+
+  o.prerun->reference_footprint_bias_mm.reset();
+  o.end.reset();
+  const std::string unsurveyed = to_json_record(3, tick, o);
+  EXPECT_EQ(unsurveyed.find("reference_footprint_bias_mm"), std::string::npos) << unsurveyed;
+  EXPECT_EQ(parse_event_record(unsurveyed).output, o);
+}
+
+TEST(EventLogReader, APreRunRecordOfAnotherTimeStaysADiagnostic) {
+  // Written for an input of another time, it is not what the controller writes: kept as it is.
+  Output o;
+  o.prerun = PreRunSummary{ns(1000), 1555.0, 0.0, 1323.0, 170.0, std::nullopt};
+  const std::string text = to_json_record(0, Input{TimerTick{ns(2000)}}, o);
+  const EventRecord r = parse_event_record(text);
+  EXPECT_FALSE(r.output.prerun);
+  ASSERT_EQ(r.output.diagnostics.size(), 1u);
+  EXPECT_EQ(r.output.diagnostics[0].name, "prerun");
+  EXPECT_EQ(to_json_record(0, r.input, r.output), text);
 }
 
 TEST(EventLogReader, NonFiniteValuesComeBackAsNull) {

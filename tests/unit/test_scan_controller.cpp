@@ -76,15 +76,15 @@ TEST(ScanController, PreRunMeasuresWhatTheScriptedRigIs) {
   ScanController c(config_for(FocusPolicy::kThesis));
   auto rig = sloped_rig();
   rig.run(c);
-  const auto prerun = rig.diagnostics("prerun");
-  ASSERT_EQ(prerun.size(), 1u);
+  const auto prerun = rig.prerun();
+  ASSERT_TRUE(prerun);
   // Exact distances, constant speeds: least squares recovers 1555 counts/mm; the X speed fitted on
   // timestamps is the rig's llround(132.3) = 132 counts per 0.1 s tick = 1320 counts/s; the
   // reference is read with the spot llround(13.65 * 631) = 8613 counts back, i.e. at
   // s = 13.65 - 8613/631 on the 0.3 slope: 170 - 0.3 * (13.65 - 8613/631) mm.
-  EXPECT_NEAR(*prerun[0].value("z_steps_per_mm"), 1555.0, 1.0);
-  EXPECT_NEAR(*prerun[0].value("x_counts_per_s"), 1320.0, 1e-6);
-  EXPECT_NEAR(*prerun[0].value("reference_distance_mm"), 170.0 - 0.3 * (13.65 - 8613.0 / 631),
+  EXPECT_NEAR(prerun->z_steps_per_mm, 1555.0, 1.0);
+  EXPECT_NEAR(prerun->x_counts_per_s, 1320.0, 1e-6);
+  EXPECT_NEAR(prerun->reference_distance_mm, 170.0 - 0.3 * (13.65 - 8613.0 / 631),
               1e-9);
 }
 
@@ -126,9 +126,9 @@ TEST(ScanController, PlannedPreRunReadsTheReferenceFromAQuadraticAroundIt) {
   EXPECT_NEAR(*footprint[0].value("curvature_per_mm"), -0.2, 1e-6);
   EXPECT_NEAR(*footprint[0].value("fitted_mm"), 170.0, 1e-6);
   EXPECT_NEAR(*footprint[0].value("bias_mm"), 0.030526, 1e-6);
-  const auto prerun = rig.diagnostics("prerun");
-  ASSERT_EQ(prerun.size(), 1u);
-  EXPECT_NEAR(*prerun[0].value("reference_distance_mm"), 170.0 - 0.030526, 1e-6);
+  const auto prerun = rig.prerun();
+  ASSERT_TRUE(prerun);
+  EXPECT_NEAR(prerun->reference_distance_mm, 170.0 - 0.030526, 1e-6);
 
   // The thesis method reads the reference as the thesis did: one reading, no survey. Nor does
   // planned at high speed (setting 450: 450 * 8.8 counts/s * 0.1 s / 631 = 0.63 mm per reading).
@@ -147,11 +147,11 @@ TEST(ScanController, ThesisCompatPreRunCountsTicks) {
   ScanController c(config_for(FocusPolicy::kThesisCompat));
   auto rig = sloped_rig();
   rig.run(c);
-  const auto prerun = rig.diagnostics("prerun");
-  ASSERT_EQ(prerun.size(), 1u);
+  const auto prerun = rig.prerun();
+  ASSERT_TRUE(prerun);
   // The blind-area move is 13 * 631 = 8203 counts; at 132 counts per tick (llround(132.3)) it spans
   // 62 ticks, so X counts/s = 8203 * 1000 / (62 * 100) = 1323.06 (the thesis's table 6 value).
-  EXPECT_NEAR(*prerun[0].value("x_counts_per_s"), 8203.0 * 1000 / 6200, 1e-9);
+  EXPECT_NEAR(prerun->x_counts_per_s, 8203.0 * 1000 / 6200, 1e-9);
 }
 
 TEST(ScanController, ThesisReachesTheSlopeTargets) {

@@ -140,7 +140,8 @@ TEST(ScanControllerSafety, ThePreRunMoveStopsAtTheTravelEnd) {
   ASSERT_EQ(clamped.size(), 1u);
   EXPECT_EQ(clamped[0].value("requested_counts"), static_cast<double>(defaults.z0 + 8000));
   // 5000 counts of exact readings still give the rig's counts per mm.
-  EXPECT_NEAR(*rig.diagnostics("prerun")[0].value("z_steps_per_mm"), 1555.0, 1.0);
+  ASSERT_TRUE(rig.prerun());
+  EXPECT_NEAR(rig.prerun()->z_steps_per_mm, 1555.0, 1.0);
 }
 
 TEST(ScanControllerSafety, AScanDoesNotStartWithZOutsideTheTravel) {
@@ -152,10 +153,12 @@ TEST(ScanControllerSafety, AScanDoesNotStartWithZOutsideTheTravel) {
   rig.run(c);
   EXPECT_EQ(c.state(), ControllerState::kFault);
   EXPECT_TRUE(z_moves(rig).empty());
-  const auto fault = rig.diagnostics("fault");
-  ASSERT_EQ(fault.size(), 1u);
-  EXPECT_NE(fault[0].text.find("outside controller.z_low_counts..z_high_counts"), std::string::npos)
-      << fault[0].text;
+  const auto ends = rig.ends();
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_EQ(ends[0].kind, RunEnd::Kind::kFault);
+  EXPECT_NE(ends[0].reason.find("outside controller.z_low_counts..z_high_counts"),
+            std::string::npos)
+      << ends[0].reason;
 }
 
 TEST(ScanControllerSafety, AnEmptyTravelIsAConfigError) {

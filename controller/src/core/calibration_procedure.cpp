@@ -118,20 +118,14 @@ Sweep CalibrationProcedure::take_recording() {
 
 void CalibrationProcedure::finish(Output& out, Diagnostic result) {
   out.diagnostics.push_back(std::move(result));
-  Diagnostic d;
-  d.name = "done";
-  d.text = "calibration finished";
-  out.diagnostics.push_back(std::move(d));
+  out.end = RunEnd{RunEnd::Kind::kDone, "calibration finished"};
   phase_ = Phase::kDone;
 }
 
 void CalibrationProcedure::fail(Output& out, const std::string& why) {
   out.commands.push_back(stop_axis(AxisId::kX));
   out.commands.push_back(stop_axis(AxisId::kZ));
-  Diagnostic d;
-  d.name = "fault";
-  d.text = why;
-  out.diagnostics.push_back(std::move(d));
+  out.end = RunEnd{RunEnd::Kind::kFault, why};
   failure_ = why;
   phase_ = Phase::kFault;
 }

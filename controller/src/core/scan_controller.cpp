@@ -173,10 +173,7 @@ void ScanController::stop(Output& out, Phase end_phase, const std::string& why) 
   out.commands.push_back(stop_axis(AxisId::kZ));
   out.commands.push_back(CameraCommand{CameraCommand::Kind::kStop});
   count_rejected_readings(out);
-  Diagnostic d;
-  d.name = end_phase == Phase::kFault ? "fault" : "done";
-  d.text = why;
-  out.diagnostics.push_back(std::move(d));
+  out.end = RunEnd{end_phase == Phase::kFault ? RunEnd::Kind::kFault : RunEnd::Kind::kDone, why};
   phase_ = end_phase;
 }
 
@@ -407,16 +404,13 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
     stop(out, Phase::kFault, "pre-run could not measure the X speed");
     return;
   }
-  out.diagnostics.push_back(
-      make_diagnostic("prerun", obs.t,
-                      {{"z_steps_per_mm", prerun_.z_steps_per_mm},
-                       {"z_steps_per_mm_stderr", prerun_.z_steps_per_mm_stderr},
-                       {"x_counts_per_s", prerun_.x_counts_per_s},
-                       {"reference_distance_mm", prerun_.reference_distance_mm}}));
-  if (surveyed()) {
-    out.diagnostics.back().values.emplace_back("reference_footprint_bias_mm",
-                                               prerun_.reference_footprint_bias_mm);
-  }
+  out.prerun = PreRunSummary{obs.t,
+                             prerun_.z_steps_per_mm,
+                             prerun_.z_steps_per_mm_stderr,
+                             prerun_.x_counts_per_s,
+                             prerun_.reference_distance_mm,
+                             surveyed() ? std::optional(prerun_.reference_footprint_bias_mm)
+                                        : std::nullopt};
   out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
   prerun_.x_scan_target_counts =
       compat() ? obs.x_counts - kScanMoveCounts

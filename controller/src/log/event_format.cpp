@@ -3,6 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <type_traits>
+#include <vector>
+
+#include "lf/log/result_diagnostics.h"
 
 namespace lf {
 namespace {
@@ -40,6 +43,20 @@ std::string command_json(const Command& command) {
         }
       },
       command);
+}
+
+std::string diagnostic_json(const Diagnostic& d) {
+  std::string s = "{\"name\":" + quoted(d.name);
+  // Appended piece by piece: "," + quoted(k) makes GCC 12 warn falsely (-Wrestrict).
+  for (const auto& [k, v] : d.values) {
+    s += ',';
+    s += quoted(k);
+    s += ':';
+    s += format_number(v);
+  }
+  if (!d.text.empty()) s += ",\"text\":" + quoted(d.text);
+  s += '}';
+  return s;
 }
 
 }  // namespace
@@ -91,21 +108,17 @@ std::string to_json(const Output& output) {
     }
     s += ']';
   }
-  if (!output.diagnostics.empty()) {
+  // The typed results are logged after the output's own diagnostics (result_diagnostics.h).
+  const std::vector<Diagnostic> results = result_diagnostics(output);
+  if (!output.diagnostics.empty() || !results.empty()) {
     s += ",\"diagnostics\":[";
-    for (std::size_t i = 0; i < output.diagnostics.size(); ++i) {
-      const Diagnostic& d = output.diagnostics[i];
-      if (i) s += ',';
-      s += "{\"name\":" + quoted(d.name);
-      // Appended piece by piece: "," + quoted(k) makes GCC 12 warn falsely (-Wrestrict).
-      for (const auto& [k, v] : d.values) {
-        s += ',';
-        s += quoted(k);
-        s += ':';
-        s += format_number(v);
+    bool first = true;
+    for (const auto* list : {&output.diagnostics, &results}) {
+      for (const Diagnostic& d : *list) {
+        if (!first) s += ',';
+        first = false;
+        s += diagnostic_json(d);
       }
-      if (!d.text.empty()) s += ",\"text\":" + quoted(d.text);
-      s += '}';
     }
     s += ']';
   }

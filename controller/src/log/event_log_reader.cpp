@@ -11,6 +11,7 @@
 
 #include "lf/core/input_error.h"
 #include "lf/log/json_value.h"
+#include "lf/log/result_diagnostics.h"
 
 namespace lf {
 namespace {
@@ -290,6 +291,7 @@ EventRecord parse_event_record(std::string_view line) {
   r.input = parse_input(f.need("in"));
   r.output = parse_output(f.need("out"));
   f.done();
+  take_result_diagnostics(r.output, time_of(r.input));
   return r;
 }
 

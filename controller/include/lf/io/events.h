@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lf/io/commands.h"
+#include "lf/io/run_results.h"
 #include "lf/io/samples.h"
 
 namespace lf {
@@ -29,8 +30,8 @@ enum class ControllerState : std::uint8_t {
 
 std::string_view to_string(ControllerState state);
 
-/// A named record for the logs: refocus events, pre-run results, warnings. Values are numbers so
-/// that logs stay machine-readable; text is for people.
+/// A named record for the logs: refocus events, warnings. Values are numbers so that logs stay
+/// machine-readable; text is for people. Results a program acts on are typed (run_results.h).
 struct Diagnostic {
   std::string name;
   std::vector<std::pair<std::string, double>> values;
@@ -50,6 +51,10 @@ struct Output {
   std::optional<Time> wake_at;
   ControllerState state = ControllerState::kIdle;
   std::vector<Diagnostic> diagnostics;
+  /// On the output where the pre-run ends.
+  std::optional<PreRunSummary> prerun;
+  /// On the output that ends the run (its state then kDone or kFault).
+  std::optional<RunEnd> end;
   friend bool operator==(const Output&, const Output&) = default;
 };
 

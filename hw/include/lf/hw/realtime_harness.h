@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@ struct RealtimeResult {
   End end = End::kDone;
   ControllerState final_state = ControllerState::kIdle;
   std::string end_reason;
+  std::optional<PreRunSummary> prerun;  ///< once the pre-run is over
   double duration_s = 0.0;
   std::vector<Diagnostic> diagnostics;  ///< everything the controller reported, in order
   std::vector<RunWarning> warnings;     ///< safe-range clamps and the like

@@ -3,6 +3,7 @@
 // to the controller through the Session at the time it arrives, and applies the controller's
 // commands after their latency. Single-threaded and deterministic given the seed.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace lf::sim {
 struct RunResult {
   ControllerState final_state = ControllerState::kIdle;
   std::string end_reason;
+  std::optional<PreRunSummary> prerun;  ///< once the pre-run is over
   double sim_time_s = 0.0;
   std::int64_t lines = 0;
   double max_z_speed_mm_s = 0.0;        ///< during the scan (camera capturing)
