@@ -169,7 +169,9 @@ options:
   --calibration FILE  every controller but thesis-compat believes this calibration file from
                       'linefocus calibrate' (as scan does); without it, the thesis's values, so
                       that a table does not depend on what was calibrated on this machine
-  --plots             draw the excerpts and bar chart with scripts/plot_compare.py
+  --plots             draw the excerpts and bar chart with scripts/plot_compare.py, run by the
+                      first Python that has matplotlib and numpy: $LINEFOCUS_PYTHON when set,
+                      else python3, else /usr/bin/python3
   -h, --help          this help
 
 The results do not depend on --jobs: every run is deterministic and the table is sorted by scene,

@@ -148,7 +148,9 @@ options:
   --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=2 ('linefocus scan
                       --help-keys'); by default the focal plane is on the surface at the start
   --out DIR           output folder                       (default runs/passive-<scene>-<seed>)
-  --plots             draw passive.png with scripts/plot_passive.py (python3-matplotlib, numpy)
+  --plots             draw passive.png with scripts/plot_passive.py, run by the first Python
+                      that has matplotlib and numpy: $LINEFOCUS_PYTHON when set, else python3,
+                      else /usr/bin/python3
   -h, --help          this help
 
 The folder holds passive.csv (line,x_mm,surface_mm,defocus_mm, then one column per measure; nan

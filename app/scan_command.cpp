@@ -131,8 +131,10 @@ options:
                       full-step moves (above setting 600) whose plan, replayed through the
                       twin's vibration model, shows no jitter (no limit, then at most 12 ... 3
                       mm, then no full-step move, then moves further apart)
-  --plots             after the run, draw track.png, defocus.png and excerpt.png into the run
-                      folder with scripts/plot_run.py (needs python3-matplotlib, python3-numpy)
+  --plots             after the run, draw track.png, defocus.png and excerpt.png (not with
+                      --no-cube: no image to draw it from) into the run folder with
+                      scripts/plot_run.py, run by the first Python that has matplotlib and
+                      numpy: $LINEFOCUS_PYTHON when set, else python3, else /usr/bin/python3
   -h, --help          this help
 
 The run folder holds config.yaml (fully resolved config), events.jsonl (every controller input
