@@ -4,11 +4,16 @@
 # only when the controller's behaviour changes on purpose, then review the diff (git diff --stat
 # data/golden) and commit it with the change that caused it.
 #
-#   scripts/bless_golden.sh [path/to/linefocus]     (default build/app/linefocus)
+# usage: scripts/bless_golden.sh [path/to/linefocus]     (default build/app/linefocus)
 #
 # Each golden run keeps config.yaml and events.jsonl (all replay needs) and refocus.csv (for
 # people). Scene paths are recorded relative to the repository; replay does not read the scene.
 set -euo pipefail
+# --help: the comment at the top of this file, without its '#'.
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 bin=${1:-build/app/linefocus}
 [[ -x $bin ]] || { echo "bless_golden.sh: $bin not found: build first" >&2; exit 2; }

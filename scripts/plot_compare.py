@@ -18,9 +18,13 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_start import start  # noqa: E402
+
+if __name__ == "__main__":
+    start(__doc__)
 import plot_run  # noqa: E402
 from plot_run import plt, np  # noqa: E402
-from figure_file import save_figure
+from figure_file import save_figure  # noqa: E402
 
 COLOURS = {"none": "tab:gray", "thesis": "tab:blue", "thesis-compat": "tab:orange",
            "planned": "tab:red", "pause-and-adjust": "tab:purple",

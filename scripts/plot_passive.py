@@ -1,22 +1,31 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Draws a passive-focus run like the thesis's figures 14-16: the normalised focus image, lines
 along x, with the window the measures use at full brightness and the rest toned down, and every
 measure over it, each divided by its maximum.
 
-usage: plot_passive.py FOLDER   (a `linefocus passive` output folder; writes FOLDER/passive.png)
-Needs Debian's python3-matplotlib and python3-numpy only.
+usage: scripts/plot_passive.py FOLDER
+
+FOLDER is the output folder of `linefocus passive` (passive.csv, passive_image.png, window.txt);
+the plot is written to FOLDER/passive.png. `linefocus passive SCENE --plots` runs this itself.
+
+Needs only Debian's python3-matplotlib and python3-numpy (a Python without them gets a one-line
+message saying which is missing).
 """
 import csv
 import os
 import sys
 
-import matplotlib
+from script_start import start
+
+if __name__ == "__main__":
+    start(__doc__)
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from figure_file import save_figure
+from figure_file import save_figure  # noqa: E402
 
 # The thesis's three in its colours (1D red, Laplacian blue, DWT green), bold; the others thin.
 THESIS = {"gradient": "r", "laplacian": "b", "dwt": "g",
@@ -43,8 +52,13 @@ def window_of(folder):
 
 def main():
     if len(sys.argv) != 2:
-        sys.exit(__doc__)
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
     folder = sys.argv[1]
+    if not os.path.exists(os.path.join(folder, "passive.csv")):
+        print("plot_passive.py: %s: no passive.csv (not a `linefocus passive` folder?)" % folder,
+              file=sys.stderr)
+        return 2
     names, cols = read_run(folder)
     image = mpimg.imread(os.path.join(folder, "passive_image.png")).astype(float)
     if image.ndim == 3:
@@ -84,7 +98,8 @@ def main():
     out = os.path.join(folder, "passive.png")
     save_figure(fig, out, dpi=110)
     print("plot_passive: wrote " + out)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -12,14 +12,19 @@ Writes into the folder:
   excerpt.png  a band image of the scan (the cube's band nearest 550 nm, or focus_band.png when
                the run rendered no cube), the centre half of the camera line, scan downwards.
 
-Needs only Debian's python3-matplotlib and python3-numpy.
+Needs only Debian's python3-matplotlib and python3-numpy (a Python without them gets a one-line
+message saying which is missing).
 """
 import math
 import os
 import re
 import sys
 
-import matplotlib
+from script_start import start
+
+if __name__ == "__main__":
+    start(__doc__)
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -1,20 +1,34 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Draws a linefocus sweep: the chosen metric over one varied key (lines) or two (heat maps), one
 panel per scene and speed, with the default settings marked.
 
-usage: plot_sweep.py SWEEP_DIR [--metric in_dof_track] [--out FILE.png]
-Needs only Debian's python3-matplotlib and python3-numpy."""
+usage: scripts/plot_sweep.py SWEEP_DIR [--metric METRIC] [--out FILE.png]
+
+SWEEP_DIR is the output folder of `linefocus sweep` (its sweep.csv). With one varied key each
+panel is the metric's mean over the seeds against the key's values, with the spread as error
+bars; with two it is a heat map over both. The default settings are marked with a red star.
+
+  --metric METRIC  any metric of sweep.csv (the <metric>_mean columns), e.g. in_dof_track,
+                   rms_defocus_mm, max_jitter_px                       (default in_dof_track)
+  --out FILE.png   where to write the figure                  (default SWEEP_DIR/sweep.png)
+
+Needs only Debian's python3-matplotlib and python3-numpy (a Python without them gets a one-line
+message saying which is missing)."""
 import argparse
 import csv
 import os
 import sys
 
-import matplotlib
+from script_start import start
+
+if __name__ == "__main__":
+    start(__doc__)
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from figure_file import save_figure
+from figure_file import save_figure  # noqa: E402
 
 FIXED = {"scene", "speed", "is_default", "seeds", "failed"}
 
@@ -25,7 +39,8 @@ def all_on_grid(row, keys, rows):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__, add_help=False,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep_dir")
     ap.add_argument("--metric", default="in_dof_track")
     ap.add_argument("--out", default=None)

@@ -3,9 +3,16 @@
 # (a double converted to an integer it does not fit, which -fsanitize=undefined leaves out in GCC)
 # into build-sanitize/, and runs the unit, hw, replay and fidelity tests there. Any report stops the
 # test that caused it, so a clean run is a passing ctest. Needs what scripts/setup.sh installs.
+#
+# usage: scripts/sanitize.sh [CTEST_ARGS...]
 #   scripts/sanitize.sh            build and run those labels
 #   scripts/sanitize.sh -R Replay  extra arguments go to ctest
 set -euo pipefail
+# --help: the comment at the top of this file, without its '#'.
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 build=build-sanitize
 sanitizers="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"

@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian packages linefocus needs (only those missing), then configures and builds
 # it in build/. Run as root on Debian 12 or later.
+#
+# usage: scripts/setup.sh
 set -euo pipefail
+# --help: the comment at the top of this file, without its '#'.
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev

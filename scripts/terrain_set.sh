@@ -8,10 +8,15 @@
 #   scripts/terrain_set.sh tuning /tmp/tuning
 #   build/app/linefocus compare /tmp/tuning/*.yaml --controllers thesis,planned,oracle
 #
-#   scripts/terrain_set.sh tuning|heldout DIR
+# usage: scripts/terrain_set.sh tuning|heldout DIR
 #
 # A file already in DIR is left alone when it is the same and refused (exit 1) when it differs.
 set -euo pipefail
+# --help: the comment at the top of this file, without its '#'.
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 usage() {
   echo "usage: scripts/terrain_set.sh tuning|heldout DIR" >&2

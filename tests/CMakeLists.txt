@@ -70,3 +70,9 @@ add_test(NAME unit.ControllerPurityCheckFailsOnAPlantedClock
           -P ${CMAKE_CURRENT_SOURCE_DIR}/purity/plant_check.cmake)
 set_tests_properties(unit.ControllerPurity unit.ControllerPurityCheckFailsOnAPlantedClock
   PROPERTIES LABELS unit)
+
+# Every script in scripts/ takes --help, exits 0 and says what it does.
+add_test(NAME unit.ScriptsTakeHelp
+  COMMAND ${CMAKE_COMMAND} -DSCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_scripts_help.cmake)
+set_tests_properties(unit.ScriptsTakeHelp PROPERTIES LABELS unit)

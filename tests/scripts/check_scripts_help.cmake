@@ -1,0 +1,43 @@
+# Every script in scripts/ takes --help: it exits 0 and prints what it does with a "usage:" line,
+# and does nothing else (setup.sh would install packages, sanitize.sh start a build). A script is
+# a file that starts with "#!"; the Python modules the scripts import have no such line.
+#   cmake -DSCRIPTS_DIR=<repo>/scripts -P check_scripts_help.cmake
+# Fails naming each script that does not.
+if(NOT SCRIPTS_DIR)
+  message(FATAL_ERROR "check_scripts_help: pass -DSCRIPTS_DIR=<repository>/scripts")
+endif()
+file(GLOB entries LIST_DIRECTORIES false "${SCRIPTS_DIR}/*")
+set(failures "")
+set(names "")
+foreach(script IN LISTS entries)
+  file(READ "${script}" first_bytes LIMIT 2)
+  if(NOT first_bytes MATCHES "^#!")
+    continue()
+  endif()
+  get_filename_component(name "${script}" NAME)
+  list(APPEND names "${name}")
+  execute_process(COMMAND "${script}" --help
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT result STREQUAL "0")
+    list(APPEND failures "${name} --help: exit ${result} ${err}")
+  elseif(NOT out MATCHES "usage: ")
+    list(APPEND failures "${name} --help: no 'usage: ' line in what it printed:\n${out}")
+  else()
+    # A usage line alone says how, not what: there must be a description beside it.
+    string(REGEX MATCHALL "[^\n]*[A-Za-z][^\n]*\n" text_lines "${out}\n")
+    list(LENGTH text_lines count)
+    if(count LESS 3)
+      list(APPEND failures "${name} --help: ${count} lines, no description:\n${out}")
+    endif()
+  endif()
+endforeach()
+list(LENGTH names script_count)
+if(script_count EQUAL 0)
+  message(FATAL_ERROR "check_scripts_help: no scripts in ${SCRIPTS_DIR}")
+endif()
+if(failures)
+  list(JOIN failures "\n" text)
+  message(FATAL_ERROR "scripts that do not take --help:\n${text}")
+endif()
+list(JOIN names ", " text)
+message(STATUS "${script_count} scripts take --help: ${text}")
