@@ -76,3 +76,16 @@ add_test(NAME unit.ScriptsTakeHelp
   COMMAND ${CMAKE_COMMAND} -DSCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts
           -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_scripts_help.cmake)
 set_tests_properties(unit.ScriptsTakeHelp PROPERTIES LABELS unit)
+
+# Every repository path the README and the first docs pages name exists, and the check that says
+# so fails on a README naming a script and a page that do not.
+add_test(NAME unit.ReadmePathsExist
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DDOCUMENTS=README.md,docs/README.md,docs/architecture.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_paths.cmake)
+add_test(NAME unit.ReadmePathCheckFailsOnABogusPath
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/test-work/readme-plant
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/plant_readme_path.cmake)
+set_tests_properties(unit.ReadmePathsExist unit.ReadmePathCheckFailsOnABogusPath
+  PROPERTIES LABELS unit)
