@@ -105,8 +105,7 @@ TEST_F(PlotPython, WithoutTheModulesAnywhereTheLineNamesTheDebianPackage) {
   const auto r = scan_with_plots();
   EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
   EXPECT_EQ(lines_starting_with(r.stderr_text, "linefocus: no plots:"), 1) << r.stderr_text;
-  EXPECT_NE(r.stderr_text.find("sudo apt-get install python3"), std::string::npos)
-      << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("sudo apt-get install python3"), std::string::npos) << r.stderr_text;
 }
 
 }  // namespace
