@@ -12,33 +12,25 @@ namespace {
 
 using M = sim::RunMetrics;
 
-std::size_t metric_index(const std::string& name) {
-  const auto& ms = compare_metrics();
-  for (std::size_t i = 0; i < ms.size(); ++i) {
-    if (name == ms[i].name) return i;
-  }
-  return ms.size();
-}
-
 // The main table: a few metrics, each with its printf format and scale (100 for percentages).
 struct Column {
   const char* header;
-  const char* metric;  ///< nullptr: the ratio to the oracle
+  std::optional<RunMetricField> metric;  ///< nullopt: the ratio to the oracle
   const char* format;
   double scale;
 };
-constexpr Column kMainColumns[] = {
-    {"in DOF track %", "in_dof_track", "%.1f", 100.0},
-    {"vs oracle %", nullptr, "%.1f", 100.0},
-    {"in DOF line %", "in_dof_line", "%.1f", 100.0},
-    {"RMS mm", "rms_defocus_mm", "%.3f", 1.0},
-    {"max mm", "max_defocus_mm", "%.2f", 1.0},
-    {"longest out mm", "longest_out_of_focus_mm", "%.2f", 1.0},
-    {"sharpness", "sharpness_ratio", "%.3f", 1.0},
-    {"distortion px", "rms_distortion_px", "%.2f", 1.0},
-    {"jitter lines", "artifact_lines", "%.0f", 1.0},
-    {"moves", "adjustments", "%.0f", 1.0},
-    {"stopped s", "pause_time_s", "%.1f", 1.0},
+const Column kMainColumns[] = {
+    {"in DOF track %", &M::in_dof_track, "%.1f", 100.0},
+    {"vs oracle %", std::nullopt, "%.1f", 100.0},
+    {"in DOF line %", &M::in_dof_line, "%.1f", 100.0},
+    {"RMS mm", &M::rms_defocus_mm, "%.3f", 1.0},
+    {"max mm", &M::max_defocus_mm, "%.2f", 1.0},
+    {"longest out mm", &M::longest_out_of_focus_mm, "%.2f", 1.0},
+    {"sharpness", &M::sharpness_ratio, "%.3f", 1.0},
+    {"distortion px", &M::rms_distortion_px, "%.2f", 1.0},
+    {"jitter lines", &M::artifact_lines, "%.0f", 1.0},
+    {"moves", &M::adjustments, "%.0f", 1.0},
+    {"stopped s", &M::pause_time_s, "%.1f", 1.0},
 };
 
 std::string cell(const CompareRow& r, const Column& c) {
@@ -46,7 +38,7 @@ std::string cell(const CompareRow& r, const Column& c) {
     return r.in_dof_vs_oracle ? fmt(c.format, *r.in_dof_vs_oracle * c.scale) : "-";
   }
   if (r.runs == 0) return "failed";
-  const MeanSpread& v = r.values[metric_index(c.metric)];
+  const MeanSpread& v = r.values[tabulated_index(*c.metric)];
   std::string s = fmt(c.format, v.mean * c.scale);
   if (r.runs > 1) s += " ±" + fmt(c.format, v.sd * c.scale);
   return s;
@@ -82,34 +74,11 @@ std::string markdown(const std::vector<std::vector<std::string>>& t) {
 
 }  // namespace
 
-const std::vector<CompareMetric>& compare_metrics() {
-  static const std::vector<CompareMetric> metrics{
-      {"in_dof_track", "", [](const M& m) { return m.in_dof_track; }},
-      {"in_dof_line", "", [](const M& m) { return m.in_dof_line; }},
-      {"rms_defocus_mm", "mm", [](const M& m) { return m.rms_defocus_mm; }},
-      {"max_defocus_mm", "mm", [](const M& m) { return m.max_defocus_mm; }},
-      {"rms_defocus_line_mm", "mm", [](const M& m) { return m.rms_defocus_line_mm; }},
-      {"max_defocus_line_mm", "mm", [](const M& m) { return m.max_defocus_line_mm; }},
-      {"longest_out_of_focus_mm", "mm", [](const M& m) { return m.longest_out_of_focus_mm; }},
-      {"artifact_lines", "", [](const M& m) { return static_cast<double>(m.artifact_lines); }},
-      {"max_jitter_px", "px", [](const M& m) { return m.max_jitter_px; }},
-      {"rms_distortion_px", "px", [](const M& m) { return m.rms_distortion_px; }},
-      {"max_distortion_px", "px", [](const M& m) { return m.max_distortion_px; }},
-      {"sharpness_ratio", "", [](const M& m) { return m.sharpness_ratio; }},
-      {"adjustments", "", [](const M& m) { return static_cast<double>(m.adjustments); }},
-      {"max_z_speed_mm_s", "mm/s", [](const M& m) { return m.max_z_speed_mm_s; }},
-      {"lines", "", [](const M& m) { return static_cast<double>(m.lines); }},
-      {"paused_lines", "", [](const M& m) { return static_cast<double>(m.paused_lines); }},
-      {"pause_time_s", "s", [](const M& m) { return m.pause_time_s; }},
-  };
-  return metrics;
-}
-
 std::vector<CompareRow> summarise(const std::vector<CompareResult>& results,
                                   const std::vector<std::string>& scene_names,
                                   const std::vector<std::string>& speeds,
                                   const std::vector<std::string>& controllers) {
-  const auto& metrics = compare_metrics();
+  const auto metrics = tabulated_run_metrics();
   std::vector<CompareRow> rows;
   for (std::size_t s = 0; s < scene_names.size(); ++s) {
     for (const auto& speed : speeds) {
@@ -128,11 +97,11 @@ std::vector<CompareRow> summarise(const std::vector<CompareResult>& results,
         row.runs = static_cast<int>(runs.size());
         for (const auto& m : metrics) {
           MeanSpread v;
-          for (const auto* run : runs) v.mean += m.get(*run);
+          for (const auto* run : runs) v.mean += m.value(*run);
           if (!runs.empty()) v.mean /= static_cast<double>(runs.size());
           if (runs.size() > 1) {
             double ss = 0.0;
-            for (const auto* run : runs) ss += (m.get(*run) - v.mean) * (m.get(*run) - v.mean);
+            for (const auto* run : runs) ss += (m.value(*run) - v.mean) * (m.value(*run) - v.mean);
             v.sd = std::sqrt(ss / static_cast<double>(runs.size() - 1));
           }
           row.values.push_back(v);
@@ -140,7 +109,7 @@ std::vector<CompareRow> summarise(const std::vector<CompareResult>& results,
         rows.push_back(std::move(row));
       }
       // Ratios to the oracle of this scene and speed.
-      const std::size_t track = metric_index("in_dof_track");
+      const std::size_t track = tabulated_index(&M::in_dof_track);
       for (std::size_t i = first; i < rows.size(); ++i) {
         if (rows[i].controller != "oracle" || rows[i].runs == 0) continue;
         const double limit = rows[i].values[track].mean;
@@ -157,8 +126,10 @@ std::vector<CompareRow> summarise(const std::vector<CompareResult>& results,
 
 std::string compare_csv(const std::vector<CompareRow>& rows) {
   std::string out = "scene,speed,controller,runs,failed";
-  for (const auto& m : compare_metrics())
-    out += std::string(",") + m.name + "_mean," + m.name + "_sd";
+  for (const auto& m : tabulated_run_metrics()) {
+    const std::string name(m.name);
+    out += "," + name + "_mean," + name + "_sd";
+  }
   out += ",in_dof_track_vs_oracle\n";
   for (const auto& r : rows) {
     out += r.scene + "," + r.speed + "," + r.controller + "," + std::to_string(r.runs) + "," +
@@ -188,8 +159,9 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const std::str
   out += "\n## Every metric\n\n";
   std::vector<std::vector<std::string>> t;
   std::vector<std::string> head{"scene", "speed", "controller"};
-  for (const auto& m : compare_metrics()) {
-    head.push_back(std::string(m.name) + (*m.unit ? std::string(" (") + m.unit + ")" : ""));
+  for (const auto& m : tabulated_run_metrics()) {
+    head.push_back(std::string(m.name) +
+                   (m.unit.empty() ? std::string() : " (" + std::string(m.unit) + ")"));
   }
   t.push_back(head);
   for (const auto& r : rows) {
@@ -211,8 +183,8 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const std::str
 
 std::vector<std::string> above_oracle_notes(const std::vector<CompareRow>& rows) {
   std::vector<std::string> out;
-  const std::size_t jitter = metric_index("artifact_lines");
-  const std::size_t pause = metric_index("pause_time_s");
+  const std::size_t jitter = tabulated_index(&M::artifact_lines);
+  const std::size_t pause = tabulated_index(&M::pause_time_s);
   for (const auto& r : rows) {
     // Above by more than the table's rounding shows.
     if (r.controller == "oracle" || !r.in_dof_vs_oracle || *r.in_dof_vs_oracle < 1.0005) continue;

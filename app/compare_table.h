@@ -8,17 +8,9 @@
 
 #include "compare_run.h"
 #include "lf/sim/run_metrics.h"
+#include "run_metric_table.h"
 
 namespace lf::app {
-
-/// A metric of the table: its metrics.yaml key, unit ("" for a fraction or a count) and reader.
-struct CompareMetric {
-  const char* name;
-  const char* unit;
-  double (*get)(const sim::RunMetrics&);
-};
-/// Every metric of RunMetrics, in metrics.yaml order.
-const std::vector<CompareMetric>& compare_metrics();
 
 struct MeanSpread {
   double mean = 0.0;
@@ -29,7 +21,7 @@ struct CompareRow {
   std::string scene, speed, controller;
   int runs = 0;                    ///< finished runs the statistics are over
   int failed = 0;                  ///< runs that did not finish (left out)
-  std::vector<MeanSpread> values;  ///< by compare_metrics()
+  std::vector<MeanSpread> values;  ///< by tabulated_run_metrics()
   /// Mean in_dof_track over the oracle's for the same scene and speed.
   std::optional<double> in_dof_vs_oracle;
 };

@@ -10,15 +10,14 @@
 #include <map>
 #include <sstream>
 
-#include "compare_table.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/sim/scan_run.h"
-#include "metric_direction.h"
 #include "parallel_jobs.h"
 #include "progress_bar.h"
 #include "run_config.h"
+#include "run_metric_table.h"
 
 namespace lf::app {
 namespace {
@@ -27,17 +26,6 @@ namespace {
 const char* const kScenes[] = {"arm", "lego", "stone"};
 const char* const kSpeeds[] = {"normal", "high"};
 const char* const kControllers[] = {"none", "thesis", "thesis-compat"};
-
-// How much worse a metric may get before it counts as a regression (absolute, in its unit).
-// Runs are deterministic, so these only absorb deliberate small model changes.
-const std::map<std::string, double> kTolerance = {
-    {"in_dof_track", 0.01},           {"in_dof_line", 0.01},
-    {"rms_defocus_mm", 0.05},         {"max_defocus_mm", 0.3},
-    {"rms_defocus_line_mm", 0.05},    {"max_defocus_line_mm", 0.3},
-    {"longest_out_of_focus_mm", 1.0}, {"artifact_lines", 5},
-    {"max_jitter_px", 0.1},           {"rms_distortion_px", 0.1},
-    {"max_distortion_px", 0.3},
-};
 
 struct Key {
   std::string scene, speed, controller;
@@ -148,18 +136,18 @@ int run_regress_command(const std::vector<std::string>& args) {
     }
   }
 
-  const auto& metrics = compare_metrics();
+  const auto metrics = tabulated_run_metrics();
   if (update) {
     std::ostringstream y;
     y << "# Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
-         "# (seed 1, no cube). Tolerances are in app/regress_command.cpp. Rewrite on purpose with\n"
+         "# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. Rewrite on purpose with\n"
          "# `linefocus regress --update`.\n";
     y << "runs:\n";
     for (std::size_t i = 0; i < keys.size(); ++i) {
       y << "  - scene: " << keys[i].scene << "\n    speed: " << keys[i].speed
         << "\n    controller: " << keys[i].controller << "\n    metrics:\n";
       for (const auto& m : metrics) {
-        y << "      " << m.name << ": " << format_number(m.get(results[i])) << "\n";
+        y << "      " << m.name << ": " << format_number(m.value(results[i])) << "\n";
       }
     }
     std::filesystem::create_directories(std::filesystem::path(baseline_path).parent_path());
@@ -180,17 +168,17 @@ int run_regress_command(const std::vector<std::string>& args) {
       continue;
     }
     for (const auto& m : metrics) {
-      const auto tol = kTolerance.find(m.name);
-      if (tol == kTolerance.end()) continue;  // not a quality metric: counts, speeds
-      const auto b = it->second.find(m.name);
+      if (!m.regress_tolerance) continue;  // not a quality metric: counts, speeds
+      const std::string name(m.name);
+      const auto b = it->second.find(name);
       if (b == it->second.end()) continue;
-      const double now = m.get(results[i]);
+      const double now = m.value(results[i]);
       const double diff = now - b->second;
-      const bool worse = metric_direction(m.name) * diff < -tol->second;
+      const bool worse = m.improvement_sign() * diff < -*m.regress_tolerance;
       regressions += worse;
       std::printf("%-6s %-6s %-13s %-24s %11.4f %11.4f %+11.4f%s\n", keys[i].scene.c_str(),
-                  keys[i].speed.c_str(), keys[i].controller.c_str(), m.name, b->second, now, diff,
-                  worse ? "  REGRESSED" : "");
+                  keys[i].speed.c_str(), keys[i].controller.c_str(), name.c_str(), b->second, now,
+                  diff, worse ? "  REGRESSED" : "");
     }
   }
   if (regressions) {

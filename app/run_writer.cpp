@@ -7,6 +7,7 @@
 
 #include "lf/log/event_format.h"
 #include "lf/sim/band_binning.h"
+#include "run_metric_table.h"
 
 namespace lf::app {
 namespace {
@@ -111,25 +112,7 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   write_text(folder_.file("refocus.csv"), refocus);
   write_text(folder_.file("prerun.yaml"), prerun);
   const sim::RunMetrics m = metrics_.result(result.diagnostics, result.max_z_speed_mm_s);
-  std::string metrics = "in_dof_track: " + n(m.in_dof_track) + "\n";
-  metrics += "in_dof_line: " + n(m.in_dof_line) + "\n";
-  metrics += "rms_defocus_mm: " + n(m.rms_defocus_mm) + "\n";
-  metrics += "max_defocus_mm: " + n(m.max_defocus_mm) + "\n";
-  metrics += "rms_defocus_line_mm: " + n(m.rms_defocus_line_mm) + "\n";
-  metrics += "max_defocus_line_mm: " + n(m.max_defocus_line_mm) + "\n";
-  metrics += "longest_out_of_focus_mm: " + n(m.longest_out_of_focus_mm) + "\n";
-  metrics += "longest_out_of_focus_start_mm: " + n(m.longest_out_of_focus_start_mm) + "\n";
-  metrics += "artifact_lines: " + std::to_string(m.artifact_lines) + "\n";
-  metrics += "max_jitter_px: " + n(m.max_jitter_px) + "\n";
-  metrics += "rms_distortion_px: " + n(m.rms_distortion_px) + "\n";
-  metrics += "max_distortion_px: " + n(m.max_distortion_px) + "\n";
-  metrics += "sharpness_ratio: " + n(m.sharpness_ratio) + "\n";
-  metrics += "adjustments: " + std::to_string(m.adjustments) + "\n";
-  metrics += "max_z_speed_mm_s: " + n(m.max_z_speed_mm_s) + "\n";
-  metrics += "lines: " + std::to_string(m.lines) + "\n";
-  metrics += "paused_lines: " + std::to_string(m.paused_lines) + "\n";
-  metrics += "pause_time_s: " + n(m.pause_time_s) + "\n";
-  write_text(folder_.file("metrics.yaml"), metrics);
+  write_text(folder_.file("metrics.yaml"), metrics_yaml(m));
   if (cube_) {
     cube_->finish();
     quicklook_->write_png(folder_.file("quicklook.png").string());

@@ -9,12 +9,11 @@
 #include <mutex>
 #include <sstream>
 
-#include "compare_table.h"
+#include "run_metric_table.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/sim/scan_run.h"
-#include "metric_direction.h"
 #include "parallel_jobs.h"
 #include "progress_bar.h"
 #include "sweep_grid.h"
@@ -139,13 +138,12 @@ int run_sweep_command(const std::vector<std::string>& args) {
   base.controller.policy = parse_focus_policy(opt.controller);
   for (const auto& s : opt.settings) apply_setting(base, s, "--set");
   for (const auto& sp : opt.speeds) apply_speed_preset(base, sp);  // validates the names
-  const auto& metrics = compare_metrics();
-  std::size_t metric_index = metrics.size();
-  for (std::size_t i = 0; i < metrics.size(); ++i) {
-    if (opt.metric == metrics[i].name) metric_index = i;
-  }
-  if (metric_index == metrics.size()) throw InputError("--metric " + opt.metric + ": unknown metric");
-  const int direction = metric_direction(opt.metric) == 0 ? 1 : metric_direction(opt.metric);
+  const auto metrics = tabulated_run_metrics();
+  const RunMetric* chosen = find_tabulated_run_metric(opt.metric);
+  if (!chosen) throw InputError("--metric " + opt.metric + ": unknown metric");
+  const std::size_t metric_index = tabulated_index(chosen->field);
+  // A metric neither better high nor low (a count): the best is the highest.
+  const int direction = chosen->better == Better::kNeither ? 1 : chosen->improvement_sign();
 
   std::vector<VariedKey> keys;
   for (const auto& v : opt.varies) {
@@ -258,7 +256,7 @@ int run_sweep_command(const std::vector<std::string>& args) {
             ++failed;
             continue;
           }
-          for (std::size_t m = 0; m < metrics.size(); ++m) per_metric[m].push_back(metrics[m].get(results[j]));
+          for (std::size_t m = 0; m < metrics.size(); ++m) per_metric[m].push_back(metrics[m].value(results[j]));
         }
         csv << scenes[s].name << "," << opt.speeds[sp];
         for (double v : points[p]) csv << "," << n(v);

@@ -1,5 +1,5 @@
 # Regression baseline of `linefocus regress`: scene x speed x controller -> metrics
-# (seed 1, no cube). Tolerances are in app/regress_command.cpp. Rewrite on purpose with
+# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. Rewrite on purpose with
 # `linefocus regress --update`.
 runs:
   - scene: arm
