@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "lf/log/event_format.h"
+#include "yaml_number.h"
 
 namespace lf::app {
 namespace {
@@ -41,11 +41,12 @@ double RunMetric::value(const sim::RunMetrics& m) const {
   return std::visit([&](auto member) { return static_cast<double>(m.*member); }, field);
 }
 
-std::string RunMetric::text(const sim::RunMetrics& m) const {
+void RunMetric::emit(YAML::Emitter& out, const sim::RunMetrics& m) const {
   if (const auto* count = std::get_if<std::int64_t M::*>(&field)) {
-    return std::to_string(m.**count);
+    out << m.**count;
+  } else {
+    out << YamlNumber{m.*std::get<double M::*>(field)};
   }
-  return format_number(m.*std::get<double M::*>(field));
 }
 
 std::span<const RunMetric> run_metrics() { return kRunMetrics; }
@@ -76,11 +77,14 @@ const RunMetric* find_tabulated_run_metric(std::string_view name) {
 }
 
 std::string metrics_yaml(const sim::RunMetrics& m) {
-  std::string out;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
   for (const RunMetric& r : run_metrics()) {
-    out += std::string(r.name) + ": " + r.text(m) + "\n";
+    out << YAML::Key << std::string(r.name) << YAML::Value;
+    r.emit(out, m);
   }
-  return out;
+  out << YAML::EndMap;
+  return yaml_document(out);
 }
 
 }  // namespace lf::app

@@ -2,6 +2,8 @@
 // Every figure of sim::RunMetrics once: its metrics.yaml key, unit, which way is better, how much
 // worse `linefocus regress` lets it get, and where the struct holds it. metrics.yaml, compare's
 // tables, sweep.csv, the regression baseline and the regression check are written from here.
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -34,9 +36,8 @@ struct RunMetric {
   RunMetricField field;
 
   double value(const sim::RunMetrics& m) const;
-  /// As metrics.yaml writes it: a count in digits, a real figure in the shortest text that reads
-  /// back as the same double.
-  std::string text(const sim::RunMetrics& m) const;
+  /// Its value in m as metrics.yaml writes it: a count in digits, a real figure as YamlNumber.
+  void emit(YAML::Emitter& out, const sim::RunMetrics& m) const;
   /// +1 higher is better, -1 lower is better, 0 neither.
   int improvement_sign() const { return static_cast<int>(better); }
 };

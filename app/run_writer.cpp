@@ -8,6 +8,7 @@
 #include "lf/log/event_format.h"
 #include "lf/sim/band_binning.h"
 #include "run_metric_table.h"
+#include "yaml_number.h"
 
 namespace lf::app {
 namespace {
@@ -25,6 +26,25 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
 }
 
 std::string n(double v) { return format_number(v); }
+
+/// prerun.yaml: the pre-run's figures, an empty map when it never finished.
+std::string prerun_yaml(const std::optional<PreRunSummary>& prerun) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  if (prerun) {
+    y << YAML::Key << "z_steps_per_mm" << YAML::Value << YamlNumber{prerun->z_steps_per_mm};
+    y << YAML::Key << "z_steps_per_mm_stderr" << YAML::Value
+      << YamlNumber{prerun->z_steps_per_mm_stderr};
+    y << YAML::Key << "x_counts_per_s" << YAML::Value << YamlNumber{prerun->x_counts_per_s};
+    y << YAML::Key << "reference_distance_mm" << YAML::Value
+      << YamlNumber{prerun->reference_distance_mm};
+    // 0 where nothing was taken off (no survey around the reference spot).
+    y << YAML::Key << "reference_footprint_bias_mm" << YAML::Value
+      << YamlNumber{prerun->reference_footprint_bias_mm.value_or(0.0)};
+  }
+  y << YAML::EndMap;
+  return yaml_document(y);
+}
 
 }  // namespace
 
@@ -101,16 +121,8 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
                  "\n";
     }
   }
-  std::string prerun = "{}\n";
-  if (const auto& p = result.prerun) {
-    prerun = "z_steps_per_mm: " + n(p->z_steps_per_mm) + "\n" +
-             "z_steps_per_mm_stderr: " + n(p->z_steps_per_mm_stderr) + "\n" +
-             "x_counts_per_s: " + n(p->x_counts_per_s) + "\n" +
-             "reference_distance_mm: " + n(p->reference_distance_mm) + "\n" +
-             "reference_footprint_bias_mm: " + n(p->reference_footprint_bias_mm.value_or(0)) + "\n";
-  }
   write_text(folder_.file("refocus.csv"), refocus);
-  write_text(folder_.file("prerun.yaml"), prerun);
+  write_text(folder_.file("prerun.yaml"), prerun_yaml(result.prerun));
   const sim::RunMetrics m = metrics_.result(result.diagnostics, result.max_z_speed_mm_s);
   write_text(folder_.file("metrics.yaml"), metrics_yaml(m));
   if (cube_) {

@@ -11,6 +11,7 @@
 #include "cli_args.h"
 #include "embedded_scene.h"
 #include "emulated_rig.h"
+#include "harness_report.h"
 #include "interrupt_flag.h"
 #include "lf/core/input_error.h"
 #include "lf/core/scan_controller.h"
@@ -20,7 +21,6 @@
 #if LF_WITH_ARAVIS
 #include "lf/hw/aravis_line_camera.h"
 #endif
-#include "lf/log/event_format.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/sim/line_quality_probe.h"
 #include "oracle_config.h"
@@ -55,17 +55,6 @@ RigScanOptions parse(const std::vector<std::string>& args) {
     }
   }
   return o;
-}
-
-std::string end_name(hw::RealtimeResult::End e) {
-  switch (e) {
-    case hw::RealtimeResult::End::kDone: return "done";
-    case hw::RealtimeResult::End::kControllerFault: return "controller fault";
-    case hw::RealtimeResult::End::kDeviceFault: return "device fault";
-    case hw::RealtimeResult::End::kInterrupted: return "interrupted";
-    case hw::RealtimeResult::End::kTimeLimit: return "time limit";
-  }
-  return "?";
 }
 
 /// The rig file's camera, recording into the run folder's cube (real ports only: with --emulate
@@ -258,33 +247,10 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
     }
   }
 
-  // What the harness saw besides the controller: the end and every warning, for the operator.
   {
-    std::string text = "end: \"" + end_name(result.end) + "\"\nreason: \"" + result.end_reason +
-                       "\"\nduration_s: " + format_number(result.duration_s) +
-                       "\nslow_handles: " + std::to_string(result.slow_handles) +
-                       "\nworst_handle_ms: " + format_number(result.worst_handle_ms) +
-                       "\nwarnings:\n";
-    for (const auto& w : result.warnings) {
-      text += "  - {t_s: " + format_number(to_seconds(w.t)) + ", text: \"" + w.text + "\"}\n";
-    }
-    if (report) {
-      text += "emulator:\n  z_moves: " + std::to_string(report->z_moves) +
-              "\n  z_moves_outside_safe_range: " + std::to_string(report->z_moves_outside_safe_range) +
-              "\n  z_stops: " + std::to_string(report->z_stops) +
-              "\n  x_stops: " + std::to_string(report->x_stops) +
-              "\n  z_moving_at_end: " + (report->z_moving_at_end ? "true" : "false") +
-              "\n  x_moving_at_end: " + (report->x_moving_at_end ? "true" : "false") +
-              "\n  fault_injected: " + (report->fault_injected.empty() ? "false" : "true") + "\n";
-    }
-    if (camera_stats) {
-      text += "camera:\n  lines: " + std::to_string(camera_stats->lines) +
-              "\n  bad_frames: " + std::to_string(camera_stats->bad_frames) +
-              (paused_cube_lines ? "\n  paused_lines: " + std::to_string(*paused_cube_lines) : "") +
-              "\n  error: \"" + camera_stats->error.value_or("") + "\"\n";
-    }
     std::ofstream h(folder.file("harness.yaml"));
-    h << text;
+    h << harness_yaml(result, report ? &*report : nullptr, camera_stats ? &*camera_stats : nullptr,
+                      paused_cube_lines);
   }
   if (!global.emulate) {
     // No camera and no ground truth on real ports: no lines, no focus metrics to report.
