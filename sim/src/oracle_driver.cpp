@@ -30,7 +30,7 @@ constexpr int kKnotDoublings = 4;
 constexpr int kRipplePhases = 8;
 // The lookahead oracle holds the last height in view this long past it, and tries moves up to
 // this long: the planned policies' tail and longest move (planned_refocus_tuning.h).
-constexpr double kLookaheadTailS = 4.0;
+constexpr double kLookaheadTailS = 1.0;
 constexpr double kLookaheadMaxMoveS = 6.0;
 // Where its beam meets the surface, to this along the beam's height.
 constexpr double kBeamStepMm = 0.02;

@@ -138,10 +138,10 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
     h.s_mm.push_back(s);
   }
   h.mapped_lines = h.lines.size();
-  // Beyond the map the surface is taken to stay at its last height, for as long as the longest
-  // move takes: otherwise a move longer than the lead (a big step at high speed, or under the
-  // vibration limit) never fits in a plan and is never started. Not up to a planned pause: X
-  // stands there.
+  // Beyond the map the surface is taken to stay at its last height for a while (kTailS): a move
+  // longer than the lead (a big step at high speed, or under the vibration limit) is then started
+  // towards it, and given up by a soft stop if the map shows the surface elsewhere once the move
+  // runs. Not up to a planned pause: X stands there.
   if (!h.lines.empty() && !until_mm) {
     const double last_mm = h.lines.back().surface_mm;
     const double t_end = h.lines.back().t_s;

@@ -229,6 +229,10 @@ void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
 
 void PlannedRefocus::back_up_in_pause(const ScanObservation& obs, Output& out) {
   if (mode_ == Mode::kAdjusting) {
+    // The camera still rocks from the move just made (a full-step move of a few mm leaves a
+    // swing that takes seconds to decay): X resumes once the forecast swing is within the
+    // vibration limit, or the lines after the pause would show it.
+    if (vibration_.swing_px(to_seconds(obs.t)) > config_.max_vibration_px) return;
     // X reaches the scan speed v within v^2 / 2a of a start; backing up twice that leaves room
     // for the stage's pause on a new command and an acceleration a little below the belief.
     const double v = x_speed_mm_s();

@@ -45,10 +45,8 @@ PlannedRefocus::RunToEnd PlannedRefocus::run_to_end(const Horizon& h, double now
 void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) {
   // Without a calibrated pause the new move's start is not known; up to a planned pause the plan
   // is pause-and-adjust's; and a stepper stopped at once from full-step speed may lose steps.
-  if (!move_ || pause_at_mm_ || !(config_.calibration.z_pause_s > 0.0) ||
-      move_->setting > config_.calibration.z_microstep_max_setting) {
-    return;
-  }
+  if (!move_ || pause_at_mm_ || !(config_.calibration.z_pause_s > 0.0)) return;
+  const bool microstep = move_->setting <= config_.calibration.z_microstep_max_setting;
   if (obs.t < next_retarget_t_) return;
   next_retarget_t_ = obs.t + duration_from_seconds(kReplanS - 0.5 * config_.tick_period_s);
   const double now_s = to_seconds(obs.t);
@@ -77,30 +75,91 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
   // to gain, and the plan from the stop is not made.
   if (continued < kRetargetGainMm2) return;
 
-  // Cut short now: the stage stops where the command finds it and starts the new plan's first
-  // move after the pause.
   const double stop_s = now_s + latency_s;
   const double stop_speed_mm_s = move_->profile.velocity_mm_s(stop_s - move_->start_s);
-  const PlanStage stopped = stage_from(move_->focal_at(stop_s));
-  PlanParams p = plan_params(h.lines.back().t_s, true);
-  p.first_move_s = latency_s + config_.calibration.z_pause_s;
-  ZPlan plan = plan_z_trajectory(h.lines, stopped, p);
-  if (limit_vibration) {
+  // Stopped softly: the stage decelerates as at a move's end and rests, and the best plan from
+  // there starts once the policy sees it at rest.
+  const SoftStop soft = soft_stop(h, now_s);
+  double best = soft.cost_mm2;
+  if (microstep) {
+    // Cut short at once: the stage stops where the command finds it and starts the new plan's
+    // first move after the pause.
+    const PlanStage stopped = stage_from(move_->focal_at(stop_s));
+    PlanParams p = plan_params(h.lines.back().t_s, true);
+    p.first_move_s = latency_s + config_.calibration.z_pause_s;
+    ZPlan plan = plan_z_trajectory(h.lines, stopped, p);
     VibrationForecast with_stop = vibration_;
     with_stop.add_stop(stop_s, stop_speed_mm_s);
-    if (with_stop.swing_px(stop_s) > config_.max_vibration_px) return;
-    plan =
-        keep_within_vibration_limit(std::move(plan), h.lines, stopped, p, with_stop, now_s, limit);
+    const bool shakes = limit_vibration && with_stop.swing_px(stop_s) > config_.max_vibration_px;
+    if (!shakes && limit_vibration) {
+      plan = keep_within_vibration_limit(std::move(plan), h.lines, stopped, p, with_stop, now_s,
+                                         limit);
+    }
+    const double cut = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
+    if (!shakes && starts_now(plan, p) && cut < best) {
+      if (cut + kRetargetGainMm2 > continued) return;
+      out.diagnostics.push_back(make_diagnostic(
+          "retarget", obs.t,
+          {{"left_s", left_s}, {"gain_mm2", continued - cut}, {"old_target_mm", move_->target_mm}},
+          "a better plan than running the move to its end: the move is cut short"));
+      if (limit_vibration) vibration_.add_stop(stop_s, stop_speed_mm_s);
+      send_move(obs, plan.moves.front().setting, plan.moves.front().target_mm, out, true);
+      return;
+    }
   }
-  if (!starts_now(plan, p)) return;
-  const double cut = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
-  if (cut + kRetargetGainMm2 > continued) return;
+  if (best + kRetargetGainMm2 > continued) return;
   out.diagnostics.push_back(make_diagnostic(
       "retarget", obs.t,
-      {{"left_s", left_s}, {"gain_mm2", continued - cut}, {"old_target_mm", move_->target_mm}},
-      "a better plan than running the move to its end: the move is cut short"));
-  if (limit_vibration) vibration_.add_stop(stop_s, stop_speed_mm_s);
-  send_move(obs, plan.moves.front().setting, plan.moves.front().target_mm, out, true);
+      {{"left_s", left_s}, {"gain_mm2", continued - best}, {"old_target_mm", move_->target_mm}},
+      "a better plan than running the move to its end: the stage is stopped"));
+  out.commands.push_back(stop_axis(AxisId::kZ));
+  // The stop's ramp is the move's own end ramp, earlier: the swing it leaves was counted when the
+  // move was made, from its later end (a bound).
+  move_.reset();
+  target_counts_ = obs.z_counts;
+  seen_moving_ = true;
+  next_plan_t_ = obs.t;
+}
+
+PlannedRefocus::SoftStop PlannedRefocus::soft_stop(const Horizon& h, double now_s) const {
+  SoftStop s;
+  const double dt = config_.tick_period_s;
+  const double stop_s = now_s + config_.calibration.z_latency_s;
+  const double v = move_->profile.velocity_mm_s(stop_s - move_->start_s);
+  const double sign = move_->target_mm > move_->from_mm ? 1.0 : -1.0;
+  const double from_mm = move_->focal_at(stop_s);
+  const double decel = stage_.decel_mm_s2;
+  const double rest_mm = from_mm + sign * v * v / (2.0 * decel);
+  // Seen at rest on the tick after it comes to rest; the next move leaves a latency later.
+  const double rest_seen_s = std::ceil((stop_s + v / decel - now_s) / dt - 1e-9) * dt + dt;
+  std::vector<PlanLine> after;
+  for (const PlanLine& line : h.lines) {
+    if (line.t_s >= rest_seen_s) {
+      after.push_back({line.t_s - rest_seen_s, line.surface_mm});
+      continue;
+    }
+    const double t = now_s + line.t_s;
+    double z = move_->focal_at(t);
+    if (t > stop_s) {
+      const double u = std::min(t - stop_s, v / decel);
+      z = from_mm + sign * (v * u - 0.5 * decel * u * u);
+    }
+    const double d = z - line.surface_mm;
+    s.cost_mm2 += plan_cost_mm2(std::abs(d) > config_.dof_mm ? 1 : 0, d * d);
+  }
+  if (after.size() >= 2) {
+    const PlanStage at_rest = stage_from(rest_mm);
+    PlanParams p = plan_params(after.back().t_s, true);
+    ZPlan then = plan_z_trajectory(after, at_rest, p);
+    if (config_.max_vibration_px < 1e9) {
+      then = keep_within_vibration_limit(
+          std::move(then), after, at_rest, p, vibration_, now_s + rest_seen_s,
+          {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
+           kMaxVibrationReplans});
+    }
+    s.cost_mm2 += plan_cost_mm2(then.out_of_dof_lines, then.sum_sq_defocus_mm2);
+  }
+  return s;
 }
 
 }  // namespace lf

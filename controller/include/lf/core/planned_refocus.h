@@ -17,7 +17,10 @@
 // sends that plan's first move only if it keeps at least a line more in focus, or the like in
 // defocus, by the planner's own cost (planned_refocus_retarget.cpp). A step that comes into view
 // during a slow move of a few seconds is then met in time. Only moves in the microstep range are
-// cut: a stepper stopped at once from full-step speed may lose steps.
+// cut at once: a stepper stopped at once from full-step speed may lose steps. Any move may be
+// stopped softly instead (the stage decelerates as at a move's end and rests, and the best plan
+// from there follows): a climb towards a height the surface has left since is given up as soon as
+// the map shows it, also where the stop's kick would exceed the vibration limit.
 //
 // Vibration: the camera rocks when the Z stage runs long in full-step mode (settings above the
 // microstep range). Lightly damped and driven near its frequency, the rocking grows with the time
@@ -37,7 +40,8 @@
 // stops X with the camera line just before it, moves Z to the height after it, backs X up by
 // twice the distance it needs to reach the scan speed, and resumes: the camera passes the stop at
 // full speed, one line per pitch, instead of crowding lines onto the edge while X gathers speed
-// (at high speed 12 lines over the first 0.37 mm). The lines captured while X stands still or
+// (at high speed 12 lines over the first 0.37 mm); it resumes once the camera's forecast swing is
+// within the vibration limit. The lines captured while X stands still or
 // goes back over ground already scanned show strips of the object already in the scan; the
 // harness marks them. Where no step is found, the edge is the end of a slope steeper than Z
 // follows at the scan speed (the stone's flank at high speed): the slope itself is lost as
@@ -99,6 +103,12 @@ class PlannedRefocus final : public RefocusPolicy {
     ZPlan then;
   };
   RunToEnd run_to_end(const Horizon& h, double now_s) const;
+  /// The running move stopped softly now (the stage decelerates and rests), then the best plan
+  /// from where it rests: the cost of the horizon's lines.
+  struct SoftStop {
+    double cost_mm2 = 0.0;
+  };
+  SoftStop soft_stop(const Horizon& h, double now_s) const;
   /// While a move runs: cut it short for a better plan, if one pays for the stop.
   void consider_retarget(const ScanObservation& obs, Output& out);
   /// Lines out of the DOF priced as the planner prices them, plus the sum of squares.
