@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "lf/core/spot_target.h"
@@ -210,7 +211,7 @@ void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
   if (after.empty()) after.push_back(focal_mm(static_cast<double>(obs.z_counts)));
   std::nth_element(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(after.size() / 2),
                    after.end());
-  const double target = after[after.size() / 2];
+  const double target = best_resume_height(obs, after[after.size() / 2]);
   const double distance_mm = std::abs(target - focal_mm(static_cast<double>(obs.z_counts)));
   // The lines taken while X stands are not part of the scan, but the camera keeps rocking after a
   // long full-step move: the vibration limit holds here too.
@@ -225,6 +226,36 @@ void PlannedRefocus::adjust_in_pause(const ScanObservation& obs, Output& out) {
     target_counts_ = obs.z_counts;
     seen_moving_ = true;
   }
+}
+
+double PlannedRefocus::best_resume_height(const ScanObservation& obs, double after_edge_mm) const {
+  // X stands at the stop and resumes from here at the scan speed: the horizon from here is the
+  // lines after the pause. The height after the edge, as the map shows it there, is only a guess
+  // where the edge was placed off (a rim the tilted beam meets late): of it, the height Z already
+  // has and the surface's heights over the stretch after the edge, the one the best plan from
+  // the resume keeps most in focus is taken.
+  const Horizon h = horizon(obs, std::nullopt);
+  if (h.lines.size() < 2) return after_edge_mm;
+  std::vector<double> candidates{after_edge_mm, focal_mm(static_cast<double>(obs.z_counts))};
+  for (std::size_t i = 0; i < h.mapped_lines; ++i) {
+    if (h.s_mm[i] > *edge_mm_ + kAfterEdgeMm) break;
+    if (h.s_mm[i] > *edge_mm_) candidates.push_back(h.lines[i].surface_mm);
+  }
+  const PlanParams p = plan_params(h.lines.back().t_s, true);
+  double best_mm = after_edge_mm;
+  double best_cost = std::numeric_limits<double>::infinity();
+  double tried_mm = std::numeric_limits<double>::quiet_NaN();
+  for (const double c : candidates) {
+    if (std::abs(c - tried_mm) < kZStepMm) continue;  // the same rest height
+    tried_mm = c;
+    const ZPlan plan = plan_z_trajectory(h.lines, stage_from(c), p);
+    const double cost = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_mm = c;
+    }
+  }
+  return best_mm;
 }
 
 void PlannedRefocus::back_up_in_pause(const ScanObservation& obs, Output& out) {

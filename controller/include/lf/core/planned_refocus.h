@@ -137,6 +137,9 @@ class PlannedRefocus final : public RefocusPolicy {
   std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);
   void adjust_in_pause(const ScanObservation& obs, Output& out);
+  /// X stands at a pause: the Z height to resume at, from after_edge_mm (the map's height after
+  /// the edge) and the other candidates, by the best plan from each over the lines after it.
+  double best_resume_height(const ScanObservation& obs, double after_edge_mm) const;
   /// Z is at the height after the edge: back X up for a run-up, or resume if it is back.
   void back_up_in_pause(const ScanObservation& obs, Output& out);
   void resume_after_pause(const ScanObservation& obs, Output& out);
