@@ -201,6 +201,47 @@ TEST(PlannedRefocus, CutsAMoveShortForADropThatComesIntoViewDuringIt) {
   EXPECT_LT(to_the_end.metrics.in_dof_track, 0.99);
 }
 
+TEST(PlannedRefocus, GivesUpAClimbOnceTheMapShowsTheSurfaceComingBackDown) {
+  // A 15 mm plateau 10 mm long, at high speed (6.2 mm/s): the laser, 13.65 mm ahead, shows its
+  // rise when the camera is at x = 6.4 mm and its fall 1.6 s later, while Z climbs at 3.5 mm/s
+  // at most (the vibration limit). Run to 15 mm, a climb started at the rise is at the top about
+  // when the camera leaves the plateau at x = 30 mm, and coming back to within the 2.5 mm DOF of
+  // the table takes another (15 - 2.5) / 3.5 = 3.6 s, 22 mm of table. Stopped softly when the
+  // plan is next made after the fall is mapped (0.5 s at most), Z has climbed for 2.1 s at most,
+  // to 7.4 mm, and is back within the DOF of the table 1.4 s later, the camera near x = 29 mm:
+  // every line from x = 36 mm on is in focus.
+  const sim::Scene scene = sim::load_scene_from_string(
+      "description: narrow plateau\n"
+      "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
+      "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
+      "height: {generator: profile, profile_mm: [[-25, 0], [20, 0], [20.05, 15], [30, 15], "
+      "[30.05, 0], [80, 0]]}\n"
+      "materials: [table]\n"
+      "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
+      "narrow plateau");
+  sim::RigConfig rig;
+  ControllerConfig controller = test::believing_the_twin(rig);
+  controller.policy = FocusPolicy::kPlanned;
+  sim::apply_scan_speed(true, controller, rig);
+  const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  const auto retargets = std::count_if(run.result.diagnostics.begin(), run.result.diagnostics.end(),
+                                       [](const Diagnostic& d) { return d.name == "retarget"; });
+  EXPECT_GE(retargets, 1);
+  double highest_mm = 0.0;
+  std::int64_t table_lines = 0, table_out = 0;
+  for (const auto& line : run.lines) {
+    highest_mm = std::max(highest_mm, line.z_focal_mm);
+    if (line.x_mm >= 36.0) {
+      ++table_lines;
+      if (!line.in_dof) ++table_out;
+    }
+  }
+  EXPECT_LT(highest_mm, 10.0);
+  EXPECT_GT(table_lines, 100);
+  EXPECT_EQ(table_out, 0);
+  EXPECT_EQ(run.metrics.artifact_lines, 0);
+}
+
 TEST(PlannedRefocus, WarnsBeforeTheSurfaceLeavesTheZTravelAndNeverCommandsBeyondIt) {
   // 10 mm of travel above the start: lego's 18 mm top is out of reach of the 2.5 mm DOF.
   ControllerConfig controller;
