@@ -31,7 +31,7 @@ std::string mm(double v) {
 int adjustments(const std::vector<Output>& outputs) {
   int n = 0;
   for (const auto& o : outputs) {
-    for (const auto& d : o.diagnostics) n += d.name == "refocus";
+    for (const auto& d : o.diagnostics) n += d.refocus() != nullptr;
   }
   return n;
 }

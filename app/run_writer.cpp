@@ -114,11 +114,9 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   lines_csv_ = nullptr;
   std::string refocus = "t_s,x_mm,adjust_mm,speed_setting\n";
   for (const auto& d : result.diagnostics) {
-    if (d.name == "refocus") {
-      refocus += n(d.value("t_s").value_or(0)) + "," + n(d.value("x_mm").value_or(0)) + "," +
-                 n(d.value("adjust_mm").value_or(0)) + "," +
-                 std::to_string(static_cast<long long>(d.value("speed_setting").value_or(0))) +
-                 "\n";
+    if (const RefocusEvent* e = d.refocus()) {
+      refocus += n(e->t_s) + "," + n(e->x_mm) + "," + n(e->adjust_mm) + "," +
+                 std::to_string(e->speed_setting) + "\n";
     }
   }
   write_text(folder_.file("refocus.csv"), refocus);

@@ -279,9 +279,8 @@ int run_scan_command(const std::vector<std::string>& args) {
   std::cout << "  time         " << fmt("%.1f", result.sim_time_s) << " s simulated in "
             << fmt("%.2f", wall_s) << " s\n";
   for (const auto& d : result.diagnostics) {
-    if (d.name == "warning" && !d.text.empty()) {
-      std::cerr << "linefocus: warning: t = " << fmt("%.1f", d.value("t_s").value_or(0)) << " s: "
-                << d.text << "\n";
+    if (const WarningEvent* w = d.warning(); w && !d.text.empty()) {
+      std::cerr << "linefocus: warning: t = " << fmt("%.1f", w->t_s) << " s: " << d.text << "\n";
     }
   }
   if (oracle_driver) {

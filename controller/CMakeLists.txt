@@ -2,7 +2,8 @@
 # nothing here may link or include a clock, thread, RNG, file or OpenCV (checked by
 # tests/purity/check_controller_purity.cmake).
 file(GLOB_RECURSE LF_CONTROLLER_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-add_library(lf_controller_core STATIC ${LF_CONTROLLER_CORE_SOURCES} src/io_strings.cpp)
+add_library(lf_controller_core STATIC ${LF_CONTROLLER_CORE_SOURCES} src/io_strings.cpp
+                                       src/io_scan_events.cpp)
 target_include_directories(lf_controller_core PUBLIC include)
 target_link_libraries(lf_controller_core PUBLIC Eigen3::Eigen)
 

@@ -48,7 +48,7 @@ double median(std::vector<double> v) {
 double median_refocus_spacing_mm(const ScanRun& r) {
   std::vector<double> x;
   for (const auto& d : r.result.diagnostics) {
-    if (d.name == "refocus") x.push_back(*d.value("x_mm"));
+    if (const RefocusEvent* e = d.refocus()) x.push_back(e->x_mm);
   }
   std::vector<double> gaps;
   for (std::size_t i = 1; i < x.size(); ++i) gaps.push_back(x[i] - x[i - 1]);
@@ -194,7 +194,7 @@ FidelityRow check_f7_glare(const std::string& dir) {
   const ScanRun r = run(s, FocusPolicy::kThesisCompat, false);
   int invalid = 0, moves = 0;
   for (const auto& l : r.lines) invalid += std::isnan(l.laser_mm) ? 1 : 0;
-  for (const auto& d : r.result.diagnostics) moves += d.name == "refocus";
+  for (const auto& d : r.result.diagnostics) moves += d.refocus() != nullptr;
   double z_travel = 0;
   for (const auto& l : r.lines) z_travel = std::max(z_travel, std::abs(l.z_stage_mm));
   FidelityRow row{"F7", "specular patch and lamp on the laser path (flat table)",

@@ -342,15 +342,9 @@ void OracleDriver::step(double t_s, Output& out) {
     const StepCommand& c = commands_[next_++];
     out.commands.push_back(set_speed(AxisId::kZ, c.setting));
     out.commands.push_back(move_absolute(AxisId::kZ, c.target_counts));
-    Diagnostic d;
-    d.name = "refocus";
-    d.values = {{"t_s", t_s},
-                {"x_mm", scan_x_at(n)},
-                {"adjust_mm", c.adjust_mm},
-                {"speed_setting", static_cast<double>(c.setting)},
-                {"target_counts", static_cast<double>(c.target_counts)}};
-    d.text = "oracle";
-    out.diagnostics.push_back(std::move(d));
+    out.diagnostics.push_back(make_refocus(
+        RefocusEvent{t_s, scan_x_at(n), c.adjust_mm, c.setting, c.target_counts, std::nullopt},
+        "oracle"));
   }
 }
 

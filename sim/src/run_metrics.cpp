@@ -82,8 +82,8 @@ RunMetrics MetricsAccumulator::result(std::span<const Diagnostic> diagnostics,
   std::int64_t adjustments = 0;
   double pause_s = 0.0;
   for (const auto& d : diagnostics) {
-    adjustments += d.name == "refocus";
-    if (d.name == "pause") pause_s += d.value("duration_s").value_or(0.0);
+    adjustments += d.refocus() != nullptr;
+    if (const PauseEvent* p = d.pause()) pause_s += p->duration_s;
   }
   RunMetrics m = result(adjustments, max_z_speed_mm_s);
   // Nanoseconds are far below the twin's time step: rounding there drops the float sum's last

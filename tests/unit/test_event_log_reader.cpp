@@ -72,8 +72,12 @@ std::vector<Output> every_output() {
                 CameraCommand{CameraCommand::Kind::kStop}};
   Diagnostic refocus;
   refocus.name = "refocus";
-  for (double d : kAwkward)
-    refocus.values.emplace_back("v" + std::to_string(refocus.values.size()), d);
+  for (double d : kAwkward) {
+    // Appended piece by piece: "v" + std::to_string(..) makes GCC 12 warn falsely (-Wrestrict).
+    std::string key = "v";
+    key += std::to_string(refocus.values.size());
+    refocus.values.emplace_back(key, d);
+  }
   refocus.values.emplace_back("text", 3.0);  // a value may be called text; the text is a string
   refocus.text = "quote \" and backslash \\ inside";
   Diagnostic bare;
@@ -127,7 +131,7 @@ TEST(EventLogReader, EveryInputAndOutputRoundTripsExactly) {
 TEST(EventLogReader, TheTypedResultsAreLoggedAsThePreRunAndEndRecords) {
   const Input tick = TimerTick{ns(12500000000)};
   Output o;
-  o.diagnostics = {make_diagnostic("warning", ns(12500000000), {}, "spot on an edge")};
+  o.diagnostics = {make_warning(ns(12500000000), {}, "spot on an edge")};
   o.prerun = PreRunSummary{ns(12500000000), 1555.5, 0.25, 1323.0625, 170.01, 0.0305};
   o.end = RunEnd{RunEnd::Kind::kFault, "stopped"};
   const std::string text = to_json_record(3, tick, o);
@@ -145,6 +149,37 @@ TEST(EventLogReader, TheTypedResultsAreLoggedAsThePreRunAndEndRecords) {
   const std::string unsurveyed = to_json_record(3, tick, o);
   EXPECT_EQ(unsurveyed.find("reference_footprint_bias_mm"), std::string::npos) << unsurveyed;
   EXPECT_EQ(parse_event_record(unsurveyed).output, o);
+}
+
+TEST(EventLogReader, TheScanEventsComeBackTyped) {
+  Output o;
+  o.diagnostics = {
+      make_refocus(RefocusEvent{1.5, 3.25, -0.125, 420, -1008000, std::nullopt}),
+      make_refocus(RefocusEvent{2.5, 6.5, 0.5, 50, 1000, 66}, "thesis-compat"),
+      make_pause(PauseEvent{4.0, 20.5, 21.0, 1.75}, "X resumed after adjusting Z"),
+      make_z_clamped(ns(5000000000), {{"z_counts", 7.0}}, "clamped"),
+      make_warning(ns(6000000000), {}, "look out")};
+  const std::string text = to_json_record(0, Input{TimerTick{ns(6000000000)}}, o);
+  EXPECT_NE(text.find(R"({"name":"refocus","t_s":2.5,"x_mm":6.5,"adjust_mm":0.5,)"
+                      R"("speed_setting":50,"velocity_printed":66,"target_counts":1000,)"
+                      R"("text":"thesis-compat"})"),
+            std::string::npos)
+      << text;
+  const Output back = parse_event_record(text).output;
+  EXPECT_EQ(back, o);
+  ASSERT_TRUE(back.diagnostics[0].refocus());
+  EXPECT_EQ(back.diagnostics[0].refocus()->target_counts, -1008000);
+  EXPECT_EQ(back.diagnostics[2].pause()->duration_s, 1.75);
+  EXPECT_TRUE(back.diagnostics[3].z_clamp());
+  EXPECT_EQ(back.diagnostics[4].warning()->t_s, 6.0);
+
+  // A refocus record of a shape no make_refocus writes is a plain diagnostic.
+  Output odd;
+  odd.diagnostics = {Diagnostic{"refocus", {{"t_s", 1.0}, {"speed_setting", 2.5}}, "", {}}};
+  const Output odd_back =
+      parse_event_record(to_json_record(0, Input{TimerTick{}}, odd)).output;
+  EXPECT_EQ(odd_back, odd);
+  EXPECT_FALSE(odd_back.diagnostics[0].refocus());
 }
 
 TEST(EventLogReader, APreRunRecordOfAnotherTimeStaysADiagnostic) {

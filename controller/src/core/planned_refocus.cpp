@@ -180,8 +180,8 @@ void PlannedRefocus::refocus(const ScanObservation& obs, Output& out) {
   if (obs.z_at_limit && !warned_limit_) {
     warned_limit_ = true;
     out.diagnostics.push_back(
-        make_diagnostic("warning", obs.t, {{"z_counts", static_cast<double>(obs.z_counts)}},
-                        "Z stage is at a travel end: focus cannot follow the surface further"));
+        make_warning(obs.t, {{"z_counts", static_cast<double>(obs.z_counts)}},
+                     "Z stage is at a travel end: focus cannot follow the surface further"));
   }
   if (!(prerun_.x_counts_per_s > 0)) return;
   switch (mode_) {
@@ -246,8 +246,8 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
     if (free.out_of_dof_lines < plan.out_of_dof_lines) {
       const double to_mm = h.s_mm[h.mapped_lines - 1];
       vibration_warned_until_mm_ = to_mm;
-      out.diagnostics.push_back(make_diagnostic(
-          "warning", obs.t,
+      out.diagnostics.push_back(make_warning(
+          obs.t,
           {{"x_from_mm", h.s_mm.front()},
            {"x_to_mm", to_mm},
            {"lines", static_cast<double>(plan.out_of_dof_lines - free.out_of_dof_lines)}},
@@ -297,12 +297,10 @@ void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
   vibration_.add_move({start_s, move_counts < 0 ? 1.0 : -1.0, profile,
                        setting > config_.calibration.z_microstep_max_setting});
   mode_ = mode_ == Mode::kStopping ? Mode::kAdjusting : Mode::kMoving;
-  out.diagnostics.push_back(make_diagnostic(
-      "refocus", obs.t,
-      {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
-       {"adjust_mm", -move_counts / prerun_.z_steps_per_mm},
-       {"speed_setting", static_cast<double>(setting)},
-       {"target_counts", static_cast<double>(target)}}));
+  out.diagnostics.push_back(make_refocus(RefocusEvent{
+      to_seconds(obs.t),
+      scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration),
+      -move_counts / prerun_.z_steps_per_mm, setting, target, std::nullopt}));
 }
 
 bool PlannedRefocus::move_done(const ScanObservation& obs) {
@@ -332,8 +330,8 @@ void PlannedRefocus::warn_travel(const ScanObservation& obs, Output& out) {
     const bool beyond = f < lo || f > hi;
     if (beyond && !beyond_travel_) {
       const double by_mm = f < lo ? lo - f : f - hi;
-      out.diagnostics.push_back(make_diagnostic(
-          "warning", obs.t, {{"x_mm", s}, {"beyond_mm", by_mm}},
+      out.diagnostics.push_back(make_warning(
+          obs.t, {{"x_mm", s}, {"beyond_mm", by_mm}},
           format("the surface at x = %.1f mm is %.1f mm beyond the Z travel: focus is given up "
                  "there (the camera reaches it in %.1f s)",
                  s, by_mm, (s - s_now) / x_speed_mm_s())));

@@ -286,11 +286,10 @@ void PlannedRefocus::back_up_in_pause(const ScanObservation& obs, Output& out) {
 void PlannedRefocus::resume_after_pause(const ScanObservation& obs, Output& out) {
   out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
   out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
-  out.diagnostics.push_back(make_diagnostic(
-      "pause", obs.t,
-      {{"x_mm", scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration)},
-       {"edge_mm", *edge_mm_},
-       {"duration_s", to_seconds(obs.t - stop_sent_t_)}},
+  out.diagnostics.push_back(make_pause(
+      PauseEvent{to_seconds(obs.t),
+                 scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration),
+                 *edge_mm_, to_seconds(obs.t - stop_sent_t_)},
       "X resumed after adjusting Z"));
   last_edge_mm_ = *edge_mm_;
   edge_mm_.reset();

@@ -330,9 +330,8 @@ void ScanController::correct_for_tilt(Time t, Output& out) {
                                               config_.calibration.laser_offset_mm,
                                               config_.calibration.laser_tilt_deg);
   if (!c) {
-    out.diagnostics.push_back(make_diagnostic(
-        "warning", t, {},
-        "too few laser readings on the move back to correct Z counts/mm for the tilt"));
+    out.diagnostics.push_back(make_warning(
+        t, {}, "too few laser readings on the move back to correct Z counts/mm for the tilt"));
     return;
   }
   const double raw = prerun_.z_steps_per_mm;
@@ -377,9 +376,8 @@ void ScanController::check_z_counts_per_mm(Time t, Output& out) {
                   "calibrate tilt' the scan uses the calibrated value instead)",
                   measured, 100.0 * off, flat, cal.laser_offset_mm);
   }
-  out.diagnostics.push_back(make_diagnostic(
-      "warning", t,
-      {{"z_steps_per_mm_measured", measured}, {"z_steps_per_mm", calibrated ? flat : measured}},
+  out.diagnostics.push_back(make_warning(
+      t, {{"z_steps_per_mm_measured", measured}, {"z_steps_per_mm", calibrated ? flat : measured}},
       text));
   if (!calibrated) return;
   prerun_.z_steps_per_mm = flat;

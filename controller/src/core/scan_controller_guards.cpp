@@ -37,7 +37,7 @@ DisplacementSample ScanController::screened(const DisplacementSample& in, Output
                   "a laser reading marked valid is not a finite number: taken as a dropout, as "
                   "are any more (counted at the end)");
   }
-  out.diagnostics.push_back(make_diagnostic("warning", in.t_arrival, std::move(values), text));
+  out.diagnostics.push_back(make_warning(in.t_arrival, std::move(values), text));
   return s;
 }
 
@@ -47,19 +47,20 @@ void ScanController::count_rejected_readings(Output& out) const {
       {"laser_rejected",
        {{"readings", static_cast<double>(rejected_laser_readings_)}},
        std::to_string(rejected_laser_readings_) +
-           " laser readings marked valid were no distance and were taken as dropouts"});
+           " laser readings marked valid were no distance and were taken as dropouts",
+       {}});
 }
 
 void ScanController::guard_z_moves(Time t, Output& out) {
   clamp_z_moves(out, z_travel_, t);
   if (warned_z_clamped_) return;
   const auto first = std::find_if(out.diagnostics.begin(), out.diagnostics.end(),
-                                  [](const Diagnostic& d) { return d.name == "z_clamped"; });
+                                  [](const Diagnostic& d) { return d.z_clamp() != nullptr; });
   if (first == out.diagnostics.end()) return;
   warned_z_clamped_ = true;
   // Once: the operator learns that focus is limited by the travel; the log has every clamp.
   std::string text = first->text + "; every Z target clamped to the travel is logged as z_clamped";
-  out.diagnostics.push_back(make_diagnostic("warning", t, {}, std::move(text)));
+  out.diagnostics.push_back(make_warning(t, {}, std::move(text)));
 }
 
 }  // namespace lf

@@ -73,17 +73,10 @@ void ThesisCompatRefocus::refocus(const ScanObservation& obs, Output& out) {
 
   out.commands.push_back(set_speed(AxisId::kZ, speed.commanded));
   push_z_move(target, travel_, obs.t, "thesis-compat refocus", out);
-  Diagnostic d;
-  d.name = "refocus";
-  d.values = {
-      {"t_s", to_seconds(obs.t)},
-      {"x_mm", -static_cast<double>(xcur - prerun_.x_initial_counts) / x_steps_per_mm_},
-      {"adjust_mm", static_cast<double>(zcur - zfinal) / z_steps_per_mm_},
-      {"speed_setting", static_cast<double>(speed.commanded)},
-      {"velocity_printed", static_cast<double>(speed.printed)},
-      {"target_counts", static_cast<double>(zfinal)},
-  };
-  out.diagnostics.push_back(std::move(d));
+  out.diagnostics.push_back(make_refocus(RefocusEvent{
+      to_seconds(obs.t), -static_cast<double>(xcur - prerun_.x_initial_counts) / x_steps_per_mm_,
+      static_cast<double>(zcur - zfinal) / z_steps_per_mm_, speed.commanded, zfinal,
+      speed.printed}));
 }
 
 }  // namespace lf

@@ -24,11 +24,9 @@ void ThesisRefocus::add_sample(const ScanObservation& obs) {
 void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
   if (obs.z_at_limit && !warned_limit_) {
     warned_limit_ = true;
-    Diagnostic d;
-    d.name = "warning";
-    d.values = {{"t_s", to_seconds(obs.t)}, {"z_counts", static_cast<double>(obs.z_counts)}};
-    d.text = "Z stage is at a travel end: focus cannot follow the surface further";
-    out.diagnostics.push_back(std::move(d));
+    out.diagnostics.push_back(
+        make_warning(obs.t, {{"z_counts", static_cast<double>(obs.z_counts)}},
+                     "Z stage is at a travel end: focus cannot follow the surface further"));
   }
   const double s_mm =
       scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration);
@@ -66,16 +64,9 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
   out.commands.push_back(set_speed(AxisId::kZ, setting));
   push_z_move(*target, travel_, obs.t, "thesis refocus", out);
   last_sent_counts_ = target_counts;
-  Diagnostic d;
-  d.name = "refocus";
-  d.values = {
-      {"t_s", to_seconds(obs.t)},
-      {"x_mm", s_mm},
-      {"adjust_mm", -move_counts / prerun_.z_steps_per_mm},
-      {"speed_setting", static_cast<double>(setting)},
-      {"target_counts", static_cast<double>(target_counts)},
-  };
-  out.diagnostics.push_back(std::move(d));
+  out.diagnostics.push_back(make_refocus(RefocusEvent{to_seconds(obs.t), s_mm,
+                                                     -move_counts / prerun_.z_steps_per_mm,
+                                                     setting, target_counts, std::nullopt}));
 }
 
 }  // namespace lf

@@ -70,12 +70,12 @@ Diagnostic z_clamped_diagnostic(Time t, const ZTarget& target, const ZTravel& tr
       static_cast<long long>(travel.low_counts()), static_cast<long long>(travel.high_counts()),
       static_cast<long long>(target.counts));
   // Counts as doubles stay finite even saturated, so the log writes and reads them back exactly.
-  return make_diagnostic("z_clamped", t,
-                         {{"requested_counts", static_cast<double>(target.requested_counts)},
-                          {"z_counts", static_cast<double>(target.counts)},
-                          {"z_low_counts", static_cast<double>(travel.low_counts())},
-                          {"z_high_counts", static_cast<double>(travel.high_counts())}},
-                         text);
+  return make_z_clamped(t,
+                        {{"requested_counts", static_cast<double>(target.requested_counts)},
+                         {"z_counts", static_cast<double>(target.counts)},
+                         {"z_low_counts", static_cast<double>(travel.low_counts())},
+                         {"z_high_counts", static_cast<double>(travel.high_counts())}},
+                        text);
 }
 
 void push_z_move(const ZTarget& target, const ZTravel& travel, Time t, std::string_view what,

@@ -223,6 +223,7 @@ Diagnostic parse_diagnostic(const Value& v, const std::string& path) {
       fail(p, e.what());
     }
   }
+  attach_scan_event(d);
   return d;
 }
 

@@ -57,7 +57,8 @@ struct RealtimeResult {
   std::string end_reason;
   std::optional<PreRunSummary> prerun;  ///< once the pre-run is over
   double duration_s = 0.0;
-  std::vector<Diagnostic> diagnostics;  ///< everything the controller reported, in order
+  /// The controller's records, in order (its pre-run and end are above).
+  std::vector<Diagnostic> diagnostics;
   std::vector<RunWarning> warnings;     ///< safe-range clamps and the like
   std::int64_t slow_handles = 0;  ///< handle() calls longer than RealtimeParams::handle_budget
   double worst_handle_ms = 0.0;   ///< the longest handle() call, wall clock

@@ -42,8 +42,8 @@ class MetricsAccumulator {
   void add(const LineRecord& line);
   /// adjustments and max_z_speed come from the controller's log and the harness.
   RunMetrics result(std::int64_t adjustments, double max_z_speed_mm_s) const;
-  /// The same with the adjustments ("refocus") and the pause time ("pause" duration_s) counted
-  /// from the controller's diagnostics.
+  /// The same with the adjustments (refocus events) and the pause time (pause events' durations)
+  /// counted from the controller's diagnostics.
   RunMetrics result(std::span<const Diagnostic> diagnostics, double max_z_speed_mm_s) const;
 
  private:

@@ -22,7 +22,8 @@ struct RunResult {
   double sim_time_s = 0.0;
   std::int64_t lines = 0;
   double max_z_speed_mm_s = 0.0;        ///< during the scan (camera capturing)
-  std::vector<Diagnostic> diagnostics;  ///< everything the controller reported, in order
+  /// The records of the controller and the Z driver, in order (the pre-run and end are above).
+  std::vector<Diagnostic> diagnostics;
 };
 
 /// progress(phase, fraction of the scan done 0..1), called a few hundred times per run.
