@@ -140,7 +140,8 @@ int run_regress_command(const std::vector<std::string>& args) {
   if (update) {
     std::ostringstream y;
     y << "# Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
-         "# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. Rewrite on purpose with\n"
+         "# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. "
+         "Rewrite on purpose with\n"
          "# `linefocus regress --update`.\n";
     y << "runs:\n";
     for (std::size_t i = 0; i < keys.size(); ++i) {

@@ -9,13 +9,13 @@
 #include <mutex>
 #include <sstream>
 
-#include "run_metric_table.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
 #include "lf/sim/scan_run.h"
 #include "parallel_jobs.h"
 #include "progress_bar.h"
+#include "run_metric_table.h"
 #include "sweep_grid.h"
 
 namespace lf::app {
@@ -256,7 +256,9 @@ int run_sweep_command(const std::vector<std::string>& args) {
             ++failed;
             continue;
           }
-          for (std::size_t m = 0; m < metrics.size(); ++m) per_metric[m].push_back(metrics[m].value(results[j]));
+          for (std::size_t m = 0; m < metrics.size(); ++m) {
+            per_metric[m].push_back(metrics[m].value(results[j]));
+          }
         }
         csv << scenes[s].name << "," << opt.speeds[sp];
         for (double v : points[p]) csv << "," << n(v);

@@ -153,12 +153,11 @@ TEST(EventLogReader, TheTypedResultsAreLoggedAsThePreRunAndEndRecords) {
 
 TEST(EventLogReader, TheScanEventsComeBackTyped) {
   Output o;
-  o.diagnostics = {
-      make_refocus(RefocusEvent{1.5, 3.25, -0.125, 420, -1008000, std::nullopt}),
-      make_refocus(RefocusEvent{2.5, 6.5, 0.5, 50, 1000, 66}, "thesis-compat"),
-      make_pause(PauseEvent{4.0, 20.5, 21.0, 1.75}, "X resumed after adjusting Z"),
-      make_z_clamped(ns(5000000000), {{"z_counts", 7.0}}, "clamped"),
-      make_warning(ns(6000000000), {}, "look out")};
+  o.diagnostics = {make_refocus(RefocusEvent{1.5, 3.25, -0.125, 420, -1008000, std::nullopt}),
+                   make_refocus(RefocusEvent{2.5, 6.5, 0.5, 50, 1000, 66}, "thesis-compat"),
+                   make_pause(PauseEvent{4.0, 20.5, 21.0, 1.75}, "X resumed after adjusting Z"),
+                   make_z_clamped(ns(5000000000), {{"z_counts", 7.0}}, "clamped"),
+                   make_warning(ns(6000000000), {}, "look out")};
   const std::string text = to_json_record(0, Input{TimerTick{ns(6000000000)}}, o);
   EXPECT_NE(text.find(R"({"name":"refocus","t_s":2.5,"x_mm":6.5,"adjust_mm":0.5,)"
                       R"("speed_setting":50,"velocity_printed":66,"target_counts":1000,)"
@@ -176,8 +175,7 @@ TEST(EventLogReader, TheScanEventsComeBackTyped) {
   // A refocus record of a shape no make_refocus writes is a plain diagnostic.
   Output odd;
   odd.diagnostics = {Diagnostic{"refocus", {{"t_s", 1.0}, {"speed_setting", 2.5}}, "", {}}};
-  const Output odd_back =
-      parse_event_record(to_json_record(0, Input{TimerTick{}}, odd)).output;
+  const Output odd_back = parse_event_record(to_json_record(0, Input{TimerTick{}}, odd)).output;
   EXPECT_EQ(odd_back, odd);
   EXPECT_FALSE(odd_back.diagnostics[0].refocus());
 }

@@ -402,13 +402,13 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
     stop(out, Phase::kFault, "pre-run could not measure the X speed");
     return;
   }
-  out.prerun = PreRunSummary{obs.t,
-                             prerun_.z_steps_per_mm,
-                             prerun_.z_steps_per_mm_stderr,
-                             prerun_.x_counts_per_s,
-                             prerun_.reference_distance_mm,
-                             surveyed() ? std::optional(prerun_.reference_footprint_bias_mm)
-                                        : std::nullopt};
+  out.prerun =
+      PreRunSummary{obs.t,
+                    prerun_.z_steps_per_mm,
+                    prerun_.z_steps_per_mm_stderr,
+                    prerun_.x_counts_per_s,
+                    prerun_.reference_distance_mm,
+                    surveyed() ? std::optional(prerun_.reference_footprint_bias_mm) : std::nullopt};
   out.commands.push_back(set_speed(AxisId::kX, config_.scan_speed_setting));
   prerun_.x_scan_target_counts =
       compat() ? obs.x_counts - kScanMoveCounts

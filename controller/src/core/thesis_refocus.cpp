@@ -64,9 +64,9 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
   out.commands.push_back(set_speed(AxisId::kZ, setting));
   push_z_move(*target, travel_, obs.t, "thesis refocus", out);
   last_sent_counts_ = target_counts;
-  out.diagnostics.push_back(make_refocus(RefocusEvent{to_seconds(obs.t), s_mm,
-                                                     -move_counts / prerun_.z_steps_per_mm,
-                                                     setting, target_counts, std::nullopt}));
+  out.diagnostics.push_back(
+      make_refocus(RefocusEvent{to_seconds(obs.t), s_mm, -move_counts / prerun_.z_steps_per_mm,
+                                setting, target_counts, std::nullopt}));
 }
 
 }  // namespace lf
