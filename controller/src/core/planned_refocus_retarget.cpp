@@ -31,15 +31,21 @@ PlannedRefocus::RunToEnd PlannedRefocus::run_to_end(const Horizon& h, double now
   }
   run.at_target = stage_from(move_->target_mm);
   if (run.after.size() < 2) return run;
-  PlanParams p = plan_params(run.after.back().t_s, true);
-  run.then = plan_z_trajectory(run.after, run.at_target, p);
+  run.then = plan_from_rest(run.after, run.at_target, now_s + run.rest_seen_s);
+  return run;
+}
+
+ZPlan PlannedRefocus::plan_from_rest(const std::vector<PlanLine>& lines, const PlanStage& at_rest,
+                                     double at_s) const {
+  PlanParams p = plan_params(lines.back().t_s, true);  // the vibration limit may make it stricter
+  ZPlan plan = plan_z_trajectory(lines, at_rest, p);
   if (config_.max_vibration_px < 1e9) {
-    run.then = keep_within_vibration_limit(
-        std::move(run.then), run.after, run.at_target, p, vibration_, now_s + run.rest_seen_s,
+    plan = keep_within_vibration_limit(
+        std::move(plan), lines, at_rest, p, vibration_, at_s,
         {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
          kMaxVibrationReplans});
   }
-  return run;
+  return plan;
 }
 
 void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) {
@@ -79,8 +85,7 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
   const double stop_speed_mm_s = move_->profile.velocity_mm_s(stop_s - move_->start_s);
   // Stopped softly: the stage decelerates as at a move's end and rests, and the best plan from
   // there starts once the policy sees it at rest.
-  const SoftStop soft = soft_stop(h, now_s);
-  double best = soft.cost_mm2;
+  double best = soft_stop_cost_mm2(h, now_s);
   if (microstep) {
     // Cut short at once: the stage stops where the command finds it and starts the new plan's
     // first move after the pause.
@@ -121,8 +126,8 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
   next_plan_t_ = obs.t;
 }
 
-PlannedRefocus::SoftStop PlannedRefocus::soft_stop(const Horizon& h, double now_s) const {
-  SoftStop s;
+double PlannedRefocus::soft_stop_cost_mm2(const Horizon& h, double now_s) const {
+  double cost_mm2 = 0.0;
   const double dt = config_.tick_period_s;
   const double stop_s = now_s + config_.calibration.z_latency_s;
   const double v = move_->profile.velocity_mm_s(stop_s - move_->start_s);
@@ -145,21 +150,13 @@ PlannedRefocus::SoftStop PlannedRefocus::soft_stop(const Horizon& h, double now_
       z = from_mm + sign * (v * u - 0.5 * decel * u * u);
     }
     const double d = z - line.surface_mm;
-    s.cost_mm2 += plan_cost_mm2(std::abs(d) > config_.dof_mm ? 1 : 0, d * d);
+    cost_mm2 += plan_cost_mm2(std::abs(d) > config_.dof_mm ? 1 : 0, d * d);
   }
   if (after.size() >= 2) {
-    const PlanStage at_rest = stage_from(rest_mm);
-    PlanParams p = plan_params(after.back().t_s, true);
-    ZPlan then = plan_z_trajectory(after, at_rest, p);
-    if (config_.max_vibration_px < 1e9) {
-      then = keep_within_vibration_limit(
-          std::move(then), after, at_rest, p, vibration_, now_s + rest_seen_s,
-          {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
-           kMaxVibrationReplans});
-    }
-    s.cost_mm2 += plan_cost_mm2(then.out_of_dof_lines, then.sum_sq_defocus_mm2);
+    const ZPlan then = plan_from_rest(after, stage_from(rest_mm), now_s + rest_seen_s);
+    cost_mm2 += plan_cost_mm2(then.out_of_dof_lines, then.sum_sq_defocus_mm2);
   }
-  return s;
+  return cost_mm2;
 }
 
 }  // namespace lf

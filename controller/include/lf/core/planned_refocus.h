@@ -103,12 +103,13 @@ class PlannedRefocus final : public RefocusPolicy {
     ZPlan then;
   };
   RunToEnd run_to_end(const Horizon& h, double now_s) const;
+  /// The best plan over lines from a stage at rest, within the vibration limit by the forecast at
+  /// at_s (the time of the lines' start on the controller's clock).
+  ZPlan plan_from_rest(const std::vector<PlanLine>& lines, const PlanStage& at_rest,
+                       double at_s) const;
   /// The running move stopped softly now (the stage decelerates and rests), then the best plan
   /// from where it rests: the cost of the horizon's lines.
-  struct SoftStop {
-    double cost_mm2 = 0.0;
-  };
-  SoftStop soft_stop(const Horizon& h, double now_s) const;
+  double soft_stop_cost_mm2(const Horizon& h, double now_s) const;
   /// While a move runs: cut it short for a better plan, if one pays for the stop.
   void consider_retarget(const ScanObservation& obs, Output& out);
   /// Lines out of the DOF priced as the planner prices them, plus the sum of squares.
