@@ -29,9 +29,7 @@ constexpr int kKnotDoublings = 4;
 // Step ripple phases a plan's replay is checked at (replay()).
 constexpr int kRipplePhases = 8;
 // The lookahead oracle holds the last height in view this long past it, and tries moves up to
-// this long: the planned policies' tail and longest move (planned_refocus_tuning.h). Their second
-// guess over the tail (the surface back at the table's height) it leaves out: with the lookahead
-// of a millimetre or two that tests give it, that guess would outweigh the little in view.
+// this long: the planned policies' tail and longest move (planned_refocus_tuning.h).
 constexpr double kLookaheadTailS = 1.0;
 constexpr double kLookaheadMaxMoveS = 6.0;
 // Where its beam meets the surface, to this along the beam's height.

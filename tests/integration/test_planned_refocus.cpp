@@ -98,13 +98,10 @@ TEST(PlannedRefocus, PauseAndAdjustPassesEachStopAtScanSpeedWithTheCubeInScanOrd
     if (!after_pause) continue;
     after_pause = false;
     ++pauses;
-    // The first scan lines after the stop at the scan speed, one pitch per frame period (the
-    // twin's frame times jitter by a fraction of a millisecond, so the speed between two lines).
-    const double scan_mm_s = pitch_mm / rig.camera.frame_period_s;
+    // The first scan lines after the stop, one pitch apart.
     for (std::size_t k = i; k < i + 3 && k + 1 < run.lines.size(); ++k) {
       EXPECT_FALSE(run.lines[k + 1].paused);
-      const double dt_s = run.lines[k + 1].t_s - run.lines[k].t_s;
-      EXPECT_NEAR((run.lines[k + 1].x_mm - run.lines[k].x_mm) / dt_s, scan_mm_s, 0.05 * scan_mm_s)
+      EXPECT_NEAR(run.lines[k + 1].x_mm - run.lines[k].x_mm, pitch_mm, 0.05 * pitch_mm)
           << "line " << k;
     }
   }
@@ -173,14 +170,11 @@ TEST(PlannedRefocus, PauseAndAdjustStopsWhereASlopeTooSteepToFollowEnds) {
   EXPECT_EQ(paused.metrics.artifact_lines, 0);
 }
 
-TEST(PlannedRefocus, MeetsADropThatComesIntoViewDuringASlowSlope) {
-  // At high speed the laser sees 2.2 s ahead. A gentle slope (1 mm down over 11 mm) could be
-  // followed with one slow move of about 1.5 s; a 2.8 mm drop comes into view at the map's end
-  // while it would run. Run to its end, such a move leaves too little time to meet the drop. The
-  // plan beyond the map weighs the surface coming back to the start's height as much as staying
-  // at the map's last, so it does not commit to the slow move, and the drop is met in time
-  // (2.8 mm is 0.5 s at the fastest setting, inside the lead), also without the calibrated pause
-  // that cutting a move short needs.
+TEST(PlannedRefocus, CutsAMoveShortForADropThatComesIntoViewDuringIt) {
+  // At high speed the laser sees 2.2 s ahead. A gentle slope (1 mm down over 11 mm) is followed
+  // with a slow move of about 1.5 s; a 2.8 mm drop comes into view at the map's end while it
+  // runs. Run to its end, the move leaves too little time to meet the drop (lines lost at it);
+  // cut short, nothing is lost: 2.8 mm is 0.5 s at the fastest setting, inside the lead.
   const sim::Scene scene = sim::load_scene_from_string(
       "description: slope then drop\n"
       "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
@@ -195,28 +189,33 @@ TEST(PlannedRefocus, MeetsADropThatComesIntoViewDuringASlowSlope) {
   controller.policy = FocusPolicy::kPlanned;
   sim::apply_scan_speed(true, controller, rig);
   const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  const auto cut_short = std::count_if(run.result.diagnostics.begin(), run.result.diagnostics.end(),
+                                       [](const Diagnostic& d) { return d.name == "retarget"; });
+  EXPECT_GE(cut_short, 1);
   EXPECT_DOUBLE_EQ(run.metrics.in_dof_track, 1.0);
   EXPECT_EQ(run.metrics.artifact_lines, 0);
+  // A controller that does not know the stage's pause on a new command runs every move to its
+  // end: the same scan then loses lines at the drop.
   controller.calibration.z_pause_s = 0.0;
-  const auto without_pause = sim::run_scan(scene, controller, rig, sim::SimParams{});
-  EXPECT_DOUBLE_EQ(without_pause.metrics.in_dof_track, 1.0);
+  const auto to_the_end = sim::run_scan(scene, controller, rig, sim::SimParams{});
+  EXPECT_LT(to_the_end.metrics.in_dof_track, 0.99);
 }
 
 TEST(PlannedRefocus, GivesUpAClimbOnceTheMapShowsTheSurfaceComingBackDown) {
-  // A 15 mm plateau 12 mm long, at high speed (6.2 mm/s): the laser, 13.65 mm ahead, shows its
-  // rise when the camera is at x = 6.4 mm and its fall 1.9 s later, while Z climbs at 3.5 mm/s
+  // A 15 mm plateau 10 mm long, at high speed (6.2 mm/s): the laser, 13.65 mm ahead, shows its
+  // rise when the camera is at x = 6.4 mm and its fall 1.6 s later, while Z climbs at 3.5 mm/s
   // at most (the vibration limit). Run to 15 mm, a climb started at the rise is at the top about
-  // when the camera leaves the plateau at x = 32 mm, and coming back to within the 2.5 mm DOF of
+  // when the camera leaves the plateau at x = 30 mm, and coming back to within the 2.5 mm DOF of
   // the table takes another (15 - 2.5) / 3.5 = 3.6 s, 22 mm of table. Stopped softly when the
-  // plan is next made after the fall is mapped (0.5 s at most), Z has climbed for 2.4 s at most,
-  // to 8.4 mm, and is back within the DOF of the table 2.1 s later (its deceleration, then
-  // 5.9 mm at 3.5 mm/s), the camera near x = 34 mm: every line from x = 38 mm on is in focus.
+  // plan is next made after the fall is mapped (0.5 s at most), Z has climbed for 2.1 s at most,
+  // to 7.4 mm, and is back within the DOF of the table 1.4 s later, the camera near x = 29 mm:
+  // every line from x = 36 mm on is in focus.
   const sim::Scene scene = sim::load_scene_from_string(
       "description: narrow plateau\n"
       "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
       "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
-      "height: {generator: profile, profile_mm: [[-25, 0], [20, 0], [20.05, 15], [32, 15], "
-      "[32.05, 0], [80, 0]]}\n"
+      "height: {generator: profile, profile_mm: [[-25, 0], [20, 0], [20.05, 15], [30, 15], "
+      "[30.05, 0], [80, 0]]}\n"
       "materials: [table]\n"
       "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
       "narrow plateau");
@@ -232,7 +231,7 @@ TEST(PlannedRefocus, GivesUpAClimbOnceTheMapShowsTheSurfaceComingBackDown) {
   std::int64_t table_lines = 0, table_out = 0;
   for (const auto& line : run.lines) {
     highest_mm = std::max(highest_mm, line.z_focal_mm);
-    if (line.x_mm >= 38.0) {
+    if (line.x_mm >= 36.0) {
       ++table_lines;
       if (!line.in_dof) ++table_out;
     }

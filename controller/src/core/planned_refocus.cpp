@@ -138,22 +138,16 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
     h.s_mm.push_back(s);
   }
   h.mapped_lines = h.lines.size();
-  // Beyond the map, for a while (kTailS), two guesses weigh alike: the surface stays at its last
-  // height, or it is back at the height of the scan's start (focal 0: the table the object rests
-  // on). Each tick there is two lines at the same time, one on each. A move longer than the lead
-  // (a big step at high speed, or under the vibration limit) is then started where the mapped
-  // lines and both guesses justify it, and given up by a soft stop once the map shows the surface
-  // elsewhere; a plateau only just in view no longer outweighs what the map shows. Not up to a
-  // planned pause: X stands there.
+  // Beyond the map the surface is taken to stay at its last height for a while (kTailS): a move
+  // longer than the lead (a big step at high speed, or under the vibration limit) is then started
+  // towards it, and given up by a soft stop if the map shows the surface elsewhere once the move
+  // runs. Not up to a planned pause: X stands there.
   if (!h.lines.empty() && !until_mm) {
     const double last_mm = h.lines.back().surface_mm;
     const double t_end = h.lines.back().t_s;
     for (int i = 1; i * dt <= kTailS; ++i) {
-      const double s = h.s_mm.back() + v * dt;
-      for (const double guess_mm : {last_mm, 0.0}) {
-        h.lines.push_back({t_end + i * dt, guess_mm});
-        h.s_mm.push_back(s);
-      }
+      h.lines.push_back({t_end + i * dt, last_mm});
+      h.s_mm.push_back(h.s_mm.back() + v * dt);
     }
   }
   return h;

@@ -57,13 +57,12 @@ constexpr double kReplanS = 0.5;
 constexpr double kMinRetargetLeftS = 0.5;
 // What cutting a move short must gain in the plan's cost: a line out of the depth of field.
 constexpr double kRetargetGainMm2 = kMissCostMm2;
-// How far past the map's end a plan extends, on two guesses of the surface there
-// (planned_refocus.cpp, horizon()). Long enough that a move longer than the lead is started (the
-// planner scores a move the plan's end cuts off against the last surface), short enough that a
-// guess does not outweigh the lines the map shows: at high speed the lead is 2.2 s. On the tuning
-// terrain set (seeds 1-50, scenes/README.md) at high speed, in DOF on average: the last height
-// held 4 s 60.0 %, 1 s 61.3 %, none 60.4 %; both guesses 1 s 64.8 %, 0.5 s 63.9 %, 2 s 62.9 %.
-// At normal speed all alike (91.6 %).
+// How far past the map's end a plan extends, the surface held at its last height. Long enough
+// that a move longer than the lead is started (the planner scores a move the plan's end cuts off
+// against the last surface), short enough that an assumed plateau does not outweigh the lines the
+// map shows: at high speed the lead is 2.2 s, and a 4 s tail made the plans commit to climbs the
+// surface had left by the time they ended (tuning terrain set, scenes/README.md: 1 s keeps 61.3 %
+// in DOF on average at high speed against 60.0 % with 4 s and 60.4 % with none).
 constexpr double kTailS = 1.0;
 // The longest move a plan tries (18 mm at 3.5 mm/s).
 constexpr double kMaxMoveS = 6.0;
