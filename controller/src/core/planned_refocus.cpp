@@ -138,14 +138,16 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
     h.s_mm.push_back(s);
   }
   h.mapped_lines = h.lines.size();
-  // Beyond the map the surface is taken to stay at its last height for a while (kTailS): a move
+  // Beyond the map the surface is taken to stay at its last height for a while (kTailS, and
+  // kPauseTailS for pause-and-adjust, which stops where the plan loses lines): a move
   // longer than the lead (a big step at high speed, or under the vibration limit) is then started
   // towards it, and given up by a soft stop if the map shows the surface elsewhere once the move
   // runs. Not up to a planned pause: X stands there.
   if (!h.lines.empty() && !until_mm) {
     const double last_mm = h.lines.back().surface_mm;
     const double t_end = h.lines.back().t_s;
-    for (int i = 1; i * dt <= kTailS; ++i) {
+    const double tail_s = pause_and_adjust_ ? kPauseTailS : kTailS;
+    for (int i = 1; i * dt <= tail_s; ++i) {
       h.lines.push_back({t_end + i * dt, last_mm});
       h.s_mm.push_back(h.s_mm.back() + v * dt);
     }

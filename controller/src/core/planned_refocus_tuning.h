@@ -64,6 +64,12 @@ constexpr double kRetargetGainMm2 = kMissCostMm2;
 // surface had left by the time they ended (tuning terrain set, scenes/README.md: 1 s keeps 61.3 %
 // in DOF on average at high speed against 60.0 % with 4 s and 60.4 % with none).
 constexpr double kTailS = 1.0;
+// pause-and-adjust keeps the longer tail: it stops X where the plan leaves lines out of focus,
+// and after a slope steeper than Z follows those lines lie past the slope's end, for as long as Z
+// then takes to get there (the table after the stone's flank at high speed: 1.5 s). With the 1 s
+// tail they are beyond the plan and the stop is never made (stone at high speed: 75.5 % in DOF
+// against 92.2 % with the stop).
+constexpr double kPauseTailS = 4.0;
 // The longest move a plan tries (18 mm at 3.5 mm/s).
 constexpr double kMaxMoveS = 6.0;
 // Travel check resolution along the map.
