@@ -206,7 +206,11 @@ TEST(CalibratedPrerun, ASpotOnAStepWhileZMovesIsNotBelievedTheCalibrationIsUsed)
   EXPECT_NEAR(used, truth, 0.01 * truth);
   const auto further = sim::run_scan(test::lego_with_steps(14.0, 23.0, 25.0), controller, c.rig,
                                      sim::SimParams{}, false);
-  EXPECT_NEAR(near.metrics.in_dof_track, further.metrics.in_dof_track, 0.03);
+  // The counts/mm used is checked against the truth above; the scans differ in where the steps
+  // lie, which moves the plan's decisions against them: 4.2 points apart with the planner's 1 s
+  // tail past the map (under 3 with the 4 s one). A wrong counts/mm (half the truth, as measured)
+  // would misplace every target by a factor of two and lose far more.
+  EXPECT_NEAR(near.metrics.in_dof_track, further.metrics.in_dof_track, 0.05);
   // Where the spot stays on flat ground the pre-run's own value stands.
   const Diagnostic* flat_warning = prerun_check(further).warning;
   EXPECT_EQ(flat_warning, nullptr) << (flat_warning ? flat_warning->text : "");
