@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lf/core/controller_config.h"
@@ -170,28 +171,46 @@ TEST(PlannedRefocus, PauseAndAdjustStopsWhereASlopeTooSteepToFollowEnds) {
   EXPECT_EQ(paused.metrics.artifact_lines, 0);
 }
 
+// A 50 mm scan over a profile of the table material (x, height pairs in mm).
+sim::Scene profile_scene(const std::string& name, const std::string& profile_mm) {
+  return sim::load_scene_from_string(
+      "description: " + name +
+          "\n"
+          "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
+          "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
+          "height: {generator: profile, profile_mm: " +
+          profile_mm +
+          "}\n"
+          "materials: [table]\n"
+          "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
+      name);
+}
+
+// `planned` at high speed, believing the twin's calibration.
+ControllerConfig planned_at_high_speed(sim::RigConfig& rig) {
+  ControllerConfig controller = test::believing_the_twin(rig);
+  controller.policy = FocusPolicy::kPlanned;
+  sim::apply_scan_speed(true, controller, rig);
+  return controller;
+}
+
+std::int64_t retargets(const sim::ScanRun& run) {
+  return std::count_if(run.result.diagnostics.begin(), run.result.diagnostics.end(),
+                       [](const Diagnostic& d) { return d.name == "retarget"; });
+}
+
 TEST(PlannedRefocus, CutsAMoveShortForADropThatComesIntoViewDuringIt) {
   // At high speed the laser sees 2.2 s ahead. A gentle slope (1 mm down over 11 mm) is followed
   // with a slow move of about 1.5 s; a 2.8 mm drop comes into view at the map's end while it
   // runs. Run to its end, the move leaves too little time to meet the drop (lines lost at it);
   // cut short, nothing is lost: 2.8 mm is 0.5 s at the fastest setting, inside the lead.
-  const sim::Scene scene = sim::load_scene_from_string(
-      "description: slope then drop\n"
-      "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
-      "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
-      "height: {generator: profile, profile_mm: [[-25, 15], [25.592, 15], [36.527, 13.998], "
-      "[36.577, 11.188], [80, 11.188]]}\n"
-      "materials: [table]\n"
-      "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
-      "slope then drop");
+  const sim::Scene scene =
+      profile_scene("slope then drop",
+                    "[[-25, 15], [25.592, 15], [36.527, 13.998], [36.577, 11.188], [80, 11.188]]");
   sim::RigConfig rig;
-  ControllerConfig controller = test::believing_the_twin(rig);
-  controller.policy = FocusPolicy::kPlanned;
-  sim::apply_scan_speed(true, controller, rig);
+  ControllerConfig controller = planned_at_high_speed(rig);
   const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{});
-  const auto cut_short = std::count_if(run.result.diagnostics.begin(), run.result.diagnostics.end(),
-                                       [](const Diagnostic& d) { return d.name == "retarget"; });
-  EXPECT_GE(cut_short, 1);
+  EXPECT_GE(retargets(run), 1);
   EXPECT_DOUBLE_EQ(run.metrics.in_dof_track, 1.0);
   EXPECT_EQ(run.metrics.artifact_lines, 0);
   // A controller that does not know the stage's pause on a new command runs every move to its
@@ -210,23 +229,11 @@ TEST(PlannedRefocus, GivesUpAClimbOnceTheMapShowsTheSurfaceComingBackDown) {
   // plan is next made after the fall is mapped (0.5 s at most), Z has climbed for 2.1 s at most,
   // to 7.4 mm, and is back within the DOF of the table 1.4 s later, the camera near x = 29 mm:
   // every line from x = 36 mm on is in focus.
-  const sim::Scene scene = sim::load_scene_from_string(
-      "description: narrow plateau\n"
-      "scan: {start_x_mm: 0, length_mm: 50, track_y_mm: 0}\n"
-      "grid: {mm_per_px: 0.1, x_range_mm: [-25, 80], y_range_mm: [-45, 45]}\n"
-      "height: {generator: profile, profile_mm: [[-25, 0], [20, 0], [20.05, 15], [30, 15], "
-      "[30.05, 0], [80, 0]]}\n"
-      "materials: [table]\n"
-      "surface: {base: table, texture: {amplitude: 0.05, correlation_mm: 1.0, seed: 1}}\n",
-      "narrow plateau");
+  const sim::Scene scene = profile_scene(
+      "narrow plateau", "[[-25, 0], [20, 0], [20.05, 15], [30, 15], [30.05, 0], [80, 0]]");
   sim::RigConfig rig;
-  ControllerConfig controller = test::believing_the_twin(rig);
-  controller.policy = FocusPolicy::kPlanned;
-  sim::apply_scan_speed(true, controller, rig);
-  const auto run = sim::run_scan(scene, controller, rig, sim::SimParams{});
-  const auto retargets = std::count_if(run.result.diagnostics.begin(), run.result.diagnostics.end(),
-                                       [](const Diagnostic& d) { return d.name == "retarget"; });
-  EXPECT_GE(retargets, 1);
+  const auto run = sim::run_scan(scene, planned_at_high_speed(rig), rig, sim::SimParams{});
+  EXPECT_GE(retargets(run), 1);
   double highest_mm = 0.0;
   std::int64_t table_lines = 0, table_out = 0;
   for (const auto& line : run.lines) {
