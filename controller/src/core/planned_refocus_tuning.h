@@ -68,7 +68,7 @@ constexpr double kTailS = 1.0;
 // and after a slope steeper than Z follows those lines lie past the slope's end, for as long as Z
 // then takes to get there (the table after the stone's flank at high speed: 1.5 s). With the 1 s
 // tail they are beyond the plan and the stop is never made (stone at high speed: 75.5 % in DOF
-// against 92.2 % with the stop).
+// against 91.9 % with the stop).
 constexpr double kPauseTailS = 4.0;
 // The longest move a plan tries (18 mm at 3.5 mm/s).
 constexpr double kMaxMoveS = 6.0;
