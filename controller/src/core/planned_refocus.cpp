@@ -155,6 +155,11 @@ PlannedRefocus::Horizon PlannedRefocus::horizon(const ScanObservation& obs,
   return h;
 }
 
+VibrationLimit PlannedRefocus::vibration_limit() const {
+  return {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
+          kMaxVibrationReplans};
+}
+
 PlanStage PlannedRefocus::stage_from(double z0_mm) const {
   PlanStage st = stage_;
   st.z0_mm = z0_mm;
@@ -237,10 +242,8 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
   // Every plan, also one that waits, within the vibration limit by the forecast: waiting on moves
   // the limit will not allow when they come due would leave too late (vibration_limited_plan.h).
   if (config_.max_vibration_px < 1e9) {
-    plan = keep_within_vibration_limit(
-        std::move(plan), h.lines, st, params, vibration_, to_seconds(obs.t),
-        {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
-         kMaxVibrationReplans});
+    plan = keep_within_vibration_limit(std::move(plan), h.lines, st, params, vibration_,
+                                       to_seconds(obs.t), vibration_limit());
   }
   if (plan.out_of_dof_lines > 0 && config_.max_vibration_px < 1e9 &&
       h.s_mm.front() > vibration_warned_until_mm_) {

@@ -40,10 +40,8 @@ ZPlan PlannedRefocus::plan_from_rest(const std::vector<PlanLine>& lines, const P
   PlanParams p = plan_params(lines.back().t_s, true);  // the vibration limit may make it stricter
   ZPlan plan = plan_z_trajectory(lines, at_rest, p);
   if (config_.max_vibration_px < 1e9) {
-    plan = keep_within_vibration_limit(
-        std::move(plan), lines, at_rest, p, vibration_, at_s,
-        {config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
-         kMaxVibrationReplans});
+    plan = keep_within_vibration_limit(std::move(plan), lines, at_rest, p, vibration_, at_s,
+                                       vibration_limit());
   }
   return plan;
 }
@@ -62,8 +60,6 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
   const Horizon h = horizon(obs, std::nullopt);
   if (h.lines.size() < 2) return;
   const bool limit_vibration = config_.max_vibration_px < 1e9;
-  const VibrationLimit limit{config_.max_vibration_px, config_.calibration.z_microstep_max_setting,
-                             kMaxVibrationReplans};
 
   // Run to its end: the lines until the stage is seen at rest along the move, then the best
   // plan from its target, made at that tick as the policy will make it.
@@ -98,7 +94,7 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
     const bool shakes = limit_vibration && with_stop.swing_px(stop_s) > config_.max_vibration_px;
     if (!shakes && limit_vibration) {
       plan = keep_within_vibration_limit(std::move(plan), h.lines, stopped, p, with_stop, now_s,
-                                         limit);
+                                         vibration_limit());
     }
     const double cut = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
     if (!shakes && starts_now(plan, p) && cut < best) {

@@ -57,6 +57,7 @@
 #include "lf/core/step_sharpening.h"
 #include "lf/core/track_height_map.h"
 #include "lf/core/vibration_forecast.h"
+#include "lf/core/vibration_limited_plan.h"
 #include "lf/core/z_trajectory_planner.h"
 #include "lf/core/z_travel.h"
 
@@ -88,6 +89,8 @@ class PlannedRefocus final : public RefocusPolicy {
   Horizon horizon(const ScanObservation& obs, std::optional<double> until_mm) const;
   PlanStage stage_from(double z0_mm) const;  ///< the calibrated Z stage at rest at z0_mm
   PlanParams plan_params(double horizon_s, bool vibration_limit) const;
+  /// The forecast shake's limit and the re-plans allowed to keep under it.
+  VibrationLimit vibration_limit() const;
   void follow(const ScanObservation& obs, Output& out);
   bool move_done(const ScanObservation& obs);
   static bool starts_now(const ZPlan& plan, const PlanParams& params);
