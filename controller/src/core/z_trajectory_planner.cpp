@@ -59,6 +59,18 @@ class Planner {
     return c;
   }
   bool in_window(int k, int j) const { return j >= lo_[k] && j <= hi_[k]; }
+  /// The rest height offset o puts a move arriving at knot k on.
+  int target_j(int k, std::size_t o) const {
+    const double target_mm =
+        surface_at_knot_mm_[static_cast<std::size_t>(k)] + kOffsetsDof[o] * p_.dof_mm;
+    return static_cast<int>(std::lround((target_mm - stage_.z0_mm) / p_.z_step_mm));
+  }
+  /// Marks the heights of each window the stage can be at: its start and the targets of moves
+  /// arriving at that knot or before. The others are never reached by any chain and not solved.
+  void mark_reachable();
+  bool may_rest_at(int k, int j) const {
+    return reach_[static_cast<std::size_t>(k)][static_cast<std::size_t>(j - lo_[k])] != 0;
+  }
   Cost& value(int k, int j) { return value_[k][static_cast<std::size_t>(j - lo_[k])]; }
   Choice& choice(int k, int j) { return choice_[k][static_cast<std::size_t>(j - lo_[k])]; }
   /// Index into stage_.speed_mm_s of the slowest setting that covers distance_mm in time_s using
@@ -100,6 +112,7 @@ class Planner {
   std::vector<int> lo_, hi_;
   std::vector<std::vector<Cost>> value_;
   std::vector<std::vector<Choice>> choice_;
+  std::vector<std::vector<std::uint8_t>> reach_;  ///< per knot and window height: may_rest_at
   int full_index_ = 0;        ///< fastest setting allowed
   int vibration_index_ = 0;   ///< fastest setting allowed for long moves
   int max_knots_ = 0;         ///< longest move, in knot periods
@@ -229,9 +242,7 @@ void Planner::tabulate_settings() {
   // Where the last surface lies is known before the search: its targets are the same from every
   // rest height and knot.
   for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
-    const double target_mm =
-        surface_at_knot_mm_[static_cast<std::size_t>(knots_)] + kOffsetsDof[o] * p_.dof_mm;
-    end_j_[o] = static_cast<int>(std::lround((target_mm - stage_.z0_mm) / p_.z_step_mm));
+    end_j_[o] = target_j(knots_, o);
     end_j_allowed_[o] = z_of(end_j_[o]) >= stage_.z_min_mm && z_of(end_j_[o]) <= stage_.z_max_mm;
   }
   targets_.assign(static_cast<std::size_t>(knots_) + 1, {});
@@ -273,13 +284,34 @@ bool Planner::scores_better(Cost& c, const Cost& best, std::size_t from, std::si
   return whole && better(c, best, miss_cost_mm2);
 }
 
+void Planner::mark_reachable() {
+  const int lowest = *std::min_element(lo_.begin(), lo_.end());
+  const int highest = *std::max_element(hi_.begin(), hi_.end());
+  if (highest < lowest) return;
+  // Heights reached by knot k, over the span of all windows: the start and every target so far.
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(highest - lowest + 1), 0);
+  auto mark = [&](int j) {
+    if (j >= lowest && j <= highest) reached[static_cast<std::size_t>(j - lowest)] = 1;
+  };
+  mark(0);
+  reach_.resize(lo_.size());
+  for (int k = 0; k <= knots_; ++k) {
+    for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) mark(target_j(k, o));
+    const auto ku = static_cast<std::size_t>(k);
+    reach_[ku].assign(value_[ku].size(), 0);
+    for (int j = lo_[ku]; j <= hi_[ku]; ++j) {
+      reach_[ku][static_cast<std::size_t>(j - lo_[ku])] =
+          reached[static_cast<std::size_t>(j - lowest)];
+    }
+  }
+}
+
 void Planner::collect_targets(int k) {
   const auto ku = static_cast<std::size_t>(k);
   auto& targets = targets_[ku];
   std::size_t n = 0;
-  for (const double offset : kOffsetsDof) {
-    const double target = surface_at_knot_mm_[ku] + offset * p_.dof_mm;
-    const int jb = static_cast<int>(std::lround((target - stage_.z0_mm) / p_.z_step_mm));
+  for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
+    const int jb = target_j(k, o);
     if (!in_window(k, jb) || !reachable(value(k, jb))) continue;
     // Two offsets on one height: the search tries it once.
     if (std::any_of(targets.begin(), targets.begin() + static_cast<std::ptrdiff_t>(n),
@@ -301,6 +333,7 @@ void Planner::solve_knot(int k) {
     since_knot_s_[i - from] = lines_[i].t_s - start_s;
   }
   for (int j = lo_[ku]; j <= hi_[ku]; ++j) {
+    if (!may_rest_at(k, j)) continue;  // stays unreachable
     const double z = z_of(j);
     Cost best = kUnreachable;
     Choice pick;
@@ -372,6 +405,7 @@ void Planner::solve_knot(int k) {
 ZPlan Planner::run() {
   setup();
   tabulate_settings();
+  mark_reachable();
   for (int k = knots_; k >= 0; --k) solve_knot(k);
   ZPlan plan;
   // Lines before the first knot are taken at the start height whatever the plan.

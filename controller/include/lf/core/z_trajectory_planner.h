@@ -20,6 +20,8 @@
 //   time (the trapezoid closest to a straight line between the two rest states). Durations tried:
 //   1-8 knots, then every 2nd knot to 16, every 4th to 32, every 8th to max_move_s, and for each
 //   target the earliest knot the fastest allowed setting reaches.
+// Only the rest heights a chain can reach are solved: the start height and the targets of moves
+// arriving at that knot or before (on flat ground about a sixth of the window's grid).
 // A hold followed by the fastest move places a step anywhere on the knot grid, which is what the
 // step problem needs: the out-of-focus stretch of an unavoidable miss is as short as the fastest
 // move allows and, through the RMS term, centred on the step. Two endings besides: holding to the
