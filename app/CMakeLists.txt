@@ -5,7 +5,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 file(GLOB LF_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(linefocus ${LF_APP_SOURCES})
 target_include_directories(linefocus PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(linefocus PRIVATE lf_sim yaml-cpp)
+# Command-line parsing (Debian: libcli11-dev, header-only).
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(linefocus PRIVATE lf_sim yaml-cpp CLI11::CLI11)
 # --plots runs the Python scripts from the source tree.
 target_compile_definitions(linefocus PRIVATE LF_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 if(LF_BUILD_HW)

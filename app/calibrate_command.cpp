@@ -1,4 +1,3 @@
-#include "cli_args.h"
 #include "calibrate_command.h"
 
 #include <algorithm>
@@ -7,9 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "calibration_file.h"
+#include "cli_args.h"
+#include "cli_options.h"
 #include "lf/core/input_error.h"
 #include "lf/core/laser_offset_calibration.h"
 #include "lf/core/tilt_calibration.h"
@@ -37,49 +39,7 @@ struct CalibrateOptions {
   std::vector<std::string> settings;
   std::optional<std::uint64_t> seed;
   bool no_save = false;
-  bool help = false;
 };
-
-CalibrateOptions parse(const std::vector<std::string>& args) {
-  CalibrateOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--length-mm") {
-      const std::string v = need_value(args, i);
-      try {
-        std::size_t used = 0;
-        o.length_mm = std::stod(v, &used);
-        if (used != v.size() || !std::isfinite(o.length_mm)) throw std::invalid_argument(v);
-      } catch (const std::exception&) {
-        throw InputError("--length-mm " + v + ": not a length in mm");
-      }
-      if (!(o.length_mm >= kMinBlockLengthMm && o.length_mm <= kMaxBlockLengthMm)) {
-        throw InputError("--length-mm " + v + ": out of range, the block must be " +
-                         fmt("%g", kMinBlockLengthMm) + " to " + fmt("%g", kMaxBlockLengthMm) +
-                         " mm long");
-      }
-    } else if (a == "--calibration") {
-      o.calibration = need_value(args, i);
-    } else if (a == "--set") {
-      o.settings.push_back(need_value(args, i));
-    } else if (a == "--seed") {
-      o.seed = parse_seed(need_value(args, i));
-    } else if (a == "--no-save") {
-      o.no_save = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus calibrate --help')");
-    } else if (o.what.empty()) {
-      o.what = a;
-    } else if (!o.scene_path) {
-      o.scene_path = a;
-    } else {
-      throw InputError("unexpected argument " + a + ": calibrate takes one scene file");
-    }
-  }
-  return o;
-}
 
 std::string default_scene(const std::string& what) {
   const std::string dir = std::string(LF_SOURCE_DIR) + "/scenes/";
@@ -240,12 +200,15 @@ void calibrate_z_velocity(CalibrationRun& s) {
             << fmt("%.3f", 100 * worst_move) << " % from true\n";
 }
 
-}  // namespace
-
-void print_calibrate_help() {
-  std::cout << R"(usage: linefocus calibrate WHAT [SCENE.yaml] [options]
-
-Runs a calibration procedure on the digital twin through the same controller session a scan
+HelpText calibrate_help() {
+  HelpText h;
+  h.examples = {
+      "linefocus calibrate all   # X counts/mm, laser-to-FOV, tilt, Z velocity: the default file",
+      "linefocus calibrate x-steps --length-mm 50 --set rig.x.counts_per_mm=700 --no-save"};
+  h.usage = {"linefocus calibrate WHAT [SCENE.yaml] [options]"};
+  h.synopsis = "calibrate WHAT";
+  h.about =
+      R"(Runs a calibration procedure on the digital twin through the same controller session a scan
 uses, prints each value with its uncertainty (1 sigma) and the twin's true value, and stores the
 results in the calibration file that 'linefocus scan' loads.
 
@@ -259,33 +222,46 @@ WHAT:
   z-velocity     Z motion model: speed per setting 100-1000 on the constant-speed part of each
                  move, ramps, command latency, pause on a new command; scenes/flat.yaml
   all            all four in the order above, each on its default scene
-
-options:
-  --length-mm L       x-steps: the block's measured length, 5..400 mm          (default 50)
-  --calibration FILE  the calibration file to update
-                      (default $XDG_CONFIG_HOME/linefocus/calibration.yaml, else
-                      ~/.config/linefocus/calibration.yaml)
-  --set KEY=VALUE     override a config key as for scan, e.g. the twin's truth:
-                      --set rig.x.counts_per_mm=700 --set rig.laser.tilt_deg=10
-  --seed N            random seed of the twin                                    (default 1)
-  --no-save           print the results, do not write the file
-  -h, --help          this help
-
-laser-offset and tilt use the X counts/mm already in the file (x-steps first); entries not
+)";
+  h.footer =
+      R"(laser-offset and tilt use the X counts/mm already in the file (x-steps first); entries not
 calibrated now are kept. Results are checked against the ranges of their calibration.* keys
 ('linefocus scan --help-keys') before they are saved: a result outside them fails the
 calibration (exit 1) and leaves the file as it was.
 
 exit codes: 0 success, 1 a procedure failed, 2 bad usage or bad input.
 )";
+  return h;
 }
 
-int run_calibrate_command(const std::vector<std::string>& args) {
-  const CalibrateOptions opt = parse(args);
-  if (opt.help) {
-    print_calibrate_help();
-    return 0;
-  }
+void add_calibrate_options(CLI::App& app, CalibrateOptions& o) {
+  add_text(app, "WHAT", o.what, "", "");  // in the prose above
+  add_scene(app, o.scene_path, "the scene instead of WHAT's default one (not with all)");
+  add_value(
+      app, "--length-mm",
+      [&o](const std::string& v) {
+        o.length_mm = parse_number("--length-mm", v);
+        if (!(o.length_mm >= kMinBlockLengthMm && o.length_mm <= kMaxBlockLengthMm)) {
+          throw InputError("--length-mm " + v + ": out of range, the block must be " +
+                           fmt("%g", kMinBlockLengthMm) + " to " + fmt("%g", kMaxBlockLengthMm) +
+                           " mm long");
+        }
+      },
+      "L",
+      "x-steps: the block's measured length, " + fmt("%g", kMinBlockLengthMm) + ".." +
+          fmt("%g", kMaxBlockLengthMm) + " mm")
+      ->default_str(fmt("%g", o.length_mm));
+  add_calibration(app, o.calibration, CalibrationUse::kUpdate,
+                  "the calibration file to update (default $XDG_CONFIG_HOME/linefocus/"
+                  "calibration.yaml, else ~/.config/linefocus/calibration.yaml)");
+  add_settings(app, o.settings,
+               "override a config key as for scan, e.g. the twin's truth: --set "
+               "rig.x.counts_per_mm=700 --set rig.laser.tilt_deg=10");
+  add_seed(app, o.seed, "random seed of the twin");
+  add_flag(app, "--no-save", o.no_save, "print the results, do not write the file");
+}
+
+int run_calibrate(const CalibrateOptions& opt) {
   const std::vector<std::string> known = {"x-steps", "laser-offset", "tilt", "z-velocity", "all"};
   if (opt.what.empty()) {
     throw InputError(
@@ -337,6 +313,18 @@ int run_calibrate_command(const std::vector<std::string>& args) {
     std::cout << "  saved to " << path << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+Command add_calibrate_command(CLI::App& root) {
+  auto opt = std::make_shared<CalibrateOptions>();
+  CLI::App& app = add_command(root, "calibrate",
+                              "x-steps, laser-offset, tilt, z-velocity or all into the "
+                              "calibration file",
+                              calibrate_help());
+  add_calibrate_options(app, *opt);
+  return {&app, [opt] { return run_calibrate(*opt); }};
 }
 
 }  // namespace lf::app

@@ -1,11 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
-/// `linefocus calibrate`: returns the process exit code; throws lf::InputError on bad usage.
-int run_calibrate_command(const std::vector<std::string>& args);
-void print_calibrate_help();
+/// `linefocus calibrate`: a calibration procedure on the twin, into the calibration file.
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_calibrate_command(CLI::App& root);
 
 }  // namespace lf::app

@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <thread>
 
 #include "cli_args.h"
+#include "cli_options.h"
 #include "compare_run.h"
 #include "compare_table.h"
 #include "lf/core/input_error.h"
@@ -28,12 +30,11 @@ namespace lf::app {
 namespace {
 
 const std::vector<std::string> kControllers{"none", "thesis", "thesis-compat", "oracle"};
-const std::vector<std::string> kSpeeds{"normal", "high"};
 
 struct CompareOptions {
   std::vector<std::string> scene_paths;
   std::vector<std::string> controllers = kControllers;
-  std::vector<std::string> speeds = kSpeeds;
+  std::vector<std::string> speeds = scan_speeds();
   int seeds = 1;
   std::optional<std::string> out_dir;  ///< default: runs/compare, or runs/compare_2 ... when taken
   bool force = false;
@@ -41,70 +42,7 @@ struct CompareOptions {
   bool no_vibration_artifacts = false;
   std::optional<std::string> calibration;
   bool plots = false;
-  bool help = false;
 };
-
-std::vector<std::string> split_list(const std::string& option, const std::string& text,
-                                    const std::vector<std::string>& known) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (std::find(known.begin(), known.end(), item) == known.end()) {
-      std::string names;
-      for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
-      throw InputError(option + " " + text + ": unknown '" + item + "' (known: " + names + ")");
-    }
-    if (std::find(out.begin(), out.end(), item) != out.end()) {
-      throw InputError(option + " " + text + ": '" + item + "' given twice");
-    }
-    out.push_back(item);
-  }
-  if (out.empty()) throw InputError(option + ": empty list");
-  return out;
-}
-
-int positive_int(const std::string& option, const std::string& text, int max) {
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(text, &used);
-    if (used == text.size() && v >= 1 && v <= max) return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError(option + " " + text + ": not a whole number in 1.." + std::to_string(max));
-}
-
-CompareOptions parse(const std::vector<std::string>& args) {
-  CompareOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--controllers") {
-      o.controllers = split_list(a, need_value(args, i), simulated_controllers());
-    } else if (a == "--speeds") {
-      o.speeds = split_list(a, need_value(args, i), kSpeeds);
-    } else if (a == "--seeds") {
-      o.seeds = positive_int(a, need_value(args, i), 1000);
-    } else if (a == "--out") {
-      o.out_dir = need_value(args, i);
-    } else if (a == "--force") {
-      o.force = true;
-    } else if (a == "--jobs") {
-      o.jobs = positive_int(a, need_value(args, i), 64);
-    } else if (a == "--no-vibration-artifacts") {
-      o.no_vibration_artifacts = true;
-    } else if (a == "--calibration") {
-      o.calibration = need_value(args, i);
-    } else if (a == "--plots") {
-      o.plots = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus compare --help')");
-    } else {
-      o.scene_paths.push_back(a);
-    }
-  }
-  return o;
-}
 
 // Progress over all runs: finished runs plus the fractions of those under way.
 class CompareProgress {
@@ -141,50 +79,56 @@ class CompareProgress {
   std::vector<double> current_;
 };
 
-}  // namespace
-
-void print_compare_help() {
-  std::cout <<
-      R"(usage: linefocus compare SCENE.yaml... [options]
-
-Runs every combination of scene, controller, speed and seed on the digital twin (no cube is
+HelpText compare_help() {
+  HelpText h;
+  h.examples = {
+      "linefocus compare scenes/arm.yaml scenes/lego.yaml scenes/stone.yaml --seeds 3",
+      "linefocus compare scenes/lego.yaml --controllers thesis,planned,oracle --speeds high"};
+  h.usage = {"linefocus compare SCENE.yaml... [options]"};
+  h.synopsis = "compare SCENE...";
+  h.about =
+      R"(Runs every combination of scene, controller, speed and seed on the digital twin (no cube is
 rendered; the sharpness is measured on one band), prints the table and writes compare.csv and
 compare.md to DIR with every metric as the mean and spread over the seeds, and each controller's
 in-DOF fraction relative to the oracle (the physical limit: 100 %). Each run's folder is kept under
 DIR/runs/<scene>-<controller>-<speed>-<seed> (readable by scripts/plot_run.py).
-
-options:
-  --controllers LIST  comma-separated: none, thesis, thesis-compat, planned, pause-and-adjust,
-                      oracle, oracle-lookahead (see scan --help)
-                                          (default none, thesis, thesis-compat, oracle)
-  --speeds LIST       comma-separated: normal, high                           (default both)
-  --seeds N           seeds 1..N for each combination                          (default 1)
-  --out DIR           output folder (default runs/compare, or runs/compare_2 ... when taken);
-                      an existing DIR is refused
-  --force             replace an existing --out DIR that is a compare folder of ours (nothing
-                      in it but the tables, the plots and run folders)
-  --jobs N            runs at the same time (default: up to 2, as many as help)
-  --no-vibration-artifacts
-                      the oracles keep vibration below the visible threshold (see scan --help)
-  --calibration FILE  every controller but thesis-compat believes this calibration file from
-                      'linefocus calibrate' (as scan does); without it, the thesis's values, so
-                      that a table does not depend on what was calibrated on this machine
-  --plots             draw the excerpts and bar chart with scripts/plot_compare.py, run by the
-                      first Python that has matplotlib and numpy: $LINEFOCUS_PYTHON when set,
-                      else python3, else /usr/bin/python3
-  -h, --help          this help
-
+)";
+  h.footer =
+      R"(
 The results do not depend on --jobs: every run is deterministic and the table is sorted by scene,
 speed and controller. exit codes: 0 success, 1 a run failed, 2 bad usage or bad input.
 )";
+  return h;
 }
 
-int run_compare_command(const std::vector<std::string>& args) {
-  const CompareOptions opt = parse(args);
-  if (opt.help) {
-    print_compare_help();
-    return 0;
-  }
+void add_compare_options(CLI::App& app, CompareOptions& o) {
+  add_scenes(app, o.scene_paths, "the scenes, each run with every controller, speed and seed");
+  add_value(
+      app, "--controllers",
+      [&o](const std::string& v) {
+        o.controllers = parse_name_list("--controllers", v, "controller", simulated_controllers());
+      },
+      "LIST", "comma-separated: " + join_names(simulated_controllers()) + " (see scan --help)")
+      ->default_str(join_names(kControllers, ","));
+  add_speeds(app, o.speeds, "comma-separated: normal, high");
+  add_seeds(app, o.seeds, 1000, "seeds 1..N for each combination, N up to 1000");
+  add_out(app, o.out_dir, "DIR",
+          "output folder (default runs/compare, or runs/compare_2 ... when taken); an existing "
+          "DIR is refused");
+  add_flag(app, "--force", o.force,
+           "replace an existing --out DIR that is a compare folder of ours (nothing in it but the "
+           "tables, the plots and run folders)");
+  add_jobs(app, o.jobs, 64, "runs at the same time, up to 64 (default: up to 2, as many as help)");
+  add_flag(app, "--no-vibration-artifacts", o.no_vibration_artifacts,
+           "the oracles keep vibration below the visible threshold (see scan --help)");
+  add_calibration(app, o.calibration, CalibrationUse::kRead,
+                  "every controller but thesis-compat believes this calibration file from "
+                  "'linefocus calibrate' (as scan does); without it, the thesis's values, so that "
+                  "a table does not depend on what was calibrated on this machine");
+  add_plots(app, o.plots, "the excerpts and bar chart", "plot_compare.py");
+}
+
+int run_compare(const CompareOptions& opt) {
   if (opt.scene_paths.empty()) {
     throw InputError("compare needs at least one scene file (see 'linefocus compare --help')");
   }
@@ -203,10 +147,7 @@ int run_compare_command(const std::vector<std::string>& args) {
     names.push_back(scenes.back().name);
   }
   std::optional<CompareCalibration> calibration;
-  if (opt.calibration) {
-    if (!std::filesystem::exists(*opt.calibration)) {
-      throw InputError("--calibration " + *opt.calibration + ": no such file");
-    }
+  if (opt.calibration) {  // an existing file (add_calibration)
     RunConfig base;
     for (const auto& w : load_run_calibration(base, *opt.calibration, {})) {
       std::cerr << "linefocus: warning: " << w << "\n";
@@ -291,6 +232,18 @@ int run_compare_command(const std::vector<std::string>& args) {
   }
   if (opt.plots && !run_plot_script("plot_compare.py", final_dir)) return 1;
   return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& root) {
+  auto opt = std::make_shared<CompareOptions>();
+  CLI::App& app = add_command(root, "compare",
+                              "run controllers x speeds x seeds and tabulate them against the "
+                              "oracle",
+                              compare_help());
+  add_compare_options(app, *opt);
+  return {&app, [opt] { return run_compare(*opt); }};
 }
 
 }  // namespace lf::app

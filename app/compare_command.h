@@ -1,11 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
-/// `linefocus compare`: returns the process exit code; throws lf::InputError on bad usage or input.
-int run_compare_command(const std::vector<std::string>& args);
-void print_compare_help();
+/// `linefocus compare`: controllers x speeds x seeds on the twin, tabulated against the oracle.
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_compare_command(CLI::App& root);
 
 }  // namespace lf::app

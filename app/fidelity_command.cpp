@@ -1,33 +1,33 @@
 #include "fidelity_command.h"
 
+#include <filesystem>
 #include <iostream>
+#include <memory>
 
+#include "cli_options.h"
 #include "lf/core/input_error.h"
 #include "lf/sim/fidelity.h"
 #include "progress_bar.h"
 
 namespace lf::app {
 
-int run_fidelity_command(const std::vector<std::string>& args) {
-  std::string scenes = std::string(LF_SOURCE_DIR) + "/scenes";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--help" || args[i] == "-h") {
-      std::cout << R"(usage: linefocus fidelity [--scenes DIR]
+namespace {
 
+HelpText fidelity_help() {
+  HelpText h;
+  h.examples = {"linefocus fidelity                   # the table, exit 1 if a row is outside",
+                "linefocus fidelity --scenes scenes"};
+  h.usage = {"linefocus fidelity [--scenes DIR]"};
+  h.about =
+      R"(
 Runs the twin against every observation of the thesis it must reproduce (F1-F10; F3 is checked on
 the real logs by 'linefocus replay') and prints one table: observation, thesis figure and
 tolerance, simulated figure, within tolerance. Exit 1 if any row is outside its tolerance.
-
-  --scenes DIR   where the scene files are (default: the source tree's scenes/)
 )";
-      return 0;
-    }
-    if (args[i] == "--scenes" && i + 1 < args.size()) {
-      scenes = args[++i];
-    } else {
-      throw InputError("fidelity: unknown argument " + args[i]);
-    }
-  }
+  return h;
+}
+
+int run_fidelity(const std::string& scenes) {
   const auto& checks = sim::fidelity_checks();
   ProgressBar bar("fidelity");
   std::vector<sim::FidelityRow> rows;
@@ -46,6 +46,28 @@ tolerance, simulated figure, within tolerance. Exit 1 if any row is outside its 
     all = all && r.within;
   }
   return all ? 0 : 1;
+}
+
+}  // namespace
+
+Command add_fidelity_command(CLI::App& root) {
+  auto scenes = std::make_shared<std::string>(std::string(LF_SOURCE_DIR) + "/scenes");
+  CLI::App& app = add_command(root, "fidelity",
+                              "check the twin against the thesis's observations (F1-F10), one "
+                              "table",
+                              fidelity_help());
+  add_value(
+      app, "--scenes",
+      [scenes](const std::string& v) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(v, ec)) {
+          throw InputError("--scenes " + v + ": no such directory");
+        }
+        *scenes = v;
+      },
+      "DIR", "where the scene files are")
+      ->default_str("scenes/ in the source tree");
+  return {&app, [scenes] { return run_fidelity(*scenes); }};
 }
 
 }  // namespace lf::app

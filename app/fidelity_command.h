@@ -1,11 +1,11 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
 /// `linefocus fidelity`: runs every fidelity check and prints one table; exit 1 if any row is
 /// outside its tolerance.
-int run_fidelity_command(const std::vector<std::string>& args);
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_fidelity_command(CLI::App& root);
 
 }  // namespace lf::app

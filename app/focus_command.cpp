@@ -1,13 +1,16 @@
-#include "cli_args.h"
 #include "focus_command.h"
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
+#include "cli_args.h"
+#include "cli_options.h"
 #include "embedded_scene.h"
 #include "focus_options.h"
 #include "lf/core/input_error.h"
@@ -23,56 +26,7 @@ struct FocusOptions {
   std::optional<std::uint64_t> seed;
   std::vector<std::string> settings;
   std::string out = "focus_curve.csv";
-  bool help = false;
 };
-
-FocusOptions parse(const std::vector<std::string>& args) {
-  FocusOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (parse_focus_image_option(args, i, o.run.image)) {
-    } else if (a == "--measure") {
-      o.run.measure = parse_focus_measure(value());
-    } else if (a == "--range-mm") {
-      const auto [lo, hi] = parse_range_mm(a, value());
-      o.run.sweep.range_low_mm = lo;
-      o.run.sweep.range_high_mm = hi;
-    } else if (a == "--pick") {
-      o.run.pick_z_mm = parse_number(a, value());
-    } else if (a == "--lines") {
-      const std::string& v = value();
-      const double n = parse_number(a, v);
-      if (n < 3 || n > 1000 || n != static_cast<int>(n)) {
-        throw InputError("--lines " + v + ": a whole number from 3 to 1000");
-      }
-      o.run.lines_per_step = static_cast<int>(n);
-    } else if (a == "--seed") {
-      const std::string& v = value();
-      const double s = parse_number(a, v);
-      if (s < 0 || s != static_cast<double>(static_cast<std::uint64_t>(s))) {
-        throw InputError("--seed " + v + ": not a non-negative whole number");
-      }
-      o.seed = static_cast<std::uint64_t>(s);
-    } else if (a == "--set") {
-      o.settings.push_back(value());
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus focus --help')");
-    } else if (!o.scene_path) {
-      o.scene_path = a;
-    } else {
-      throw InputError("unexpected argument " + a + ": focus takes one scene file");
-    }
-  }
-  return o;
-}
 
 const char* phase_name(SweepPhase p) {
   return p == SweepPhase::kCoarse ? "coarse" : p == SweepPhase::kFine ? "fine" : "done";
@@ -144,36 +98,31 @@ sim::FocusSweepRunConfig default_focus_sweep() {
   return c;
 }
 
-void print_focus_help() {
-  std::cout << R"(usage: linefocus focus [SCENE.yaml] [options]
+namespace {
 
+HelpText focus_help() {
+  const sim::FocusSweepRunConfig d = default_focus_sweep();
+  HelpText h;
+  h.examples = {
+      "linefocus focus scenes/flat.yaml --set rig.focus_offset_mm=5   # start 5 mm above focus",
+      "linefocus focus scenes/tilted_wood.yaml --measure brenner --range-mm -4:4"};
+  h.usage = {"linefocus focus [SCENE.yaml] [options]"};
+  h.synopsis = "focus [SCENE.yaml]";
+  h.about =
+      R"(
 The initial focusing before a scan (thesis appendix 7.1, step 7) on the digital twin: the camera
 looks at the scan's start line; the Z stage sweeps a height range in coarse steps, then in fine
 steps around the best one; at each height a window of lines is captured and a focus measure
 computed; a parabola fitted to the fine points gives the peak between steps; the stage moves
 there. Prints the curve's summary and the chosen height, writes the curve to a CSV. Without a
 scene it uses the built-in scenes/lego.yaml.
-
-options:
-  --measure NAME      gradient | laplacian | dwt | tenengrad | brenner | laplacian-variance |
-                      normalized-variance                             (default tenengrad)
-  --range-mm A:B      heights to sweep, camera up positive, relative to where it starts
-                                                                       (default -8:8)
-  --pick Z            move to height Z (mm, on the curve's axis) instead of the found peak, as
-                      the thesis's operator could click the curve
-  --lines N           frames captured and averaged per height (the camera is still, so they
-                      see the same line)                                  (default 40)
-)" << focus_image_options_help()
-            << R"(                      (focus itself defaults to --window 400:1200: see below)
-  --seed N            random seed of the twin's camera noise              (default 1)
-  --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=5 starts the focal
-                      plane 5 mm above the surface ('linefocus scan --help-keys')
-  --out FILE          the curve CSV                                   (default focus_curve.csv)
-  -h, --help          this help
-
-The defaults (middle 800 px, 40 frames per height, Tenengrad) are what it takes on the bare
-table, whose texture is a few per cent: with the thesis's 200 px x 20 lines the camera noise moves
-the peak by up to 1 mm.
+)";
+  h.footer = "The defaults (window " + std::to_string(d.image.window.first_px) + ":" +
+             std::to_string(d.image.window.end_px) + ", " + std::to_string(d.lines_per_step) +
+             " frames per height, " + std::string(to_string(d.measure)) +
+             R"() are what it takes
+on the bare table, whose texture is a few per cent: with the thesis's 200 px x 20 lines the camera
+noise moves the peak by up to 1 mm.
 
 focus_curve.csv: phase,z_mm,value,z_focal_mm,defocus_mm, one row per height measured, in order;
 z_focal_mm and defocus_mm (focal plane minus the surface under the window's centre) are the
@@ -181,14 +130,47 @@ twin's ground truth, which the sweep never sees.
 
 exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
 )";
+  return h;
 }
 
-int run_focus_command(const std::vector<std::string>& args) {
-  const FocusOptions opt = parse(args);
-  if (opt.help) {
-    print_focus_help();
-    return 0;
+std::string measure_names() {
+  std::string names;
+  for (FocusMeasure m : all_focus_measures()) {
+    names += (names.empty() ? "" : " | ") + std::string(to_string(m));
   }
+  return names;
+}
+
+void add_focus_options(CLI::App& app, FocusOptions& o) {
+  add_scene(app, o.scene_path, "the scene (default: the built-in scenes/lego.yaml)");
+  sim::FocusSweepRunConfig& r = o.run;
+  add_value(
+      app, "--measure", [&r](const std::string& v) { r.measure = parse_focus_measure(v); }, "NAME",
+      measure_names())
+      ->default_str(std::string(to_string(r.measure)));
+  add_value(
+      app, "--range-mm",
+      [&r](const std::string& v) {
+        std::tie(r.sweep.range_low_mm, r.sweep.range_high_mm) = parse_range_mm("--range-mm", v);
+      },
+      "A:B", "heights to sweep, camera up positive, relative to where it starts")
+      ->default_str(fmt("%g", r.sweep.range_low_mm) + ":" + fmt("%g", r.sweep.range_high_mm));
+  add_value(
+      app, "--pick", [&r](const std::string& v) { r.pick_z_mm = parse_number("--pick", v); }, "Z",
+      "move to height Z (mm, on the curve's axis) instead of the found peak, as the "
+      "thesis's operator could click the curve");
+  add_whole(app, "--lines", r.lines_per_step, 3, 1000, "N",
+            "frames captured and averaged per height, 3 to 1000 (the camera is still, so they see "
+            "the same line)");
+  add_focus_image_options(app, r.image);
+  add_seed(app, o.seed, "random seed of the twin's camera noise");
+  add_settings(app, o.settings,
+               "any scan config key, e.g. --set rig.focus_offset_mm=5 starts the focal plane 5 mm "
+               "above the surface ('linefocus scan --help-keys')");
+  add_text(app, "--out", o.out, "FILE", "the curve CSV");
+}
+
+int run_focus(const FocusOptions& opt) {
   RunConfig cfg;
   sim::Scene scene;
   if (opt.scene_path) {
@@ -214,6 +196,16 @@ int run_focus_command(const std::vector<std::string>& args) {
   write_curve(opt.out, r);
   print_summary(r, opt, wall_s);
   return 0;
+}
+
+}  // namespace
+
+Command add_focus_command(CLI::App& root) {
+  auto opt = std::make_shared<FocusOptions>();
+  CLI::App& app =
+      add_command(root, "focus", "initial focusing: sweep Z, find the focus peak", focus_help());
+  add_focus_options(app, *opt);
+  return {&app, [opt] { return run_focus(*opt); }};
 }
 
 double initial_focus_offset_mm(const sim::Scene& scene, const RunConfig& cfg) {

@@ -1,15 +1,13 @@
 #pragma once
-#include <string>
-#include <vector>
-
+#include "cli_app.h"
 #include "lf/sim/focus_sweep_run.h"
 #include "run_config.h"
 
 namespace lf::app {
 
-/// `linefocus focus`: returns the process exit code; throws lf::InputError on bad usage or input.
-int run_focus_command(const std::vector<std::string>& args);
-void print_focus_help();
+/// `linefocus focus`: the initial focusing sweep on the twin. Adds the command to root; its run
+/// returns the process exit code and throws lf::InputError on bad usage or input.
+Command add_focus_command(CLI::App& root);
 
 /// The sweep `linefocus focus` runs by default (and `scan --initial-focus` uses).
 sim::FocusSweepRunConfig default_focus_sweep();

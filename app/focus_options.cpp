@@ -1,69 +1,46 @@
 #include "focus_options.h"
 
-#include <cmath>
+#include <algorithm>
+#include <climits>
 
-#include "lf/core/input_error.h"
+#include "cli_args.h"
+#include "cli_options.h"
 
 namespace lf::app {
+namespace {
 
-double parse_number(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(v)) {
-    throw InputError(option + " " + text + ": not a number");
-  }
-  return v;
+std::string window_text(const FocusWindowPx& w) {
+  return std::to_string(w.first_px) + ":" + std::to_string(w.end_px);
 }
 
-std::pair<double, double> parse_range_mm(const std::string& option, const std::string& text) {
-  const auto colon = text.find(':', 1);  // from 1: the first number may carry a minus sign
-  if (colon == std::string::npos) throw InputError(option + " " + text + ": expected a:b in mm");
-  const double a = parse_number(option, text.substr(0, colon));
-  const double b = parse_number(option, text.substr(colon + 1));
-  if (!(a < b)) throw InputError(option + " " + text + ": need a < b");
-  return {a, b};
-}
+}  // namespace
 
-bool parse_focus_image_option(const std::vector<std::string>& args, std::size_t& i,
-                              sim::FocusImageConfig& image) {
-  const std::string& a = args[i];
-  auto value = [&]() -> const std::string& {
-    if (i + 1 >= args.size()) throw InputError(a + ": missing value");
-    return args[++i];
-  };
-  if (a == "--window") {
-    image.window = parse_focus_window(value());
-  } else if (a == "--band") {
-    const std::string& v = value();
-    const double b = parse_number(a, v);
-    if (b < 1 || b != std::floor(b)) throw InputError("--band " + v + ": a band number from 1");
-    image.bands.kind = BandSelection::Kind::kSingle;
-    image.bands.band = static_cast<int>(b) - 1;
-  } else if (a == "--no-normalise") {
-    image.normalise_rows = false;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-const char* focus_image_options_help() {
-  return R"(  --window X0:X1      focus window, pixel columns X0 (inclusive) to X1 (exclusive) of the
-                      1600                                              (default 700:900)
-  --band N            measure on band N (1..160) instead of the luminance of bands 55, 41, 12
-                      (thesis equation 11: Y = 0.299 R + 0.587 G + 0.114 B)
-  --no-normalise      keep DN instead of dividing each line by its mean (thesis 7.6.3)
-)";
+void add_focus_image_options(CLI::App& app, sim::FocusImageConfig& image) {
+  add_value(
+      app, "--window", [&image](const std::string& v) { image.window = parse_focus_window(v); },
+      "X0:X1", "focus window, pixel columns X0 (inclusive) to X1 (exclusive) of the 1600")
+      ->default_str(window_text(image.window));
+  const BandSelection& b = image.bands;
+  add_value(
+      app, "--band",
+      [&image](const std::string& v) {
+        image.bands.kind = BandSelection::Kind::kSingle;
+        // Beyond the camera's bands: refused with them when the camera is built.
+        const long long band = parse_whole("--band", v, 1, LLONG_MAX);
+        image.bands.band = static_cast<int>(std::min<long long>(band, INT_MAX)) - 1;
+      },
+      "N",
+      "measure on band N (1..160) instead of the luminance of bands " +
+          std::to_string(b.red_band + 1) + ", " + std::to_string(b.green_band + 1) + ", " +
+          std::to_string(b.blue_band + 1) +
+          " (thesis equation 11: Y = 0.299 R + 0.587 G + 0.114 B)");
+  app.add_flag_callback(
+      "--no-normalise", [&image] { image.normalise_rows = false; },
+      "keep DN instead of dividing each line by its mean (thesis 7.6.3)");
 }
 
 std::string describe(const sim::FocusImageConfig& image) {
-  std::string s = "window " + std::to_string(image.window.first_px) + ":" +
-                  std::to_string(image.window.end_px) + ", ";
+  std::string s = "window " + window_text(image.window) + ", ";
   const BandSelection& b = image.bands;
   if (b.kind == BandSelection::Kind::kSingle) {
     s += "band " + std::to_string(b.band + 1);

@@ -1,4 +1,3 @@
-#include "cli_args.h"
 #include "passive_command.h"
 
 #include <chrono>
@@ -7,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
+#include "cli_args.h"
+#include "cli_options.h"
 #include "focus_options.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
@@ -28,7 +30,6 @@ struct PassiveOptions {
   std::vector<std::string> settings;
   std::optional<std::string> out_dir;
   bool plots = false;
-  bool help = false;
 };
 
 std::vector<FocusMeasure> parse_measures(const std::string& list) {
@@ -45,50 +46,6 @@ std::vector<FocusMeasure> parse_measures(const std::string& list) {
     start = comma + 1;
   }
   return out;
-}
-
-PassiveOptions parse(const std::vector<std::string>& args) {
-  PassiveOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (parse_focus_image_option(args, i, o.scan.image)) {
-    } else if (a == "--measures") {
-      o.scan.measures = parse_measures(value());
-    } else if (a == "--lines") {
-      const std::string& v = value();
-      const double n = parse_number(a, v);
-      if (n < 3 || n > 1000 || n != std::floor(n)) {
-        throw InputError("--lines " + v + ": a whole number from 3 to 1000");
-      }
-      o.scan.window_lines = static_cast<int>(n);
-    } else if (a == "--seed") {
-      const std::string& v = value();
-      const double s = parse_number(a, v);
-      if (s < 0 || s != std::floor(s)) throw InputError("--seed " + v + ": not a whole number >= 0");
-      o.seed = static_cast<std::uint64_t>(s);
-    } else if (a == "--set") {
-      o.settings.push_back(value());
-    } else if (a == "--out") {
-      o.out_dir = value();
-    } else if (a == "--thesis-compat") {
-      o.scan.thesis_compat = true;
-    } else if (a == "--plots") {
-      o.plots = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus passive --help')");
-    } else if (!o.scene_path) {
-      o.scene_path = a;
-    } else {
-      throw InputError("unexpected argument " + a + ": passive takes one scene file");
-    }
-  }
-  return o;
 }
 
 void write_csv(const std::filesystem::path& path, const sim::PassiveScanResult& r) {
@@ -124,49 +81,58 @@ double defocus_correlation(const sim::PassiveScanResult& r, std::size_t m) {
   return vx > 0 && vy > 0 ? (sxy - sx * sy / n) / std::sqrt(vx * vy) : 0.0;
 }
 
-}  // namespace
-
-void print_passive_help() {
-  std::cout << R"(usage: linefocus passive SCENE.yaml [options]
-
+HelpText passive_help() {
+  HelpText h;
+  h.examples = {"linefocus passive scenes/tilted_wood.yaml --plots   # thesis fig. 14",
+                "linefocus passive scenes/wood_flat.yaml --thesis-compat --lines 21 --window "
+                "749:950"};
+  h.usage = {"linefocus passive SCENE.yaml [options]"};
+  h.synopsis = "passive SCENE.yaml";
+  h.about =
+      R"(
 The thesis's passive-focus experiments (section 4.2.1, figures 14-16) on the digital twin: scans
 SCENE with the camera height fixed and writes, for every line, each focus measure over the window
 of the newest lines, as a continuous passive autofocus would compute it. Run it on
 scenes/tilted_wood.yaml (fig. 14), scenes/wood_flat.yaml (fig. 15) and scenes/wood_patch.yaml
 (fig. 16).
-
-options:
-  --measures A,B,...  which measures, comma-separated: gradient, laplacian, dwt, tenengrad,
-                      brenner, laplacian-variance, normalized-variance        (default all)
-  --lines N           window lines (and the gradient's moving average)       (default 20)
-  --thesis-compat     the thesis's MATLAB measures instead, defects included
-                      (docs/thesis-method.md defect 5): gradient-compat, laplacian-compat,
-                      dwt-compat; give --lines 21 --window 749:950 for its exact window
-                      (docs/fidelity.md F11 compares these)
-)" << focus_image_options_help()
-            << R"(  --seed N            random seed of the camera noise                     (default 1)
-  --set KEY=VALUE     any scan config key, e.g. --set rig.focus_offset_mm=2 ('linefocus scan
-                      --help-keys'); by default the focal plane is on the surface at the start
-  --out DIR           output folder                       (default runs/passive-<scene>-<seed>)
-  --plots             draw passive.png with scripts/plot_passive.py, run by the first Python
-                      that has matplotlib and numpy: $LINEFOCUS_PYTHON when set, else python3,
-                      else /usr/bin/python3
-  -h, --help          this help
-
+)";
+  h.footer =
+      R"(
 The folder holds passive.csv (line,x_mm,surface_mm,defocus_mm, then one column per measure; nan
 until the window is full; surface and defocus are the twin's truth under the window's centre) and
 passive_image.png (the normalised focus image, one row per line) and window.txt (x0:x1).
 
 exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
 )";
+  return h;
 }
 
-int run_passive_command(const std::vector<std::string>& args) {
-  const PassiveOptions opt = parse(args);
-  if (opt.help) {
-    print_passive_help();
-    return 0;
+void add_passive_options(CLI::App& app, PassiveOptions& o) {
+  add_scene(app, o.scene_path, "the scene to scan (required)");
+  std::string names;
+  for (FocusMeasure m : all_focus_measures()) {
+    names += (names.empty() ? "" : ", ") + std::string(to_string(m));
   }
+  add_value(
+      app, "--measures", [&o](const std::string& v) { o.scan.measures = parse_measures(v); },
+      "A,B,...", "which measures, comma-separated: " + names)
+      ->default_str("all");
+  add_whole(app, "--lines", o.scan.window_lines, 3, 1000, "N",
+            "window lines (and the gradient's moving average), 3 to 1000");
+  add_flag(app, "--thesis-compat", o.scan.thesis_compat,
+           "the thesis's MATLAB measures instead, defects included (docs/thesis-method.md defect "
+           "5): gradient-compat, laplacian-compat, dwt-compat; give --lines 21 --window 749:950 "
+           "for its exact window (docs/fidelity.md F11 compares these)");
+  add_focus_image_options(app, o.scan.image);
+  add_seed(app, o.seed, "random seed of the camera noise");
+  add_settings(app, o.settings,
+               "any scan config key, e.g. --set rig.focus_offset_mm=2 ('linefocus scan "
+               "--help-keys'); by default the focal plane is on the surface at the start");
+  add_out(app, o.out_dir, "DIR", "output folder (default runs/passive-<scene>-<seed>)");
+  add_plots(app, o.plots, "passive.png", "plot_passive.py");
+}
+
+int run_passive(const PassiveOptions& opt) {
   if (!opt.scene_path) throw InputError("passive needs a scene file (see 'linefocus passive --help')");
   RunConfig cfg;
   const sim::Scene scene = sim::load_scene(*opt.scene_path);
@@ -213,6 +179,16 @@ int run_passive_command(const std::vector<std::string>& args) {
   std::cout << "  folder       " << out.string() << "\n";
   if (opt.plots) return run_plot_script("plot_passive.py", out) ? 0 : 1;
   return 0;
+}
+
+}  // namespace
+
+Command add_passive_command(CLI::App& root) {
+  auto opt = std::make_shared<PassiveOptions>();
+  CLI::App& app =
+      add_command(root, "passive", "passive focus measures on a fixed-Z scan", passive_help());
+  add_passive_options(app, *opt);
+  return {&app, [opt] { return run_passive(*opt); }};
 }
 
 }  // namespace lf::app

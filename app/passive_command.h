@@ -1,12 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
-/// `linefocus passive`: returns the process exit code; throws lf::InputError on bad usage or
-/// input.
-int run_passive_command(const std::vector<std::string>& args);
-void print_passive_help();
+/// `linefocus passive`: the focus measures over a fixed-Z scan.
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_passive_command(CLI::App& root);
 
 }  // namespace lf::app

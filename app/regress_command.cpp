@@ -2,14 +2,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
+#include "cli_options.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
@@ -34,48 +37,43 @@ struct Key {
   }
 };
 
-void print_help() {
-  std::cout << R"(usage: linefocus regress [--update] [--baseline FILE] [--set KEY=VALUE ...] [--jobs N]
+struct RegressOptions {
+  std::string baseline_path = std::string(LF_SOURCE_DIR) + "/data/regression/baseline.yaml";
+  bool update = false;
+  int jobs = 0;
+  std::vector<std::string> settings;
+};
 
+HelpText regress_help() {
+  HelpText h;
+  h.examples = {"linefocus regress            # exit 1 if a metric got worse than the baseline",
+                "linefocus regress --set rig.laser.noise_mm=0.9 --jobs 4"};
+  h.usage = {"linefocus regress [--update] [--baseline FILE] [--set KEY=VALUE ...] [--jobs N]"};
+  h.about =
+      R"(
 Runs the regression set (arm, lego, stone x normal, high x none, thesis, thesis-compat; seed 1,
 no cube) and compares every focus metric with the checked-in baseline: prints baseline, now and
 difference, marks the metrics that got worse than their tolerance, and exits 1 if any did.
 --update rewrites the baseline with the current results (do it on purpose, after a change that
 is meant to move the numbers). --set changes the twin or the controller for every run, e.g.
 --set rig.laser.noise_mm=0.9 to see what ten times the laser noise does.
-
-  --baseline FILE   default: data/regression/baseline.yaml in the source tree
 )";
+  return h;
 }
 
-}  // namespace
+void add_regress_options(CLI::App& app, RegressOptions& o) {
+  add_flag(app, "--update", o.update, "rewrite the baseline with the current results");
+  add_text(app, "--baseline", o.baseline_path, "FILE", "the baseline")
+      ->default_str("data/regression/baseline.yaml in the source tree");
+  add_settings(app, o.settings, "a config key for every run, as for scan (repeatable)");
+  add_jobs(app, o.jobs, INT_MAX, "threads, N >= 1 (default: every core)");
+}
 
-int run_regress_command(const std::vector<std::string>& args) {
-  std::string baseline_path = std::string(LF_SOURCE_DIR) + "/data/regression/baseline.yaml";
-  bool update = false;
-  int jobs_requested = 0;
-  std::vector<std::string> settings;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      print_help();
-      return 0;
-    } else if (a == "--update") {
-      update = true;
-    } else if (a == "--baseline") {
-      baseline_path = value();
-    } else if (a == "--set") {
-      settings.push_back(value());
-    } else if (a == "--jobs") {
-      jobs_requested = std::atoi(value().c_str());
-    } else {
-      throw InputError("regress: unknown argument " + a + " (see 'linefocus regress --help')");
-    }
-  }
+int run_regress(const RegressOptions& opt) {
+  const std::string& baseline_path = opt.baseline_path;
+  const bool update = opt.update;
+  const int jobs_requested = opt.jobs;
+  const std::vector<std::string>& settings = opt.settings;
   {
     RunConfig check;
     for (const auto& s : settings) apply_setting(check, s, "--set");
@@ -188,6 +186,16 @@ int run_regress_command(const std::vector<std::string>& args) {
   }
   std::printf("regress: no regression (%zu runs)\n", keys.size());
   return 0;
+}
+
+}  // namespace
+
+Command add_regress_command(CLI::App& root) {
+  auto opt = std::make_shared<RegressOptions>();
+  CLI::App& app = add_command(
+      root, "regress", "regression runs against data/regression/baseline.yaml", regress_help());
+  add_regress_options(app, *opt);
+  return {&app, [opt] { return run_regress(*opt); }};
 }
 
 }  // namespace lf::app

@@ -1,10 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
 /// `linefocus regress`: the regression runs against data/regression/baseline.yaml.
-int run_regress_command(const std::vector<std::string>& args);
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_regress_command(CLI::App& root);
 
 }  // namespace lf::app

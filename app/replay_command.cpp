@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 
+#include "cli_options.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "run_replay.h"
@@ -24,35 +26,7 @@ struct ReplayOptions {
   std::optional<std::string> out;
   bool fit = false;
   bool to_scene = false;
-  bool help = false;
 };
-
-ReplayOptions parse(const std::vector<std::string>& args) {
-  ReplayOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const bool takes_value = a == "--set" || a == "-o" || a == "--out";
-    if (takes_value && i + 1 >= args.size()) throw InputError(a + ": missing value");
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--set") {
-      o.settings.push_back(args[++i]);
-    } else if (a == "-o" || a == "--out") {
-      o.out = args[++i];
-    } else if (a == "--fit") {
-      o.fit = true;
-    } else if (a == "--to-scene") {
-      o.to_scene = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus replay --help')");
-    } else if (!o.path) {
-      o.path = a;
-    } else {
-      throw InputError("unexpected argument " + a + ": replay takes one run folder or thesis log");
-    }
-  }
-  return o;
-}
 
 int replay_thesis(const fs::path& path, const ReplayOptions& o) {
   // A directory of logs replays every run in it; <dir>/<run> replays one.
@@ -83,14 +57,16 @@ int replay_thesis(const fs::path& path, const ReplayOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-void print_replay_help() {
-  std::cout <<
-      R"(usage: linefocus replay RUN_DIR [--set KEY=VALUE]... [-o REPORT.yaml]
-       linefocus replay THESIS_LOG [--fit] [-o REPORT.yaml]
-       linefocus replay --to-scene RUN_DIR -o SCENE.yaml
-
+HelpText replay_help() {
+  HelpText h;
+  h.examples = {"linefocus replay runs/lego-thesis-normal-1   # N/N outputs identical",
+                "linefocus replay data/thesis-logs --fit      # the thesis's six logged runs"};
+  h.usage = {"linefocus replay RUN_DIR [--set KEY=VALUE]... [-o REPORT.yaml]",
+             "linefocus replay THESIS_LOG [--fit] [-o REPORT.yaml]",
+             "linefocus replay --to-scene RUN_DIR -o SCENE.yaml"};
+  h.synopsis = "replay PATH";
+  h.about =
+      R"(
 Replay is OPEN LOOP: the recorded inputs (stage positions, laser readings, ticks) are fed in the
 recorded order whatever the replayed controller commands; nothing is simulated. It needs only the
 run's events.jsonl and config.yaml, not its scene.
@@ -99,34 +75,41 @@ RUN_DIR (a run folder written by 'linefocus scan'): dispatches every recorded in
 fresh controller built from config.yaml and compares each output (commands, wake-up, state,
 diagnostics) with the recorded one. Prints 'N/N outputs identical' and exits 0, or the first
 divergence (input index, time, expected and replayed output) and exits 1. A truncated final
-record (a run cut short) is reported and the rest is replayed.
-  --set KEY=VALUE   what-if: change a config key before replaying (repeatable; keys as for
-                    'linefocus scan --help-keys'), e.g. --set controller.refocus_period_mm=2;
-                    reports the first divergence, the number of Z adjustments and how far the
-                    commanded Z targets move; exits 0
+record (a run cut short) is reported and the rest is replayed. With --set: what-if (see below).
 
 THESIS_LOG (data/thesis-logs/<run>, or the directory for all six runs): the transcribed thesis
 focus-test logs. The pre-run rows go through the thesis-compat Z steps/mm estimator (distances
 from the raw sensor counts) and the least squares; the refocus rows through the thesis-compat
 velocity law (a = -22.1491, b = 0.112218, tick-quantised X speed) and the corrected 'thesis'
 speed choice. Prints a table and writes REPORT.yaml (default ./replay.yaml).
-  --fit             also find the velocity law from each log alone: the X speed fixed at the
-                    tick-quantised value, the region of (a, b) reproducing every testable row
 
 --to-scene RUN_DIR -o SCENE.yaml: rebuilds the surface profile along the laser track from the
 run's laser readings and stage positions into a scene (a 'profile' height generator, x from the
 camera line's start, heights above the lowest point seen) that 'linefocus scan' can scan again.
-
-exit codes: 0 success, 1 divergence (or runtime failure), 2 bad usage or bad input.
 )";
+  h.footer =
+      "exit codes: 0 success, 1 divergence (or runtime failure), 2 bad usage or bad input.\n";
+  return h;
 }
 
-int run_replay_command(const std::vector<std::string>& args) {
-  const ReplayOptions o = parse(args);
-  if (o.help) {
-    print_replay_help();
-    return 0;
-  }
+void add_replay_options(CLI::App& app, ReplayOptions& o) {
+  add_text(app, "PATH", o.path, "", "");  // in the usage and the prose above
+  add_settings(app, o.settings,
+               "RUN_DIR, what-if: change a config key before replaying (repeatable; keys as for "
+               "'linefocus scan --help-keys'), e.g. --set controller.refocus_period_mm=2; reports "
+               "the first divergence, the number of Z adjustments and how far the commanded Z "
+               "targets move; exits 0");
+  add_text(app, "-o,--out", o.out, "FILE",
+           "the report (REPORT.yaml, default ./replay.yaml), or with --to-scene the scene "
+           "written");
+  add_flag(app, "--fit", o.fit,
+           "THESIS_LOG: also find the velocity law from each log alone: the X speed fixed at the "
+           "tick-quantised value, the region of (a, b) reproducing every testable row");
+  add_flag(app, "--to-scene", o.to_scene,
+           "RUN_DIR: rebuild the scene from the run's laser readings into -o SCENE.yaml");
+}
+
+int run_replay(const ReplayOptions& o) {
   if (!o.path)
     throw InputError("replay needs a run folder or a thesis log (see 'linefocus replay --help')");
   const fs::path path = *o.path;
@@ -155,6 +138,16 @@ int run_replay_command(const std::vector<std::string>& args) {
   throw InputError(path.string() +
                    ": neither a run folder (no events.jsonl) nor a thesis log (no " +
                    path.filename().string() + "_calibration.csv)");
+}
+
+}  // namespace
+
+Command add_replay_command(CLI::App& root) {
+  auto opt = std::make_shared<ReplayOptions>();
+  CLI::App& app =
+      add_command(root, "replay", "replay a run folder or a thesis log, open loop", replay_help());
+  add_replay_options(app, *opt);
+  return {&app, [opt] { return run_replay(*opt); }};
 }
 
 }  // namespace lf::app

@@ -1,11 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
-/// `linefocus replay`: returns the process exit code; throws lf::InputError on bad usage or input.
-int run_replay_command(const std::vector<std::string>& args);
-void print_replay_help();
+/// `linefocus replay`: a run folder or a thesis log, open loop.
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_replay_command(CLI::App& root);
 
 }  // namespace lf::app

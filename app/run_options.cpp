@@ -1,50 +1,29 @@
 #include "run_options.h"
 
-#include <filesystem>
-
 #include "calibration_file.h"
-#include "cli_args.h"
 #include "run_calibration.h"
 
 namespace lf::app {
 
-bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOptions& o) {
-  const std::string& a = args[i];
-  if (a == "--controller") {
-    o.controller = need_value(args, i);
-  } else if (a == "--speed") {
-    o.speed = need_value(args, i);
-  } else if (a == "--seed") {
-    o.seed = parse_seed(need_value(args, i));
-  } else if (a == "--set") {
-    o.settings.push_back(need_value(args, i));
-  } else if (a == "--calibration") {
-    o.calibration = need_value(args, i);
-  } else if (a == "--out") {
-    o.out_dir = need_value(args, i);
-  } else if (a == "--force") {
-    o.force = true;
-  } else if (a == "--no-cube") {
-    o.no_cube = true;
-  } else {
-    return false;
-  }
-  return true;
+void add_run_options(CLI::App& app, RunOptions& o, const RunOptionsHelp& help) {
+  add_scene(app, o.scene_path, help.scene);
+  add_controller(app, o.controller, help.controller);
+  add_text(app, "--speed", o.speed, "SPEED", help.speed);
+  add_seed(app, o.seed, help.seed);
+  add_settings(app, o.settings, help.settings);
+  add_calibration(app, o.calibration, CalibrationUse::kReadOrNone, help.calibration);
+  add_out(app, o.out_dir, "DIR", help.out);
+  add_flag(app, "--force", o.force, help.force);
+  add_flag(app, "--no-cube", o.no_cube, help.no_cube);
 }
 
 std::vector<std::string> apply_run_options(const RunOptions& o, RunConfig& cfg) {
   if (o.seed) cfg.sim.seed = *o.seed;
   for (const auto& s : o.settings) apply_setting(cfg, s, "--set");
   std::vector<std::string> warnings;
-  // "--calibration none" asks for the thesis's values whatever the default file holds. A file
-  // named on the command line that is not there is a typo, not that wish: refused, as compare
-  // refuses it. Only the default file may be missing.
-  const bool none = o.calibration && *o.calibration == kNoCalibration;
-  if (o.calibration && !none && !std::filesystem::exists(*o.calibration)) {
-    throw InputError("--calibration " + *o.calibration +
-                     ": no such file (--calibration none runs on the thesis's values)");
-  }
-  if (none) {
+  // "--calibration none" asks for the thesis's values whatever the default file holds; a file
+  // named on the command line exists (add_calibration). Only the default file may be missing.
+  if (o.calibration && *o.calibration == kNoCalibration) {
     cfg.calibration_file = kNoCalibration;
     cfg.calibration_status = "none: the thesis's values";
   } else if (cfg.controller.policy != FocusPolicy::kThesisCompat) {

@@ -1,11 +1,14 @@
 #pragma once
 // The options a simulated scan and a rig scan share (scene, controller, speed, seed, --set,
-// calibration file, run folder, --no-cube), parsed in one place.
+// calibration file, run folder, --force, --no-cube), defined in one place.
+#include <CLI/CLI.hpp>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli_options.h"
 #include "run_config.h"
 #include "run_folder.h"
 
@@ -16,19 +19,25 @@ struct RunOptions {
   std::string controller = "thesis";
   std::string speed = "normal";
   std::optional<std::uint64_t> seed;
-  std::vector<std::string> settings;  ///< --set KEY=VALUE, in order
-  std::optional<std::string> calibration;
+  std::vector<std::string> settings;       ///< --set KEY=VALUE, in order
+  std::optional<std::string> calibration;  ///< an existing file, or kNoCalibration
   std::optional<std::string> out_dir;
   bool force = false;  ///< --force: an existing run folder of ours at --out may be replaced
   bool no_cube = false;
 };
 
-/// When args[i] is one of the shared options, stores it (and its value, advancing i) and returns
-/// true. Throws lf::InputError on a missing or bad value.
-bool take_run_option(const std::vector<std::string>& args, std::size_t& i, RunOptions& o);
+/// What each of them does, in the command's words.
+struct RunOptionsHelp {
+  std::string scene, controller, seed, calibration, out, force, no_cube;
+  std::string speed =
+      "normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s, 10 ms lines)";
+  std::string settings =
+      "override any config key, e.g. --set controller.refocus_period_mm=2; repeatable; "
+      "'linefocus scan --help-keys' lists every key with its range";
+};
 
-/// --calibration none: the thesis's values, whatever the default calibration file holds.
-inline constexpr const char* kNoCalibration = "none";
+/// Adds them to app, storing into o (which must outlive the parse).
+void add_run_options(CLI::App& app, RunOptions& o, const RunOptionsHelp& help);
 
 /// Seed and --set into cfg, then the calibration file (the run's own or the default) into the
 /// controller's beliefs, except for thesis-compat, which is the thesis's code with the thesis's

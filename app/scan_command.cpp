@@ -1,4 +1,3 @@
-#include "cli_args.h"
 #include "scan_command.h"
 
 #include <chrono>
@@ -6,8 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 
+#include "cli_args.h"
 #include "embedded_scene.h"
 #include "focus_command.h"
 #include "lf/core/input_error.h"
@@ -22,8 +23,8 @@
 #include "plot_scripts.h"
 #include "progress_bar.h"
 #include "run_config.h"
-#include "run_options.h"
 #include "run_folder.h"
+#include "run_options.h"
 #include "run_writer.h"
 
 namespace lf::app {
@@ -38,105 +39,25 @@ struct ScanOptions {
   bool plots = false;
   bool no_vibration_artifacts = false;
   bool initial_focus = false;
-  bool help = false;
   bool help_keys = false;
 };
 
-ScanOptions parse(const std::vector<std::string>& args) {
-  ScanOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--help-keys") {
-      o.help_keys = true;
-    } else if (take_run_option(args, i, o.run)) {
-    } else if (a == "--plots") {
-      o.plots = true;
-    } else if (a == "--no-vibration-artifacts") {
-      o.no_vibration_artifacts = true;
-    } else if (a == "--initial-focus") {
-      o.initial_focus = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus scan --help')");
-    } else if (!o.run.scene_path) {
-      o.run.scene_path = a;
-    } else {
-      throw InputError("unexpected argument " + a + ": scan takes one scene file");
-    }
-  }
-  return o;
-}
-
-}  // namespace
-
-void print_scan_help() {
-  std::cout <<
-      R"(usage: linefocus scan [SCENE.yaml] [options]
-
-Simulates one scan of SCENE on the digital twin of the thesis rig: the controller runs the
+HelpText scan_help() {
+  HelpText h;
+  h.examples = {
+      "linefocus scan scenes/lego.yaml --controller planned --no-cube   # metrics and logs, "
+      "seconds",
+      "linefocus scan scenes/arm.yaml --speed high --seed 4 --set controller.refocus_period_mm=2"};
+  h.usage = {"linefocus scan [SCENE.yaml] [options]"};
+  h.synopsis = "scan [SCENE.yaml]";
+  h.about =
+      R"(Simulates one scan of SCENE on the digital twin of the thesis rig: the controller runs the
 pre-run (Z steps/mm against the laser, reference distance at the camera line, blind-area map and
 X speed), then scans while refocusing the camera with the chosen policy. Without a scene it runs
 the built-in default: scenes/lego.yaml, normal speed, the thesis controller, 40 of 160 bands.
-
-options:
-  --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust | oracle |
-                      oracle-lookahead                                      (default thesis)
-                        none           pre-run and scan, Z never moves during the scan
-                        thesis         the thesis method with correct arithmetic
-                        thesis-compat  the thesis code bit for bit, defects included
-                        planned        Z trajectory planned over the surface the laser has
-                                       mapped ahead, re-planned as it grows; robust to false
-                                       laser readings, keeps vibration below
-                                       controller.max_vibration_px, warns before the surface
-                                       leaves the Z travel
-                        pause-and-adjust  planned, and X stops before a step Z cannot follow
-                                       while scanning (or where a slope too steep to follow
-                                       ends), backs up for a run-up once Z is there
-                                       and resumes; the lines over ground already scanned
-                                       are marked (lines.csv 'paused') and left out of the cube
-                        oracle         the physical limit (sim only): Z planned from the exact
-                                       surface under the stage's real limits; defines 100 %
-                        oracle-lookahead  the limit of what the laser can show (sim only):
-                                       the exact surface, but only where the tilted beam has
-                                       met it (rig.laser.offset_mm ahead at the focal plane,
-                                       nearer below it), planned again as it comes into view,
-                                       on the planned policies' grid. Below oracle: what the
-                                       lead costs; above planned: what the sensing costs
-  --speed SPEED       normal (X setting 150, 2.1 mm/s, 30 ms lines) | high (450, 6.2 mm/s,
-                      10 ms lines)                                            (default normal)
-  --seed N            random seed of the twin (laser noise, camera noise, timing)  (default 1)
-  --set KEY=VALUE     override any config key, e.g. --set controller.refocus_period_mm=2;
-                      repeatable; 'linefocus scan --help-keys' lists every key with its range
-  --calibration FILE  calibration file from 'linefocus calibrate' (default
-                      $XDG_CONFIG_HOME/linefocus/calibration.yaml, else
-                      ~/.config/linefocus/calibration.yaml); a FILE named here must exist
-                      (exit 2); 'none': the thesis's values; the default file missing or
-                      stale: a warning and the thesis's values; thesis-compat always uses the
-                      thesis's values
-  --initial-focus     before the pre-run, focus the camera on the start line as 'linefocus
-                      focus' does (Z sweep, contrast peak) and start the scan from there instead
-                      of assuming it is in focus: rig.focus_offset_mm then only says where the
-                      camera starts the sweep, and config.yaml records the offset it ended at
-  --out DIR           run folder (default runs/<scene>-<controller>-<speed>-<seed>, with _2, _3
-                      ... appended when a previous run has that name); an existing DIR is
-                      refused
-  --force             replace an existing --out DIR, and only when it is a run folder of ours
-                      (nothing in it but the files a run writes); the swap is atomic
-  --no-cube           skip rendering the hyperspectral cube (metrics and logs only, fast; no
-                      sharpness ratio, which needs rendered lines)
-  --no-vibration-artifacts
-                      the oracles only: no line of sight off by more than 0.5 px (the visible
-                      jitter threshold) at any phase of the step ripple: the loosest limit on
-                      full-step moves (above setting 600) whose plan, replayed through the
-                      twin's vibration model, shows no jitter (no limit, then at most 12 ... 3
-                      mm, then no full-step move, then moves further apart)
-  --plots             after the run, draw track.png, defocus.png and excerpt.png (not with
-                      --no-cube: no image to draw it from) into the run folder with
-                      scripts/plot_run.py, run by the first Python that has matplotlib and
-                      numpy: $LINEFOCUS_PYTHON when set, else python3, else /usr/bin/python3
-  -h, --help          this help
-
+)";
+  h.footer =
+      R"(
 The run folder holds config.yaml (fully resolved config), events.jsonl (every controller input
 and output, for replay), lines.csv (ground truth per camera line), refocus.csv (one row per Z
 adjustment), prerun.yaml, metrics.yaml, cube.hdr + cube.raw (ENVI BIL uint16), quicklook.png and
@@ -145,26 +66,86 @@ It is written as <DIR>.partial and renamed when complete.
 
 exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
 )";
+  return h;
 }
 
-int run_scan_command(const std::vector<std::string>& args) {
-  const ScanOptions opt = parse(args);
-  RunConfig cfg;
-  if (opt.help) {
-    print_scan_help();
-    return 0;
+RunOptionsHelp scan_option_help() {
+  RunOptionsHelp h;
+  h.scene = "the scene to scan (default: the built-in scenes/lego.yaml, 40 of 160 bands)";
+  h.controller =
+      "none | thesis | thesis-compat | planned | pause-and-adjust | oracle | oracle-lookahead\n"
+      "  none           pre-run and scan, Z never moves during the scan\n"
+      "  thesis         the thesis method with correct arithmetic\n"
+      "  thesis-compat  the thesis code bit for bit, defects included\n"
+      "  planned        Z trajectory planned over the surface the laser has mapped ahead, "
+      "re-planned as it grows; robust to false laser readings, keeps vibration below "
+      "controller.max_vibration_px, warns before the surface leaves the Z travel\n"
+      "  pause-and-adjust  planned, and X stops before a step Z cannot follow while scanning (or "
+      "where a slope too steep to follow ends), backs up for a run-up once Z is there and "
+      "resumes; the lines over ground already scanned are marked (lines.csv 'paused') and left "
+      "out of the cube\n"
+      "  oracle         the physical limit (sim only): Z planned from the exact surface under the "
+      "stage's real limits; defines 100 %\n"
+      "  oracle-lookahead  the limit of what the laser can show (sim only): the exact surface, "
+      "but only where the tilted beam has met it (rig.laser.offset_mm ahead at the focal plane, "
+      "nearer below it), planned again as it comes into view, on the planned policies' grid. "
+      "Below oracle: what the lead costs; above planned: what the sensing costs";
+  h.seed = "random seed of the twin (laser noise, camera noise, timing)";
+  h.calibration =
+      "calibration file from 'linefocus calibrate' (default $XDG_CONFIG_HOME/linefocus/"
+      "calibration.yaml, else ~/.config/linefocus/calibration.yaml); a FILE named here must "
+      "exist (exit 2); 'none': the thesis's values; the default file missing or stale: a "
+      "warning and the thesis's values; thesis-compat always uses the thesis's values";
+  h.out =
+      "run folder (default runs/<scene>-<controller>-<speed>-<seed>, with _2, _3 ... appended "
+      "when a previous run has that name); an existing DIR is refused";
+  h.force =
+      "replace an existing --out DIR, and only when it is a run folder of ours (nothing in it "
+      "but the files a run writes); the swap is atomic";
+  h.no_cube =
+      "skip rendering the hyperspectral cube (metrics and logs only, fast; no sharpness ratio, "
+      "which needs rendered lines)";
+  return h;
+}
+
+void add_scan_options(CLI::App& app, ScanOptions& o) {
+  add_run_options(app, o.run, scan_option_help());
+  add_flag(app, "--initial-focus", o.initial_focus,
+           "before the pre-run, focus the camera on the start line as 'linefocus focus' does (Z "
+           "sweep, contrast peak) and start the scan from there instead of assuming it is in "
+           "focus: rig.focus_offset_mm then only says where the camera starts the sweep, and "
+           "config.yaml records the offset it ended at");
+  add_flag(app, "--no-vibration-artifacts", o.no_vibration_artifacts,
+           "the oracles only: no line of sight off by more than 0.5 px (the visible jitter "
+           "threshold) at any phase of the step ripple: the loosest limit on full-step moves "
+           "(above setting 600) whose plan, replayed through the twin's vibration model, shows no "
+           "jitter (no limit, then at most 12 ... 3 mm, then no full-step move, then moves "
+           "further apart)");
+  add_plots(app, o.plots,
+            "track.png, defocus.png and excerpt.png (not with --no-cube: no image to draw it "
+            "from) into the run folder",
+            "plot_run.py");
+  add_flag(app, "--help-keys", o.help_keys,
+           "list every config key --set accepts, with its range, and exit");
+}
+
+void print_config_keys(RunConfig& cfg) {
+  for (const auto& k : config_keys(cfg)) {
+    std::cout << k.key << "  (" << (k.min_exclusive ? ">" : ">=") << " " << k.min
+              << ", <= " << k.max << ")  " << k.help << "\n";
   }
+  std::cout << "controller.policy  (none | thesis | thesis-compat | planned | pause-and-adjust)\n";
+  std::cout << "checked together once all are set: camera.wavelength_min_nm < "
+               "camera.wavelength_max_nm, camera.band_binning <= camera.bands, "
+               "controller.z_low_counts < controller.z_high_counts, "
+               "controller.speed_setting_min <= controller.speed_setting_max, "
+               "calibration.z_speed.* rising with the setting within each step mode\n";
+}
+
+int run_scan(const ScanOptions& opt) {
+  RunConfig cfg;
   if (opt.help_keys) {
-    for (const auto& k : config_keys(cfg)) {
-      std::cout << k.key << "  (" << (k.min_exclusive ? ">" : ">=") << " " << k.min << ", <= "
-                << k.max << ")  " << k.help << "\n";
-    }
-    std::cout << "controller.policy  (none | thesis | thesis-compat | planned | pause-and-adjust)\n";
-    std::cout << "checked together once all are set: camera.wavelength_min_nm < "
-                 "camera.wavelength_max_nm, camera.band_binning <= camera.bands, "
-                 "controller.z_low_counts < controller.z_high_counts, "
-                 "controller.speed_setting_min <= controller.speed_setting_max, "
-                 "calibration.z_speed.* rising with the setting within each step mode\n";
+    print_config_keys(cfg);
     return 0;
   }
 
@@ -297,6 +278,18 @@ int run_scan_command(const std::vector<std::string>& args) {
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
   if (opt.plots) return run_plot_script("plot_run.py", folder.final_path()) ? 0 : 1;
   return 0;
+}
+
+}  // namespace
+
+Command add_scan_command(CLI::App& root) {
+  auto opt = std::make_shared<ScanOptions>();
+  CLI::App& app = add_command(root, "scan",
+                              "simulate a scan on the digital twin (default scene: "
+                              "scenes/lego.yaml)",
+                              scan_help());
+  add_scan_options(app, *opt);
+  return {&app, [opt] { return run_scan(*opt); }};
 }
 
 }  // namespace lf::app

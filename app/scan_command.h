@@ -1,11 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
-/// `linefocus scan`: returns the process exit code; throws lf::InputError on bad usage or input.
-int run_scan_command(const std::vector<std::string>& args);
-void print_scan_help();
+/// `linefocus scan`: one simulated scan into a run folder.
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_scan_command(CLI::App& root);
 
 }  // namespace lf::app

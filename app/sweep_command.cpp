@@ -1,14 +1,18 @@
 #include "sweep_command.h"
 
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
+#include "cli_args.h"
+#include "cli_options.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
@@ -33,9 +37,16 @@ struct SweepOptions {
   int jobs = 0;
 };
 
-void print_help() {
-  std::cout << R"(usage: linefocus sweep SCENE... --vary KEY=SPEC [--vary KEY=SPEC ...] [options]
-
+HelpText sweep_help() {
+  HelpText h;
+  h.examples = {
+      "linefocus sweep scenes/lego.yaml --vary controller.refocus_period_mm=1:6:0.5 --seeds 2",
+      "linefocus sweep scenes/arm.yaml scenes/stone.yaml --vary "
+      "controller.deadband_mm=0.1,0.25,0.5"};
+  h.usage = {"linefocus sweep SCENE... --vary KEY=SPEC [--vary KEY=SPEC ...] [options]"};
+  h.synopsis = "sweep SCENE...";
+  h.about =
+      R"(
 Runs the controller over a grid of config values on each scene and speed (metrics only, no cube,
 no run folders), on every core, and reports the best settings per scene and speed with their
 margin over the defaults. SPEC is a:b:step (inclusive) or a comma list, e.g.
@@ -43,78 +54,51 @@ margin over the defaults. SPEC is a:b:step (inclusive) or a comma list, e.g.
 Any config key works ('linefocus scan --help-keys'), each in one --vary: a key given twice is
 refused (put all its values in one list). Every point is checked as a scan's config is before
 anything runs. The same command gives the same files.
-
-options:
-  --controller NAME   none | thesis | thesis-compat | planned | pause-and-adjust
-                      ('linefocus scan --help' says what each does)         (default thesis)
-  --speeds LIST       normal,high, each once                                (default normal)
-  --seeds N           seeds 1..N per point: mean and spread                 (default 1)
-  --metric NAME       metric the best settings are chosen by                (default in_dof_track)
-  --set KEY=VALUE     a base override for every run (repeatable)
-  --out DIR           where sweep.csv goes                                  (default sweep)
-  --jobs N            threads, N >= 1 (default: every core)
-
-Writes DIR/sweep.csv: scene, speed, the varied keys, is_default, seeds, failed, then
+)";
+  h.footer =
+      R"(Writes DIR/sweep.csv: scene, speed, the varied keys, is_default, seeds, failed, then
 <metric>_mean and <metric>_sd for every metric. scripts/plot_sweep.py DIR draws it.
 )";
+  return h;
 }
 
-SweepOptions parse(const std::vector<std::string>& args) {
-  SweepOptions o;
-  auto value = [&](std::size_t& i) -> std::string {
-    if (i + 1 >= args.size()) throw InputError(args[i] + ": missing value");
-    return args[++i];
-  };
-  auto list = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    for (std::string p; std::getline(ss, p, ',');) out.push_back(p);
-    if (!s.empty() && s.back() == ',') out.emplace_back();  // "normal,": an empty last name
-    return out;
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--controller") {
-      o.controller = value(i);
-    } else if (a == "--vary") {
-      o.varies.push_back(value(i));
-    } else if (a == "--speeds") {
-      const std::string v = value(i);
-      o.speeds = list(v);
-      if (o.speeds.empty()) throw InputError("--speeds '" + v + "': give at least one speed");
-      for (std::size_t s = 0; s < o.speeds.size(); ++s) {
-        if (o.speeds[s].empty()) throw InputError("--speeds '" + v + "': an empty speed name");
-        for (std::size_t t = 0; t < s; ++t) {
-          if (o.speeds[t] == o.speeds[s]) {
-            throw InputError("--speeds '" + v + "': " + o.speeds[s] + " is listed twice");
-          }
+std::vector<std::string> metric_names() {
+  std::vector<std::string> names;
+  for (const auto& m : tabulated_run_metrics()) names.emplace_back(m.name);
+  return names;
+}
+
+void add_sweep_options(CLI::App& app, SweepOptions& o) {
+  add_scenes(app, o.scenes, "the scenes, each swept at every speed");
+  add_controller(app, o.controller,
+                 "none | thesis | thesis-compat | planned | pause-and-adjust ('linefocus scan "
+                 "--help' says what each does)");
+  app.add_option(
+         "--vary",
+         [&o](const CLI::results_t& r) {
+           o.varies = r;
+           return true;
+         },
+         "a config key and the values it takes: KEY=a:b:step or KEY=v1,v2,...; repeatable, one "
+         "per key")
+      ->type_name("KEY=SPEC")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_speeds(app, o.speeds, "normal,high, each once");
+  add_seeds(app, o.seeds, INT_MAX, "seeds 1..N per point: mean and spread");
+  add_value(
+      app, "--metric",
+      [&o](const std::string& v) {
+        if (!find_tabulated_run_metric(v)) {
+          throw InputError("--metric " + v +
+                           ": unknown metric (known: " + join_names(metric_names()) + ")");
         }
-      }
-    } else if (a == "--seeds") {
-      const std::string v = value(i);
-      o.seeds = std::atoi(v.c_str());
-      if (o.seeds < 1 || std::to_string(o.seeds) != v) throw InputError("--seeds " + v + ": must be >= 1");
-    } else if (a == "--metric") {
-      o.metric = value(i);
-    } else if (a == "--set") {
-      o.settings.push_back(value(i));
-    } else if (a == "--out") {
-      o.out = value(i);
-    } else if (a == "--jobs") {
-      const std::string v = value(i);
-      o.jobs = std::atoi(v.c_str());
-      if (o.jobs < 1 || std::to_string(o.jobs) != v) {
-        throw InputError("--jobs " + v + ": must be a whole number >= 1");
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("sweep: unknown option " + a + " (see 'linefocus sweep --help')");
-    } else {
-      o.scenes.push_back(a);
-    }
-  }
-  if (o.scenes.empty()) throw InputError("sweep: give at least one scene file");
-  if (o.varies.empty()) throw InputError("sweep: give at least one --vary KEY=SPEC");
-  return o;
+        o.metric = v;
+      },
+      "NAME", "metric the best settings are chosen by, one of: " + join_names(metric_names()))
+      ->default_str(o.metric);
+  add_settings(app, o.settings, "a base override for every run (repeatable)");
+  add_text(app, "--out", o.out, "DIR", "where sweep.csv goes");
+  add_jobs(app, o.jobs, INT_MAX, "threads, N >= 1 (default: every core)");
 }
 
 std::string n(double v) { return format_number(v); }
@@ -124,23 +108,15 @@ struct Job {
   std::uint64_t seed;
 };
 
-}  // namespace
-
-int run_sweep_command(const std::vector<std::string>& args) {
-  for (const auto& a : args) {
-    if (a == "--help" || a == "-h") {
-      print_help();
-      return 0;
-    }
-  }
-  const SweepOptions opt = parse(args);
+int run_sweep(const SweepOptions& opt) {
+  if (opt.scenes.empty()) throw InputError("sweep: give at least one scene file");
+  if (opt.varies.empty()) throw InputError("sweep: give at least one --vary KEY=SPEC");
   RunConfig base;
   base.controller.policy = parse_focus_policy(opt.controller);
   for (const auto& s : opt.settings) apply_setting(base, s, "--set");
   for (const auto& sp : opt.speeds) apply_speed_preset(base, sp);  // validates the names
   const auto metrics = tabulated_run_metrics();
-  const RunMetric* chosen = find_tabulated_run_metric(opt.metric);
-  if (!chosen) throw InputError("--metric " + opt.metric + ": unknown metric");
+  const RunMetric* chosen = find_tabulated_run_metric(opt.metric);  // a known one (--metric)
   const std::size_t metric_index = tabulated_index(chosen->field);
   // A metric neither better high nor low (a count): the best is the highest.
   const int direction = chosen->better == Better::kNeither ? 1 : chosen->improvement_sign();
@@ -294,6 +270,17 @@ int run_sweep_command(const std::vector<std::string>& args) {
   write_file_atomically(path, csv.str());
   std::cout << "wrote " << path.string() << "\n";
   return 0;
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& root) {
+  auto opt = std::make_shared<SweepOptions>();
+  CLI::App& app =
+      add_command(root, "sweep", "tune: a grid of config values, best settings per scene and speed",
+                  sweep_help());
+  add_sweep_options(app, *opt);
+  return {&app, [opt] { return run_sweep(*opt); }};
 }
 
 }  // namespace lf::app

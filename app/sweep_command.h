@@ -1,10 +1,10 @@
 #pragma once
-#include <string>
-#include <vector>
+#include "cli_app.h"
 
 namespace lf::app {
 
 /// `linefocus sweep`: a parameter grid over scenes and speeds, metrics only, on every core.
-int run_sweep_command(const std::vector<std::string>& args);
+/// Adds it to root; its run returns the exit code, throws lf::InputError on bad usage or input.
+Command add_sweep_command(CLI::App& root);
 
 }  // namespace lf::app

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <thread>
 
 #include "cli_args.h"
+#include "cli_options.h"
 #include "embedded_scene.h"
 #include "emulated_rig.h"
 #include "interrupt_flag.h"
@@ -82,20 +84,48 @@ void check_jog_target(const JogValue& v, double target_counts, const char* axis,
                    problem);
 }
 
-}  // namespace
-
-int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& args) {
+struct JogOptions {
   std::optional<AxisId> axis;
   std::optional<JogValue> by, to;
   bool in_mm = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--by") by = jog_value(a, need_value(args, i));
-    else if (a == "--to") to = jog_value(a, need_value(args, i));
-    else if (a == "--mm") in_mm = true;
-    else if ((a == "x" || a == "z") && !axis) axis = a == "x" ? AxisId::kX : AxisId::kZ;
-    else throw InputError("rig jog: unexpected argument " + a + " (see 'linefocus rig --help')");
-  }
+};
+
+HelpText rig_jog_help() {
+  HelpText h;
+  h.examples = {"linefocus rig --emulate jog z --by 1 --mm    # one axis, prints the position",
+                "linefocus rig --emulate jog z --to 1000000  # back to where the twin's Z starts"};
+  h.usage = {"linefocus rig [--config RIG.yaml] [--emulate] jog x|z (--by N | --to N) [--mm]"};
+  h.synopsis = "jog x|z (--by N | --to N) [--mm]";
+  h.about =
+      "Moves one axis by N or to N counts (mm with --mm) inside its limits (Z: the rig file's "
+      "safe\nrange), waits until it stops and prints the position. A target outside them is "
+      "refused before\nanything moves.\n";
+  return h;
+}
+
+void add_jog_options(CLI::App& app, JogOptions& o) {
+  add_value(
+      app, "AXIS",
+      [&o](const std::string& v) {
+        if (v != "x" && v != "z") throw InputError("rig jog: the axis is x or z, not '" + v + "'");
+        o.axis = v == "x" ? AxisId::kX : AxisId::kZ;
+      },
+      "", "");  // in the usage
+  add_value(
+      app, "--by", [&o](const std::string& v) { o.by = jog_value("--by", v); }, "N",
+      "move by N counts (mm with --mm) from where the axis is");
+  add_value(
+      app, "--to", [&o](const std::string& v) { o.to = jog_value("--to", v); }, "N",
+      "move to N counts (mm with --mm)");
+  add_flag(app, "--mm", o.in_mm, "N in mm");
+}
+
+int run_rig_jog(const RigGlobalOptions& global, const JogOptions& o) {
+  require_rig_mode(global);
+  const std::optional<AxisId> axis = o.axis;
+  const std::optional<JogValue>& by = o.by;
+  const std::optional<JogValue>& to = o.to;
+  const bool in_mm = o.in_mm;
   if (!axis) throw InputError("rig jog: name the axis, x or z");
   if (by.has_value() == to.has_value()) throw InputError("rig jog: give exactly one of --by, --to");
 
@@ -183,6 +213,18 @@ int run_rig_jog(const RigGlobalOptions& global, const std::vector<std::string>& 
             << " counts, " << fmt("%+.3f", moved / st.counts_per_mm) << " mm)\n";
   if (emulated) emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
   return 0;
+}
+
+}  // namespace
+
+Command add_rig_jog(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global) {
+  auto opt = std::make_shared<JogOptions>();
+  CLI::App& app = add_command(rig, "jog",
+                              "move one axis by N or to N counts (mm with --mm) inside its limits "
+                              "(Z: the safe range), wait until it stops and print the position",
+                              rig_jog_help());
+  add_jog_options(app, *opt);
+  return {&app, [global, opt] { return run_rig_jog(*global, *opt); }};
 }
 
 }  // namespace lf::app

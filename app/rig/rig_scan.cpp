@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli_args.h"
+#include "cli_options.h"
 #include "embedded_scene.h"
 #include "emulated_rig.h"
 #include "harness_report.h"
@@ -39,22 +40,38 @@ struct RigScanOptions {
   std::optional<std::string> fault;
 };
 
-RigScanOptions parse(const std::vector<std::string>& args) {
-  RigScanOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (take_run_option(args, i, o.run)) continue;
-    if (a == "--fault") {
-      o.fault = need_value(args, i);
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option " + a + " (see 'linefocus rig --help')");
-    } else if (!o.run.scene_path) {
-      o.run.scene_path = a;
-    } else {
-      throw InputError("unexpected argument " + a + ": rig scan takes one scene file");
-    }
-  }
-  return o;
+HelpText rig_scan_help() {
+  HelpText h;
+  h.examples = {
+      "linefocus rig --emulate scan scenes/lego.yaml --no-cube --fault laser-unplug:5  # exit 1",
+      "linefocus rig --config rig/thesis_rig.yaml scan --controller planned"};
+  h.usage = {"linefocus rig [--config RIG.yaml] [--emulate] scan [SCENE.yaml] [options]"};
+  h.synopsis = "scan [SCENE.yaml]";
+  h.about =
+      "Pre-run and scan through the real drivers and the real-time harness, on real ports or on "
+      "the\nemulated world ('linefocus rig --help'), into the same run folder as 'linefocus "
+      "scan'.\n";
+  return h;
+}
+
+RunOptionsHelp rig_scan_option_help() {
+  RunOptionsHelp h;
+  h.scene = "the scene the twin holds: only with --emulate (default scenes/lego.yaml)";
+  h.controller =
+      "none | thesis | thesis-compat | planned | pause-and-adjust, as for 'linefocus scan' (the "
+      "oracles need the simulator)";
+  h.speed = "normal | high";
+  h.seed = "the twin's random seed (--emulate)";
+  h.settings = "any 'linefocus scan --help-keys' key, repeatable";
+  h.calibration = "as for 'linefocus scan'";
+  h.out =
+      "run folder (default runs/rig-[emulated-]<scene>-<controller>-<speed>, _2, _3 ... appended "
+      "when taken); an existing DIR is refused";
+  h.force = "replace an existing --out DIR that is a run folder of ours";
+  h.no_cube =
+      "--emulate: do not render the twin's camera cube (metrics still come from the world's true "
+      "state)";
+  return h;
 }
 
 /// The rig file's camera, recording into the run folder's cube (real ports only: with --emulate
@@ -103,10 +120,8 @@ RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder,
 #endif
 }
 
-}  // namespace
-
-int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>& args) {
-  const RigScanOptions opt = parse(args);
+int run_rig_scan(const RigGlobalOptions& global, const RigScanOptions& opt) {
+  require_rig_mode(global);
   RunConfig cfg;
   if (is_oracle(opt.run.controller)) {
     throw InputError("--controller " + opt.run.controller +
@@ -296,6 +311,21 @@ int run_rig_scan(const RigGlobalOptions& global, const std::vector<std::string>&
   std::cout << "  time         " << fmt("%.1f", result.duration_s) << " s wall clock\n";
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
   return 0;
+}
+
+}  // namespace
+
+Command add_rig_scan(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global) {
+  auto opt = std::make_shared<RigScanOptions>();
+  CLI::App& app = add_command(rig, "scan",
+                              "pre-run and scan (SCENE only with --emulate; default "
+                              "scenes/lego.yaml)",
+                              rig_scan_help());
+  add_run_options(app, opt->run, rig_scan_option_help());
+  add_text(app, "--fault", opt->fault, "KIND:S",
+           "--emulate: S seconds (0..1800) after the camera starts, inject laser-unplug, "
+           "laser-garbage, z-silent, z-limit or x-silent (shows the watchdog)");
+  return {&app, [global, opt] { return run_rig_scan(*global, *opt); }};
 }
 
 }  // namespace lf::app
