@@ -225,7 +225,7 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
   if (h.lines.size() < 2) return;
   const PlanStage st = stage_from(focal_mm(static_cast<double>(obs.z_counts)));
   PlanParams params = plan_params(h.lines.back().t_s, true);
-  ZPlan plan = plan_z_trajectory(h.lines, st, params);
+  ZPlan plan = plan_z_trajectory(h.lines, st, params, &move_tables_);
   if (pause_and_adjust_ && !pause_at_mm_ && plan.out_of_dof_lines > 0) {
     std::vector<double> focal(h.mapped_lines);
     for (std::size_t i = 0; i < h.mapped_lines; ++i) {
@@ -236,7 +236,7 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
       h = horizon(obs, pause_at_mm_);
       if (h.lines.size() < 2) return;
       params = plan_params(h.lines.back().t_s, true);
-      plan = plan_z_trajectory(h.lines, st, params);
+      plan = plan_z_trajectory(h.lines, st, params, &move_tables_);
     }
   }
   // Every plan, also one that waits, within the vibration limit by the forecast: waiting on moves
@@ -247,7 +247,8 @@ void PlannedRefocus::follow(const ScanObservation& obs, Output& out) {
   }
   if (plan.out_of_dof_lines > 0 && config_.max_vibration_px < 1e9 &&
       h.s_mm.front() > vibration_warned_until_mm_) {
-    const ZPlan free = plan_z_trajectory(h.lines, st, plan_params(h.lines.back().t_s, false));
+    const ZPlan free =
+        plan_z_trajectory(h.lines, st, plan_params(h.lines.back().t_s, false), &move_tables_);
     if (free.out_of_dof_lines < plan.out_of_dof_lines) {
       const double to_mm = h.s_mm[h.mapped_lines - 1];
       vibration_warned_until_mm_ = to_mm;

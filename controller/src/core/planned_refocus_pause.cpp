@@ -248,7 +248,7 @@ double PlannedRefocus::best_resume_height(const ScanObservation& obs, double aft
   for (const double c : candidates) {
     if (std::abs(c - tried_mm) < kZStepMm) continue;  // the same rest height
     tried_mm = c;
-    const ZPlan plan = plan_z_trajectory(h.lines, stage_from(c), p);
+    const ZPlan plan = plan_z_trajectory(h.lines, stage_from(c), p, &move_tables_);
     const double cost = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
     if (cost < best_cost) {
       best_cost = cost;

@@ -38,10 +38,10 @@ PlannedRefocus::RunToEnd PlannedRefocus::run_to_end(const Horizon& h, double now
 ZPlan PlannedRefocus::plan_from_rest(const std::vector<PlanLine>& lines, const PlanStage& at_rest,
                                      double at_s) const {
   PlanParams p = plan_params(lines.back().t_s, true);  // the vibration limit may make it stricter
-  ZPlan plan = plan_z_trajectory(lines, at_rest, p);
+  ZPlan plan = plan_z_trajectory(lines, at_rest, p, &move_tables_);
   if (config_.max_vibration_px < 1e9) {
     plan = keep_within_vibration_limit(std::move(plan), lines, at_rest, p, vibration_, at_s,
-                                       vibration_limit());
+                                       vibration_limit(), &move_tables_);
   }
   return plan;
 }
@@ -88,13 +88,13 @@ void PlannedRefocus::consider_retarget(const ScanObservation& obs, Output& out) 
     const PlanStage stopped = stage_from(move_->focal_at(stop_s));
     PlanParams p = plan_params(h.lines.back().t_s, true);
     p.first_move_s = latency_s + config_.calibration.z_pause_s;
-    ZPlan plan = plan_z_trajectory(h.lines, stopped, p);
+    ZPlan plan = plan_z_trajectory(h.lines, stopped, p, &move_tables_);
     VibrationForecast with_stop = vibration_;
     with_stop.add_stop(stop_s, stop_speed_mm_s);
     const bool shakes = limit_vibration && with_stop.swing_px(stop_s) > config_.max_vibration_px;
     if (!shakes && limit_vibration) {
       plan = keep_within_vibration_limit(std::move(plan), h.lines, stopped, p, with_stop, now_s,
-                                         vibration_limit());
+                                         vibration_limit(), &move_tables_);
     }
     const double cut = plan_cost_mm2(plan.out_of_dof_lines, plan.sum_sq_defocus_mm2);
     if (!shakes && starts_now(plan, p) && cut < best) {

@@ -26,7 +26,8 @@ std::vector<TimedMove> timed_moves(const ZPlan& plan, const PlanStage& stage, do
 ZPlan keep_within_vibration_limit(ZPlan plan, std::span<const PlanLine> lines,
                                   const PlanStage& stage, PlanParams& params,
                                   const VibrationForecast& forecast, double t0_s,
-                                  const VibrationLimit& limit) {
+                                  const VibrationLimit& limit,
+                                  ZMoveTables* tables) {
   if (lines.empty()) return plan;
   // To the plan's last line, tail included: a move planned into the tail shakes the camera there.
   const double until_s = t0_s + lines.back().t_s;
@@ -40,7 +41,7 @@ ZPlan keep_within_vibration_limit(ZPlan plan, std::span<const PlanLine> lines,
       // A move lasts at least a knot on the coarser grid.
       params.max_move_s = std::max(params.max_move_s, params.knot_period_s);
     }
-    plan = plan_z_trajectory(lines, stage, params);
+    plan = plan_z_trajectory(lines, stage, params, tables);
   }
   return plan;
 }

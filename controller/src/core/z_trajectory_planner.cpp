@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lf/core/move_profile.h"
+#include "lf/core/z_move_table.h"
 #include "z_plan_cost.h"
 
 namespace lf {
@@ -41,8 +42,9 @@ struct Choice {
 
 class Planner {
  public:
-  Planner(std::span<const PlanLine> lines, const PlanStage& stage, const PlanParams& params)
-      : lines_(lines), stage_(stage), p_(params) {}
+  Planner(std::span<const PlanLine> lines, const PlanStage& stage, const PlanParams& params,
+          ZMoveTables& tables)
+      : lines_(lines), stage_(stage), p_(params), tables_(tables) {}
 
   ZPlan run();
 
@@ -73,32 +75,14 @@ class Planner {
   }
   Cost& value(int k, int j) { return value_[k][static_cast<std::size_t>(j - lo_[k])]; }
   Choice& choice(int k, int j) { return choice_[k][static_cast<std::size_t>(j - lo_[k])]; }
-  /// Index into stage_.speed_mm_s of the slowest setting that covers distance_mm in time_s using
-  /// settings up to max_index; -1 if none does.
-  int slowest_in_time(double distance_mm, double time_s, int max_index) const;
-  std::size_t move_index(int steps, int knots) const {
-    return static_cast<std::size_t>(steps) * static_cast<std::size_t>(max_knots_ + 1) +
-           static_cast<std::size_t>(knots);
-  }
-  /// The same from the table: a move of `steps` z steps in `knots` knot periods.
-  int slowest(int steps, int knots) const { return slowest_[move_index(steps, knots)]; }
-  /// The move the search tries for `steps` z steps in `knots` knot periods, where slowest >= 0.
-  const MoveProfile& move_of(int steps, int knots) const {
-    return moves_[move_index(steps, knots)];
-  }
-  /// The move towards the last surface cut off by the end: `steps` z steps at the fastest setting
-  /// allowed for its length (-1: none).
-  int end_index(int steps) const {
-    return steps * p_.z_step_mm > p_.vibration_free_move_mm ? vibration_index_ : full_index_;
-  }
-  MoveProfile end_move(int steps) const;
   /// Adds to c the lines [from, until) along move, started at the knot being solved from z_mm
   /// (sign: its direction), and tells whether the sum is better than best. The sum is cut short
   /// once it is not, as lines only add to it.
   bool scores_better(Cost& c, const Cost& best, std::size_t from, std::size_t until, double z_mm,
                      double sign, const MoveProfile& move) const;
   void setup();
-  void tabulate_settings();
+  /// The move table, the targets' storage and the ending towards the last surface.
+  void tabulate();
   /// The distinct rest heights at knot k that a move may end on, once k is solved.
   void collect_targets(int k);
   void solve_knot(int k);
@@ -106,6 +90,10 @@ class Planner {
   std::span<const PlanLine> lines_;
   const PlanStage& stage_;
   PlanParams p_;
+  ZMoveTables& tables_;
+  /// The moves tried (slowest setting in time) and towards the last surface (fastest allowed).
+  const ZMoveTable* moves_ = nullptr;
+  int max_knots_ = 0;  ///< longest move, in knot periods
   int knots_ = 0;
   std::vector<std::size_t> begin_;  ///< first line at or after each knot; begin_[knots_] = size
   std::vector<double> surface_at_knot_mm_;
@@ -113,14 +101,6 @@ class Planner {
   std::vector<std::vector<Cost>> value_;
   std::vector<std::vector<Choice>> choice_;
   std::vector<std::vector<std::uint8_t>> reach_;  ///< per knot and window height: may_rest_at
-  int full_index_ = 0;        ///< fastest setting allowed
-  int vibration_index_ = 0;   ///< fastest setting allowed for long moves
-  int max_knots_ = 0;         ///< longest move, in knot periods
-  std::vector<int> slowest_;  ///< [steps][knots]: slowest_in_time for every move the search tries
-  /// [steps][knots]: the move at the slowest setting, built once per plan instead of once per
-  /// candidate (the search tries each of them from many rest heights and knots).
-  std::vector<MoveProfile> moves_;
-  std::vector<MoveProfile> end_moves_;  ///< [steps]: end_move, tabulated as far as max steps
   /// The rest heights towards the last surface (one per offset), and whether the travel has them.
   std::array<int, kOffsetsDof.size()> end_j_{};
   std::array<bool, kOffsetsDof.size()> end_j_allowed_{};
@@ -141,25 +121,6 @@ class Planner {
   std::uint32_t stamp_ = 0;
   int lowest_j_ = 0;
 };
-
-int Planner::slowest_in_time(double distance_mm, double time_s, int max_index) const {
-  const auto& v = stage_.speed_mm_s;
-  auto fits = [&](int i) {
-    return MoveProfile::duration_s(distance_mm, v[static_cast<std::size_t>(i)], stage_.accel_mm_s2,
-                                   stage_.decel_mm_s2) <= time_s;
-  };
-  if (max_index < 0 || !fits(max_index)) return -1;
-  int lo = 0, hi = max_index;  // fits(hi) holds
-  while (lo < hi) {
-    const int mid = lo + (hi - lo) / 2;
-    if (fits(mid)) {
-      hi = mid;
-    } else {
-      lo = mid + 1;
-    }
-  }
-  return hi;
-}
 
 void Planner::setup() {
   const double last_s = lines_.back().t_s;
@@ -196,17 +157,9 @@ void Planner::setup() {
     value_.emplace_back(static_cast<std::size_t>(hi_[ku] - lo_[ku] + 1), kUnreachable);
     choice_.emplace_back(static_cast<std::size_t>(hi_[ku] - lo_[ku] + 1));
   }
-  const int settings = static_cast<int>(stage_.speed_mm_s.size());
-  full_index_ = settings - 1;
-  vibration_index_ = full_index_;
-  if (p_.no_vibration_artifacts) {
-    vibration_index_ = std::min<int>(
-        full_index_, static_cast<int>(p_.vibration_above_setting - stage_.setting_min));
-  }
 }
 
-void Planner::tabulate_settings() {
-  max_knots_ = std::max(1, static_cast<int>(p_.max_move_s / p_.knot_period_s + 1e-9));
+void Planner::tabulate() {
   int max_steps = 0;
   for (std::size_t k = 0; k < lo_.size(); ++k) {
     max_steps = std::max({max_steps, hi_[k] - lo_[k], std::abs(hi_[k]), std::abs(lo_[k])});
@@ -214,27 +167,8 @@ void Planner::tabulate_settings() {
   // Any two rest heights are at most the span of all windows apart.
   const int span =
       *std::max_element(hi_.begin(), hi_.end()) - *std::min_element(lo_.begin(), lo_.end());
-  max_steps = std::max(max_steps, span);
-  const std::size_t table_size =
-      static_cast<std::size_t>(max_steps + 1) * static_cast<std::size_t>(max_knots_ + 1);
-  slowest_.assign(table_size, -1);
-  const MoveProfile none(0.0, 1.0, stage_.accel_mm_s2, stage_.decel_mm_s2);
-  moves_.assign(table_size, none);
-  end_moves_.assign(static_cast<std::size_t>(max_steps + 1), none);
-  for (int d = 1; d <= max_steps; ++d) {
-    const double distance = d * p_.z_step_mm;
-    const int fastest = distance > p_.vibration_free_move_mm ? vibration_index_ : full_index_;
-    for (int m = 1; m <= max_knots_; ++m) {
-      const int idx = slowest_in_time(distance, m * p_.knot_period_s - p_.settle_margin_s, fastest);
-      slowest_[move_index(d, m)] = idx;
-      if (idx >= 0) {
-        moves_[move_index(d, m)] =
-            MoveProfile(distance, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
-                        stage_.accel_mm_s2, stage_.decel_mm_s2);
-      }
-    }
-    if (end_index(d) >= 0) end_moves_[static_cast<std::size_t>(d)] = end_move(d);
-  }
+  max_knots_ = std::max(1, static_cast<int>(p_.max_move_s / p_.knot_period_s + 1e-9));
+  moves_ = &tables_.table(stage_, p_, std::max(max_steps, span), max_knots_);
   lowest_j_ = *std::min_element(lo_.begin(), lo_.end());
   arrived_stamp_.assign(
       static_cast<std::size_t>(*std::max_element(hi_.begin(), hi_.end()) - lowest_j_ + 1), 0);
@@ -247,12 +181,6 @@ void Planner::tabulate_settings() {
   }
   targets_.assign(static_cast<std::size_t>(knots_) + 1, {});
   n_targets_.assign(static_cast<std::size_t>(knots_) + 1, 0);
-}
-
-MoveProfile Planner::end_move(int steps) const {
-  return MoveProfile(steps * p_.z_step_mm,
-                     stage_.speed_mm_s[static_cast<std::size_t>(end_index(steps))],
-                     stage_.accel_mm_s2, stage_.decel_mm_s2);
 }
 
 bool Planner::scores_better(Cost& c, const Cost& best, std::size_t from, std::size_t until,
@@ -353,11 +281,14 @@ void Planner::solve_knot(int k) {
       const int jb = end_j_[o];
       if (jb == j || !end_j_allowed_[o]) continue;
       const int steps = std::abs(jb - j);
-      const int idx = end_index(steps);
+      const int idx = moves_->fastest(steps);
       if (idx < 0) continue;
-      const MoveProfile move = static_cast<std::size_t>(steps) < end_moves_.size()
-                                   ? end_moves_[static_cast<std::size_t>(steps)]
-                                   : end_move(steps);
+      // Beyond the table only where the end's target lies outside every window.
+      const MoveProfile move =
+          steps <= moves_->covered_steps()
+              ? moves_->fastest_move(steps)
+              : MoveProfile(steps * p_.z_step_mm, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
+                            stage_.accel_mm_s2, stage_.decel_mm_s2);
       if (start_s + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
       const double sign = jb > j ? 1.0 : -1.0;
       Cost c;
@@ -383,10 +314,10 @@ void Planner::solve_knot(int k) {
         // Seen is skipped here whether or not the move fits, and a skipped target is not marked.
         if (!always_tried && arrived == stamp_) continue;
         const int steps = std::abs(jb - j);
-        const int idx = slowest(steps, m);
+        const int idx = moves_->slowest(steps, m);
         if (idx < 0) continue;
         arrived = stamp_;
-        const MoveProfile& move = move_of(steps, m);
+        const MoveProfile& move = moves_->move(steps, m);
         const double sign = jb > j ? 1.0 : -1.0;
         Cost c = target.value;
         c.sq_mm2 += p_.move_cost_mm2;
@@ -404,7 +335,7 @@ void Planner::solve_knot(int k) {
 
 ZPlan Planner::run() {
   setup();
-  tabulate_settings();
+  tabulate();
   mark_reachable();
   for (int k = knots_; k >= 0; --k) solve_knot(k);
   ZPlan plan;
@@ -427,7 +358,7 @@ ZPlan Planner::run() {
 }  // namespace
 
 ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
-                        const PlanParams& params) {
+                        const PlanParams& params, ZMoveTables* tables) {
   if (stage.speed_mm_s.empty()) throw std::invalid_argument("plan_z_trajectory: no speed settings");
   if (!(params.knot_period_s > 0) || !(params.z_step_mm > 0) || !(params.dof_mm > 0) ||
       !(params.max_move_s >= params.knot_period_s) || !(stage.accel_mm_s2 > 0) ||
@@ -438,7 +369,9 @@ ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
     throw std::invalid_argument("plan_z_trajectory: the cost per missed line must be >= 0");
   }
   if (lines.empty()) return {};
-  return Planner(lines, stage, params).run();
+  if (tables) return Planner(lines, stage, params, *tables).run();
+  ZMoveTables own;
+  return Planner(lines, stage, params, own).run();
 }
 
 double planned_focal_mm(const ZPlan& plan, const PlanStage& stage, double t_s) {

@@ -58,6 +58,7 @@
 #include "lf/core/track_height_map.h"
 #include "lf/core/vibration_forecast.h"
 #include "lf/core/vibration_limited_plan.h"
+#include "lf/core/z_move_table.h"
 #include "lf/core/z_trajectory_planner.h"
 #include "lf/core/z_travel.h"
 
@@ -157,6 +158,9 @@ class PlannedRefocus final : public RefocusPolicy {
   VibrationForecast vibration_;  ///< the camera's rocking as the belief bounds it
   PlanStage stage_;  ///< the calibrated Z stage; speeds of settings min..max, non-decreasing
   ZTravel travel_;
+  /// The planner's move tables, the same from plan to plan (z_move_table.h); filled as plans
+  /// need them, which the const planning functions do.
+  mutable ZMoveTables move_tables_;
 
   Mode mode_ = Mode::kFollowing;
   Time next_plan_t_{};

@@ -39,6 +39,7 @@ struct VibrationLimit {
 ZPlan keep_within_vibration_limit(ZPlan plan, std::span<const PlanLine> lines,
                                   const PlanStage& stage, PlanParams& params,
                                   const VibrationForecast& forecast, double t0_s,
-                                  const VibrationLimit& limit);
+                                  const VibrationLimit& limit,
+                                  ZMoveTables* tables = nullptr);
 
 }  // namespace lf

@@ -109,10 +109,13 @@ struct ZPlan {
   double sum_sq_defocus_mm2 = 0.0;
 };
 
+class ZMoveTables;
+
 /// Lines must be in time order. Throws std::invalid_argument on an empty speed table or bad
-/// params.
+/// params. tables: where the moves tried are tabulated, kept from plan to plan by a caller that
+/// plans many times on one stage (z_move_table.h); without it, for this plan only.
 ZPlan plan_z_trajectory(std::span<const PlanLine> lines, const PlanStage& stage,
-                        const PlanParams& params);
+                        const PlanParams& params, ZMoveTables* tables = nullptr);
 
 /// Focal height at t_s under a plan, from the same closed-form moves the planner scores.
 double planned_focal_mm(const ZPlan& plan, const PlanStage& stage, double t_s);
