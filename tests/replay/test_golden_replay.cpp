@@ -34,14 +34,14 @@ TEST(GoldenReplay, EveryGoldenLogReplaysIdentically) {
     const std::string expected = std::to_string(n) + "/" + std::to_string(n) + " outputs identical";
     EXPECT_NE(r.stdout_text.find(expected), std::string::npos) << r.stdout_text;
   }
-  EXPECT_GE(runs, 2);
+  EXPECT_GE(runs, 5);
 }
 
 // The invariant in process, for every policy: record a run, replay it, nothing differs.
 TEST(GoldenReplay, ASimulatedRunReplaysIdenticallyInProcess) {
   const sim::Scene scene = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml");
-  for (FocusPolicy policy :
-       {FocusPolicy::kNone, FocusPolicy::kThesis, FocusPolicy::kThesisCompat}) {
+  for (FocusPolicy policy : {FocusPolicy::kNone, FocusPolicy::kThesis, FocusPolicy::kThesisCompat,
+                             FocusPolicy::kPlanned, FocusPolicy::kPauseAndAdjust}) {
     ControllerConfig config;
     config.policy = policy;
     config.scan_length_mm = 30;  // over the first step
@@ -50,8 +50,16 @@ TEST(GoldenReplay, ASimulatedRunReplaysIdenticallyInProcess) {
     EXPECT_EQ(r.dispatched, records.size());
     EXPECT_EQ(r.identical, records.size()) << to_string(policy);
     EXPECT_FALSE(r.first_divergence) << to_string(policy);
-    // A different config diverges, and the divergence says where.
-    config.refocus_period_mm = 2;
+    // A different config diverges, and the divergence says where: the thesis policies refocus
+    // every 2 mm instead of 5, the planned ones see twice the depth of field and leave the step
+    // later.
+    const bool planned =
+        policy == FocusPolicy::kPlanned || policy == FocusPolicy::kPauseAndAdjust;
+    if (planned) {
+      config.dof_mm *= 2.0;
+    } else {
+      config.refocus_period_mm = 2;
+    }
     const ReplayResult changed = replay_events(config, records);
     if (policy != FocusPolicy::kNone) {
       ASSERT_TRUE(changed.first_divergence) << to_string(policy);
