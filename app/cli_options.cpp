@@ -84,7 +84,8 @@ CLI::Option* add_scenes(CLI::App& app, std::vector<std::string>& target,
         return true;
       },
       description);
-  return o->expected(1, CLI::detail::expected_max_vector_size);
+  // Every argument left once the other positionals have theirs.
+  return o->expected(1, CLI::detail::expected_max_vector_size)->allow_extra_args(true);
 }
 
 CLI::Option* add_seed(CLI::App& app, std::optional<std::uint64_t>& target,

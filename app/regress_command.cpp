@@ -47,7 +47,7 @@ struct RegressOptions {
 HelpText regress_help() {
   HelpText h;
   h.examples = {"linefocus regress            # exit 1 if a metric got worse than the baseline",
-                "linefocus regress --set rig.laser.noise_mm=0.9 --jobs 4"};
+                "linefocus regress --set rig.laser.noise_mm=0.9   # ten times the noise: exit 1"};
   h.usage = {"linefocus regress [--update] [--baseline FILE] [--set KEY=VALUE ...] [--jobs N]"};
   h.about =
       R"(

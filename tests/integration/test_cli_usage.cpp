@@ -69,6 +69,21 @@ TEST_F(CliUsage, AnUnknownCommandOrAnArgumentTooManyIsNamed) {
   expect_usage_error("fidelity extra", {"unexpected argument extra"});
 }
 
+TEST_F(CliUsage, ACommandOfManyScenesTakesEveryOne) {
+  // Scenes before and after the options: each one is swept (the default point and 0.25 mm).
+  const std::string lego = std::string(LF_SOURCE_DIR) + "/scenes/lego.yaml";
+  const auto r = test::run_linefocus(
+      "sweep " + kFlat + " --vary controller.deadband_mm=0.25 " + lego + " --out sw",
+      dir_.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stdout_text.find("sweep: 4 runs"), std::string::npos) << r.stdout_text;
+  EXPECT_NE(r.stdout_text.find("  flat normal:"), std::string::npos) << r.stdout_text;
+  EXPECT_NE(r.stdout_text.find("  lego normal:"), std::string::npos) << r.stdout_text;
+  fs::remove_all(dir_ / "sw");
+  expect_usage_error("compare " + kFlat + " " + lego + " missing.yaml",
+                     {"scene missing.yaml: no such file"});
+}
+
 TEST_F(CliUsage, EverySeedParsesTheSameWay) {
   for (const std::string& command :
        std::vector<std::string>{"scan --no-cube", "calibrate x-steps --no-save", "focus",
