@@ -2,15 +2,10 @@
 
 #include <cmath>
 
+#include "lf/sim/random_stream.h"
+
 namespace lf::sim {
 namespace {
-
-// A stream of its own so focus captures leave the scan's random draws alone.
-std::mt19937_64 focus_stream(std::uint64_t seed) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    std::uint32_t{0xf0c5}};
-  return std::mt19937_64(seq);
-}
 
 FocusWindowPx whole_line(int pixels) { return {0, pixels}; }
 
@@ -25,7 +20,7 @@ FocusCamera::FocusCamera(const Scene& scene, const CameraParams& camera,
                         image.normalise_rows),
       full_extractor_(camera.pixels, camera.bands, image.bands, whole_line(camera.pixels),
                       image.normalise_rows),
-      rng_(focus_stream(seed)),
+      rng_(random_stream(seed, RandomStream::kFocusCapture)),
       surface_mm_(static_cast<std::size_t>(camera.pixels)),
       bil_(static_cast<std::size_t>(camera.pixels) * static_cast<std::size_t>(camera.bands)),
       window_(static_cast<std::size_t>(image.window.width())),

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lf/sim/random_stream.h"
 #include "lf/sim/twin_world.h"
 
 namespace lf::sim {
@@ -24,13 +25,6 @@ struct PendingCommand {
   Command command;
 };
 
-// The harness's own random stream (tick timing: 3; the world's models draw from 1 and 2).
-std::mt19937_64 stream(std::uint64_t seed, std::uint64_t id) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(id)};
-  return std::mt19937_64(seq);
-}
-
 }  // namespace
 
 SimHarness::SimHarness(const Scene& scene, const RigConfig& rig, const SimParams& sim)
@@ -38,7 +32,7 @@ SimHarness::SimHarness(const Scene& scene, const RigConfig& rig, const SimParams
 
 RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& progress) {
   TwinWorld world(scene_, rig_, sim_, lines);
-  std::mt19937_64 timing_rng = stream(sim_.seed, 3);
+  std::mt19937_64 timing_rng = random_stream(sim_.seed, RandomStream::kTiming);
   std::uniform_real_distribution<double> jitter(0.0, rig_.timing.tick_jitter_s);
 
   RunResult result;

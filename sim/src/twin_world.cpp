@@ -4,17 +4,10 @@
 #include <cmath>
 
 #include "lf/sim/line_defocus.h"
+#include "lf/sim/random_stream.h"
 
 namespace lf::sim {
 namespace {
-
-// Independent random streams per model (1 laser, 2 camera; SimHarness's timing is 3), so that
-// rendering a cube or not does not change the laser noise a run sees.
-std::mt19937_64 stream(std::uint64_t seed, std::uint64_t id) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(id)};
-  return std::mt19937_64(seq);
-}
 
 }  // namespace
 
@@ -29,8 +22,8 @@ TwinWorld::TwinWorld(const Scene& scene, const RigConfig& rig, const SimParams& 
       laser_(scene, rig.laser),
       vibration_(rig.vibration),
       renderer_(scene, rig.camera),
-      laser_rng_(stream(sim.seed, 1)),
-      camera_rng_(stream(sim.seed, 2)),
+      laser_rng_(random_stream(sim.seed, RandomStream::kLaser)),
+      camera_rng_(random_stream(sim.seed, RandomStream::kCamera)),
       z_focal_start_mm_(scene.height_mm(scene.scan_start_x_mm, scene.track_y_mm) +
                         rig.focus_offset_mm),
       surface_(static_cast<std::size_t>(rig.camera.pixels)),
