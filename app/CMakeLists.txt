@@ -19,3 +19,5 @@ if(LF_BUILD_HW)
   target_compile_definitions(linefocus PRIVATE LF_WITH_RIG=1)
 endif()
 target_compile_definitions(linefocus PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The cube's header records the version that wrote it.
+target_compile_definitions(linefocus PRIVATE LF_VERSION="${PROJECT_VERSION}")

@@ -27,6 +27,14 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
 
 std::string n(double v) { return format_number(v); }
 
+/// A time of the run's clock, which counts integer nanoseconds: to_seconds() multiplies the count
+/// by 1e-9 and leaves float noise (24.2 s comes out 24.200000000000003); the count divided by 1e9
+/// is the double nearest the exact time, so the text is the time the clock had (24.2).
+std::string seconds(double t_s) {
+  if (!std::isfinite(t_s)) return n(t_s);
+  return n(static_cast<double>(std::llround(t_s * 1e9)) / 1e9);
+}
+
 /// prerun.yaml: the pre-run's figures, an empty map when it never finished.
 std::string prerun_yaml(const std::optional<PreRunSummary>& prerun) {
   YAML::Emitter y;
@@ -46,10 +54,26 @@ std::string prerun_yaml(const std::optional<PreRunSummary>& prerun) {
   return yaml_document(y);
 }
 
+/// Each band's width: the twin's bands are contiguous and evenly spaced (it samples each at its
+/// centre), so a band is as wide as the step between centres, and a binned band k steps. The step
+/// is taken from the camera's range, not from differences of the centres, which carry float
+/// noise (26.086956521739125 for 26.08695652173913). One band alone has no width to give: none.
+std::vector<double> contiguous_fwhm_nm(const sim::CameraParams& camera, int out_bands) {
+  if (camera.bands < 2 || out_bands < 1) return {};
+  const double step =
+      (camera.wavelength_max_nm - camera.wavelength_min_nm) / static_cast<double>(camera.bands - 1);
+  return std::vector<double>(static_cast<std::size_t>(out_bands),
+                             std::abs(step) * std::max(camera.band_binning, 1));
+}
+
+#ifndef LF_VERSION
+#define LF_VERSION "unknown"
+#endif
+
 }  // namespace
 
 RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, bool cube,
-                     const std::string& description)
+                     const std::string& description, CubeRunInfo info)
     : folder_(folder) {
   lines_csv_ = open_or_throw(folder.file("lines.csv"));
   std::fputs("line,t_s,x_mm,z_focal_mm,surface_mm,defocus_mm,in_dof,in_dof_line,max_defocus_line_mm,"
@@ -63,9 +87,21 @@ RunWriter::RunWriter(const RunFolder& folder, const sim::CameraParams& camera, b
     const int out_bands = sim::binned_band_count(camera.bands, binning_);
     const auto wavelengths = sim::binned_wavelengths_nm(sim::band_wavelengths_nm(camera), binning_);
     binned_.resize(static_cast<std::size_t>(camera.pixels) * static_cast<std::size_t>(out_bands));
+    quicklook_ = std::make_unique<sim::Quicklook>(camera.pixels, out_bands, wavelengths,
+                                                  camera.dark_offset_dn);
+    cube_metadata_.fwhm_nm = contiguous_fwhm_nm(camera, out_bands);
+    // The quicklook's bands (nearest 640, 550, 460 nm), so a viewer opens the same picture.
+    cube_metadata_.default_bands = quicklook_->rgb_bands();
+    // Across: a sample's footprint; along: the mean line spacing, known once the lines are in.
+    cube_metadata_.pixel_size_m = std::pair{camera.gsd_mm * 1e-3, camera.gsd_mm * 1e-3};
+    auto& f = cube_metadata_.fields;
+    if (!info.scene.empty()) f.emplace_back("linefocus scene", info.scene);
+    if (!info.controller.empty()) f.emplace_back("linefocus controller", info.controller);
+    if (!info.speed.empty()) f.emplace_back("linefocus speed", info.speed);
+    f.emplace_back("linefocus seed", std::to_string(info.seed));
+    f.emplace_back("linefocus version", LF_VERSION);
     cube_ = std::make_unique<EnviWriter>(folder.file("cube").string(), camera.pixels,
-                                         out_bands, wavelengths, description);
-    quicklook_ = std::make_unique<sim::Quicklook>(camera.pixels, out_bands, wavelengths);
+                                         out_bands, wavelengths, description, cube_metadata_);
   }
 }
 
@@ -75,7 +111,7 @@ RunWriter::~RunWriter() {
 
 void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t> bil) {
   metrics_.add(r);
-  std::string row = std::to_string(r.line) + "," + n(r.t_s) + ",";
+  std::string row = std::to_string(r.line) + "," + seconds(r.t_s) + ",";
   row += n(r.x_mm) + ",";
   row += n(r.z_focal_mm) + ",";
   row += n(r.surface_mm) + ",";
@@ -106,6 +142,9 @@ void RunWriter::on_line(const sim::LineRecord& r, std::span<const std::uint16_t>
     }
     cube_->append_line(line);
     quicklook_->add_line(line);
+    if (cube_lines_ == 0) first_cube_x_mm_ = r.x_mm;
+    last_cube_x_mm_ = r.x_mm;
+    ++cube_lines_;
   }
 }
 
@@ -115,7 +154,7 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   std::string refocus = "t_s,x_mm,adjust_mm,speed_setting\n";
   for (const auto& d : result.diagnostics) {
     if (const RefocusEvent* e = d.refocus()) {
-      refocus += n(e->t_s) + "," + n(e->x_mm) + "," + n(e->adjust_mm) + "," +
+      refocus += seconds(e->t_s) + "," + n(e->x_mm) + "," + n(e->adjust_mm) + "," +
                  std::to_string(e->speed_setting) + "\n";
     }
   }
@@ -124,6 +163,12 @@ sim::RunMetrics RunWriter::finish(const sim::RunResult& result) {
   const sim::RunMetrics m = metrics_.result(result.diagnostics, result.max_z_speed_mm_s);
   write_text(folder_.file("metrics.yaml"), metrics_yaml(m));
   if (cube_) {
+    if (cube_lines_ >= 2) {
+      const double spacing_mm =
+          std::abs(last_cube_x_mm_ - first_cube_x_mm_) / static_cast<double>(cube_lines_ - 1);
+      if (spacing_mm > 0.0) cube_metadata_.pixel_size_m->second = spacing_mm * 1e-3;
+    }
+    cube_->set_metadata(cube_metadata_);
     cube_->finish();
     quicklook_->write_png(folder_.file("quicklook.png").string());
   }

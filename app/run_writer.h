@@ -1,5 +1,6 @@
 #pragma once
 // Writes a run's files as the run goes: lines.csv, the ENVI cube and the quicklook.
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -15,10 +16,19 @@
 
 namespace lf::app {
 
+/// What the cube's header records of the run beside the camera (`linefocus scene`, ...). No
+/// date: two runs of one scene, config and seed write the same header.
+struct CubeRunInfo {
+  std::string scene;
+  std::string controller;
+  std::string speed;
+  std::uint64_t seed = 0;
+};
+
 class RunWriter final : public sim::LineSink {
  public:
   RunWriter(const RunFolder& folder, const sim::CameraParams& camera, bool cube,
-            const std::string& description);
+            const std::string& description, CubeRunInfo info = {});
   ~RunWriter() override;
   void on_line(const sim::LineRecord& record, std::span<const std::uint16_t> bil) override;
   /// Writes refocus.csv, prerun.yaml, metrics.yaml, finishes the cube and quicklook.
@@ -32,6 +42,9 @@ class RunWriter final : public sim::LineSink {
   int pixels_ = 0, bands_ = 0, binning_ = 1;
   std::vector<std::uint16_t> binned_;  ///< one binned line, reused
   sim::MetricsAccumulator metrics_;
+  EnviMetadata cube_metadata_;
+  std::int64_t cube_lines_ = 0;
+  double first_cube_x_mm_ = 0.0, last_cube_x_mm_ = 0.0;  ///< scan positions of the cube's lines
 };
 
 }  // namespace lf::app

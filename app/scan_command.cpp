@@ -199,7 +199,8 @@ int run_scan(const ScanOptions& opt) {
   ScanController controller(cfg.controller);
   Session session(controller, &events);
   RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
-                   "linefocus simulated scan of " + scene.name);
+                   "linefocus simulated scan of " + scene.name,
+                   {scene.name, controller_name, cfg.speed, cfg.sim.seed});
   sim::SimHarness harness(scene, cfg.rig, cfg.sim);
   // Sharpness renders the focus band twice per line; with --no-cube the scan stays a fast
   // metrics-only run (use `linefocus compare` for sharpness without a cube).

@@ -5,11 +5,12 @@ final name. A crash or a full disk leaves the previous file or none, never a tru
 import os
 
 
-def save_figure(fig, path, dpi):
+def save_figure(fig, path, dpi, metadata=None):
+    """metadata: PNG text chunks, e.g. {"Title": ...} (matplotlib's savefig metadata)."""
     folder, name = os.path.split(path)
     tmp = os.path.join(folder, ".%s.%d.tmp" % (name, os.getpid()))
     try:
-        fig.savefig(tmp, dpi=dpi, format="png")
+        fig.savefig(tmp, dpi=dpi, format="png", metadata=metadata)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

@@ -7,7 +7,11 @@ Writes into the folder:
   excerpts_<scene>.png  side-by-side band images of one scene, as the thesis's figures 30, 32
                         and 34: normal speed, high speed and no focusing (with the thesis-compat
                         controller, else thesis), plus the oracle at normal speed when it was run;
-                        one grey scale for all panels so their sharpness compares;
+                        each with a bar red where the track is out of focus and a strip of its
+                        defocus and sharpness, and below them the same close-ups in every panel
+                        at full resolution (nearest neighbour), where the track is most out of
+                        focus in one of them; one grey scale for all panels so their sharpness
+                        compares;
   compare_bars.png      the compare table as bars: in-DOF fraction on the track (with the spread
                         over seeds), RMS track defocus and the sharpness ratio per controller.
 
@@ -53,9 +57,9 @@ def plot_excerpts(folder, scene, controllers):
     focusing = next((c for c in ("thesis-compat", "thesis") if c in controllers), None)
     panels = []
     if focusing:
-        panels += [(focusing, "normal", "normal speed (%s)" % focusing),
-                   (focusing, "high", "high speed (%s)" % focusing)]
-    panels.append(("none", "normal", "no focusing"))
+        panels += [(focusing, "normal", "%s, normal speed" % focusing),
+                   (focusing, "high", "%s, high speed" % focusing)]
+    panels.append(("none", "normal", "none (no focusing), normal"))
     if "oracle" in controllers:
         panels.append(("oracle", "normal", "oracle (physical limit), normal"))
     shown = []
@@ -63,36 +67,19 @@ def plot_excerpts(folder, scene, controllers):
         path = run_folder(folder, scene, controller, speed)
         if not path:
             continue
-        image, _ = plot_run.band_image(path)
+        image, what = plot_run.band_image(path)
         if image is None:
             continue
-        shown.append((label, path, image, plot_run.read_lines_csv(os.path.join(path, "lines.csv"))))
+        lines = plot_run.read_lines_csv(os.path.join(path, "lines.csv"))
+        config = plot_run.yaml_scalars(os.path.join(path, "config.yaml"))
+        p = plot_run.panel(label, path, image, what, lines, config)
+        p["figures"] = plot_run.Figures(path, lines)
+        shown.append(p)
     if not shown:
         return None
-    crops = [plot_run.centre_half(s[2])[0] for s in shown]
-    lo, hi = np.percentile(np.concatenate([c.ravel() for c in crops]), [1, 99])
-    config = plot_run.yaml_scalars(os.path.join(shown[0][1], "config.yaml"))
-    gsd = plot_run.number(config, "camera.gsd_mm", 0.055)
-    # Panels as tall as the scan is long at the width of the crop (equal mm scales).
-    width_mm = crops[0].shape[1] * gsd
-    length_mm = float(np.ptp(shown[0][3]["x_mm"]))
-    panel_in = 3.4
-    fig, axes = plt.subplots(1, len(shown), squeeze=False, constrained_layout=True,
-                             figsize=(panel_in * len(shown) + 1.4,
-                                      min(14.0, panel_in * length_mm / width_mm + 1.4)))
-    for ax, (label, path, image, lines) in zip(axes[0], shown):
-        im = plot_run.show_excerpt(ax, image, lines, gsd, lo, hi)
-        ax.set_title("%s\n%.1f %% in focus on the track" % (label, 100 * np.mean(lines["in_dof"])),
-                     fontsize=9)
-    for ax in axes[0][1:]:
-        ax.set_ylabel("")
-    fig.colorbar(im, ax=axes[0].tolist(), fraction=0.03, shrink=0.6,
-                 label="signal at %.0f nm (DN, one 1-99 %% stretch for all)" % plot_run.BAND_NM)
-    fig.suptitle("%s: excerpts, centre half of the camera line, scan downwards; red bar: track "
-                 "out of focus" % scene, fontsize=10)
     out = os.path.join(folder, "excerpts_%s.png" % scene)
-    save_figure(fig, out, dpi=110)
-    plt.close(fig)
+    plot_run.excerpt_figure(shown, "%s: the same scene under each controller (scan downwards)" %
+                            scene, out, closeups=3, reference_in_focus=False)
     return out
 
 

@@ -55,6 +55,13 @@ add_test(NAME plots_from_fresh_runs
           $<TARGET_FILE:linefocus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-work/plots)
 set_tests_properties(plots_from_fresh_runs PROPERTIES SKIP_RETURN_CODE 77 LABELS integration)
 
+# The figures' titles give metrics.yaml's figures (a pause-and-adjust run, whose paused lines
+# they once counted) and the controller's own name (oracle-lookahead).
+add_test(NAME plot_titles_match_metrics
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_plot_titles.py
+          $<TARGET_FILE:linefocus> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-work/plot-titles)
+set_tests_properties(plot_titles_match_metrics PROPERTIES SKIP_RETURN_CODE 77 LABELS integration)
+
 # Regression runs against the checked-in baseline (ctest -L regression).
 add_test(NAME regression COMMAND $<TARGET_FILE:linefocus> regress)
 set_tests_properties(regression PROPERTIES LABELS regression)

@@ -1,5 +1,7 @@
 #include "lf/sim/line_quality_probe.h"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
@@ -39,6 +41,7 @@ LineQualityProbe::LineQualityProbe(const Scene& scene, const CameraParams& camer
   reflectance_.resize(pixels);
   line_.resize(pixels);
   line_in_focus_.resize(pixels);
+  in_focus_histogram_.assign(measure_sharpness ? 65536 : 0, 0);
 }
 
 void LineQualityProbe::on_line(const LineRecord& record, std::span<const std::uint16_t> bil) {
@@ -56,19 +59,51 @@ void LineQualityProbe::on_line(const LineRecord& record, std::span<const std::ui
     band_.expose(zero_dz_mm_, reflectance_, same_noise, line_in_focus_);
     r.sharpness = as_rendered_.add_line(line_);
     r.sharpness_in_focus = in_focus_.add_line(line_in_focus_);
-    image_.insert(image_.end(), line_.begin(), line_.end());
+    // A line over ground already scanned (pause-and-adjust) repeats one before it: the band image
+    // leaves it out, as the cube does, so that its rows are the cube's.
+    if (!record.paused) {
+      image_.insert(image_.end(), line_.begin(), line_.end());
+      for (const std::uint16_t v : line_in_focus_) ++in_focus_histogram_[v];
+    }
   }
   ++lines_;
   if (next_) next_->on_line(r, bil);
 }
 
+std::pair<int, int> LineQualityProbe::band_stretch() const {
+  std::size_t total = 0;
+  for (const std::size_t n : in_focus_histogram_) total += n;
+  const auto at = [&](double share) {
+    const auto count = std::max<std::size_t>(
+        static_cast<std::size_t>(std::ceil(share * static_cast<double>(total))), 1);
+    std::size_t cumulative = 0;
+    for (int v = 0; v < 65536; ++v) {
+      cumulative += in_focus_histogram_[static_cast<std::size_t>(v)];
+      if (cumulative >= count) return v;
+    }
+    return 65535;
+  };
+  const int low = at(kStretchLow);
+  const int high = std::max(at(kStretchHigh), low + 1);  // a flat image: a one-level range
+  return {low, high};
+}
+
 void LineQualityProbe::write_band_png(const std::string& path) const {
-  if (!measure_sharpness_ || lines_ == 0) {
+  const std::size_t pixels = static_cast<std::size_t>(camera_.pixels);
+  const auto rows = static_cast<int>(image_.size() / pixels);
+  if (!measure_sharpness_ || rows == 0) {
     throw std::runtime_error(path + ": no band image (sharpness not measured or no lines)");
   }
-  // OpenCV only reads the buffer here; the Mat header needs a non-const pointer.
-  const cv::Mat image(static_cast<int>(lines_), camera_.pixels, CV_16UC1,
-                      const_cast<std::uint16_t*>(image_.data()));
+  const auto [low, high] = band_stretch();
+  cv::Mat image(rows, camera_.pixels, CV_16UC1);
+  for (int row = 0; row < rows; ++row) {
+    const std::uint16_t* src = image_.data() + static_cast<std::size_t>(row) * pixels;
+    auto* dst = image.ptr<std::uint16_t>(row);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const double scaled = 65535.0 * (static_cast<double>(src[p]) - low) / (high - low);
+      dst[p] = static_cast<std::uint16_t>(std::clamp(scaled, 0.0, 65535.0) + 0.5);
+    }
+  }
   write_png_file(image, path);
 }
 

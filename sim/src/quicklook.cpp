@@ -11,8 +11,7 @@
 namespace lf::sim {
 namespace {
 
-constexpr double kLowPercentile = 0.02;
-constexpr double kHighPercentile = 0.98;
+constexpr double kWhitePercentile = 0.98;
 
 int nearest_band(const std::vector<double>& wavelengths_nm, double target_nm) {
   int best = 0;
@@ -29,38 +28,26 @@ std::uint16_t average_pair(std::uint16_t a, std::uint16_t b) {
   return static_cast<std::uint16_t>((static_cast<unsigned>(a) + b + 1u) / 2u);
 }
 
-// The smallest values whose cumulative share reaches the low and high percentiles; a histogram
-// over all 65536 levels gives them exactly in one pass.
-std::pair<int, int> percentile_range(const std::vector<std::uint16_t>& rgb, int channel) {
+// The smallest value whose cumulative share of all three channels' samples reaches the
+// percentile; a histogram over all 65536 levels gives it exactly in one pass.
+int percentile_of_all_channels(const std::vector<std::uint16_t>& rgb, double percentile) {
   std::vector<std::size_t> histogram(65536, 0);
-  for (std::size_t i = static_cast<std::size_t>(channel); i < rgb.size(); i += 3) {
-    ++histogram[rgb[i]];
-  }
-  const std::size_t n = rgb.size() / 3;
-  const auto low_count =
-      static_cast<std::size_t>(std::ceil(kLowPercentile * static_cast<double>(n)));
-  const auto high_count =
-      static_cast<std::size_t>(std::ceil(kHighPercentile * static_cast<double>(n)));
-  int low = -1;
-  int high = 65535;
+  for (const std::uint16_t v : rgb) ++histogram[v];
+  const auto count = std::max<std::size_t>(
+      static_cast<std::size_t>(std::ceil(percentile * static_cast<double>(rgb.size()))), 1);
   std::size_t cumulative = 0;
   for (int v = 0; v < 65536; ++v) {
     cumulative += histogram[v];
-    if (low < 0 && cumulative >= std::max<std::size_t>(low_count, 1)) low = v;
-    if (cumulative >= std::max<std::size_t>(high_count, 1)) {
-      high = v;
-      break;
-    }
+    if (cumulative >= count) return v;
   }
-  // A flat channel would divide by zero; give it a one-level range.
-  if (high <= low) high = low + 1;
-  return {low, high};
+  return 65535;
 }
 
 }  // namespace
 
-Quicklook::Quicklook(int pixels, int bands, const std::vector<double>& wavelengths_nm)
-    : pixels_(pixels), bands_(bands) {
+Quicklook::Quicklook(int pixels, int bands, const std::vector<double>& wavelengths_nm,
+                     double black_dn)
+    : pixels_(pixels), bands_(bands), black_dn_(black_dn) {
   if (pixels_ <= 0 || bands_ <= 0 || wavelengths_nm.size() != static_cast<std::size_t>(bands_)) {
     throw std::invalid_argument("Quicklook: need pixels, bands > 0 and one wavelength per band");
   }
@@ -114,8 +101,14 @@ void Quicklook::decimate_stored_lines() {
 void Quicklook::write_png(const std::string& path) const {
   if (lines_ == 0) throw std::runtime_error("quicklook " + path + ": no lines to write");
   const int width = width_px();
-  std::array<std::pair<int, int>, 3> range;
-  for (int c = 0; c < 3; ++c) range[c] = percentile_range(rgb_, c);
+  // One gain for the three channels, so that a surface reflecting alike in the three bands comes
+  // out grey (a stretch per channel tints it: the grey table turned cyan beside red bricks), and
+  // black at the camera's level for no light, so that a near-grey scene keeps its own slight
+  // tint instead of having it stretched into a colour.
+  const double black = black_dn_;
+  double white = percentile_of_all_channels(rgb_, kWhitePercentile);
+  // A flat image (or one below the black level) would divide by zero: a one-level range.
+  if (white <= black) white = black + 1.0;
 
   cv::Mat image(static_cast<int>(lines_), width, CV_8UC3);
   for (int row = 0; row < image.rows; ++row) {
@@ -123,8 +116,7 @@ void Quicklook::write_png(const std::string& path) const {
     auto* dst = image.ptr<std::uint8_t>(row);
     for (int i = 0; i < width; ++i) {
       for (int c = 0; c < 3; ++c) {
-        const double scaled =
-            255.0 * (src[3 * i + c] - range[c].first) / (range[c].second - range[c].first);
+        const double scaled = 255.0 * (src[3 * i + c] - black) / (white - black);
         // OpenCV stores BGR: red (channel 0 here) goes last.
         dst[3 * i + (2 - c)] = static_cast<std::uint8_t>(std::clamp(scaled, 0.0, 255.0) + 0.5);
       }

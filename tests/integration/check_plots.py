@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The plotting scripts on fresh runs: `linefocus scan --plots` and `linefocus compare --plots`
-must leave the PNGs they promise, each a real picture (not blank).
+"""The plotting scripts on fresh runs: `linefocus scan --plots`, `linefocus compare --plots`,
+`linefocus passive --plots` and scripts/plot_sweep.py on two sweeps must leave the PNGs they
+promise, each a real picture (not blank).
 
 usage: check_plots.py LINEFOCUS_BINARY SOURCE_DIR WORK_DIR
 Exit 77 (skipped) when matplotlib or numpy is missing.
@@ -63,6 +64,19 @@ def main(binary, source, work):
          "--plots"], work)
     check_png(os.path.join(work, "cmp", "compare_bars.png"))
     check_png(os.path.join(work, "cmp", "excerpts_tilted_wood.png"))
+    # A sweep of one key and one of two, each drawn by plot_sweep.py.
+    scripts = os.path.join(source, "scripts")
+    lego = os.path.join(source, "scenes", "lego.yaml")
+    run([binary, "sweep", lego, "--controller", "thesis", "--vary",
+         "controller.refocus_period_mm=2,3,4", "--out", "sweep1"], work)
+    run([binary, "sweep", lego, "--controller", "thesis", "--vary",
+         "controller.refocus_period_mm=2,3", "--vary", "controller.deadband_mm=0.25,0.5",
+         "--out", "sweep2"], work)
+    for name in ("sweep1", "sweep2"):
+        run([sys.executable, os.path.join(scripts, "plot_sweep.py"), name], work)
+        check_png(os.path.join(work, name, "sweep.png"))
+    run([binary, "passive", scene, "--out", "passive", "--plots"], work)
+    check_png(os.path.join(work, "passive", "passive.png"))
     print("check_plots.py: all plots written")
     return 0
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lf/log/envi_writer.h"
@@ -159,6 +161,50 @@ TEST(EnviWriter, ErrorsNameThePath) {
       std::invalid_argument);
   writer.finish();
   EXPECT_THROW(writer.append_line(coded_line(0)), std::logic_error);
+}
+
+TEST(EnviWriter, MetadataFieldsAsTheEnviFormatSpellsThem) {
+  const test::ScratchDir dir("envi_metadata");
+  EnviMetadata m;
+  m.fwhm_nm = {100.0, 99.75, 0.5};
+  m.default_bands = std::array<int, 3>{2, 1, 0};  // 0-based here
+  m.pixel_size_m = std::pair{5.5e-05, 6.25e-05};
+  m.fields = {{"linefocus scene", "lego"}, {"linefocus note", "a {braced}\nvalue"}};
+  {
+    EnviWriter writer((dir / "cube").string(), kPixels, kBands, {450, 550, 650}, "d", m);
+    writer.append_line(coded_line(0));
+    // Set before finish: the final header carries the new along-track size.
+    m.pixel_size_m->second = 7.5e-05;
+    writer.set_metadata(m);
+    writer.finish();
+    EXPECT_THROW(writer.set_metadata(m), std::logic_error);
+  }
+  std::string first;
+  const auto h = parse_header(dir / "cube.hdr", &first);
+  EXPECT_EQ(parse_list(h.at("fwhm")), (std::vector<double>{100.0, 99.75, 0.5}));
+  // ENVI numbers bands from 1 in `default bands`.
+  EXPECT_EQ(h.at("default bands"), "{3, 2, 1}");
+  EXPECT_EQ(h.at("pixel size"), "{5.5e-05, 7.5e-05, units=Meters}");
+  EXPECT_EQ(h.at("linefocus scene"), "lego");
+  // A value stays on its line and inside the ENVI braces it does not own.
+  EXPECT_EQ(h.at("linefocus note"), "a (braced) value");
+  EXPECT_EQ(h.at("lines"), "1");
+}
+
+TEST(EnviWriter, MetadataThatDoesNotFitTheCubeIsRefused) {
+  const test::ScratchDir dir("envi_metadata_bad");
+  const std::string path = (dir / "cube").string();
+  EnviMetadata two_widths;
+  two_widths.fwhm_nm = {1.0, 2.0};
+  EXPECT_THROW(EnviWriter(path, kPixels, kBands, {1, 2, 3}, "", two_widths),
+               std::invalid_argument);
+  EnviMetadata band_three;
+  band_three.default_bands = std::array<int, 3>{3, 1, 0};  // 0-based: 3 is past the last band
+  EXPECT_THROW(EnviWriter(path, kPixels, kBands, {1, 2, 3}, "", band_three),
+               std::invalid_argument);
+  EnviMetadata bad_key;
+  bad_key.fields = {{"a = b", "c"}};
+  EXPECT_THROW(EnviWriter(path, kPixels, kBands, {1, 2, 3}, "", bad_key), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // RGB quicklook: band choice by hand and the PNG read back with OpenCV.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,16 +62,63 @@ TEST(Quicklook, WritesAStretchedBgrPng) {
   EXPECT_EQ(image.cols, kPixels);
   EXPECT_EQ(image.rows, kLines);
   EXPECT_EQ(image.type(), CV_8UC3);
-  // 140 samples of 0..1900: the 2nd and 98th percentiles are 0 and 1900, a full-range stretch.
+  // One stretch for the three channels: 0 DN (the dark level) black, and white the 98th
+  // percentile of all 420 samples, which is green's 5000 (the top 140 samples).
   const auto first = image.at<cv::Vec3b>(3, 0);
   const auto middle = image.at<cv::Vec3b>(3, 10);
   const auto last = image.at<cv::Vec3b>(3, kPixels - 1);
   EXPECT_EQ(first[2], 0);  // red, stored last (BGR)
-  EXPECT_EQ(last[2], 255);
-  EXPECT_EQ(middle[2], 134);  // 255 * 1000 / 1900 = 134.2
-  EXPECT_EQ(first[0], 255);   // blue
+  EXPECT_EQ(last[2], 97);  // 255 * 1900 / 5000 = 96.9
+  EXPECT_EQ(middle[2], 51);  // 255 * 1000 / 5000
+  EXPECT_EQ(first[0], 97);   // blue
   EXPECT_EQ(last[0], 0);
-  EXPECT_EQ(middle[1], 0);  // a flat channel maps to black, not a division by zero
+  EXPECT_EQ(middle[1], 255);  // green at the white point
+}
+
+TEST(Quicklook, AGreySceneStaysGreyBesideAColouredObject) {
+  // A grey table (the same signal in all three bands) beside a red brick. A stretch per channel
+  // maps the table near the bottom of red's range (the brick is far brighter in red) and near the
+  // top of green's and blue's: the table came out cyan. One stretch keeps it grey.
+  constexpr int kPixels = 64;
+  constexpr int kGrey = 40;  // pixels 0..39 table, 40..63 brick
+  constexpr int kLines = 200;
+  constexpr double kNoiseDn = 150.0;
+  Quicklook q(kPixels, 3, {460, 550, 640});  // bands: 0 blue, 1 green, 2 red
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, kNoiseDn);
+  auto dn = [&](double mean) {
+    return static_cast<std::uint16_t>(std::clamp(mean + noise(rng), 0.0, 65535.0) + 0.5);
+  };
+  for (int l = 0; l < kLines; ++l) {
+    std::vector<std::uint16_t> line(3 * kPixels);
+    for (int p = 0; p < kPixels; ++p) {
+      const bool grey = p < kGrey;
+      line[0 * kPixels + p] = dn(grey ? 12000 : 2500);   // blue
+      line[1 * kPixels + p] = dn(grey ? 12000 : 3000);   // green
+      line[2 * kPixels + p] = dn(grey ? 12000 : 30000);  // red
+    }
+    q.add_line(line);
+  }
+  const test::ScratchDir dir("quicklook_grey");
+  const fs::path path = dir / "q.png";
+  q.write_png(path.string());
+  const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(image.type(), CV_8UC3);
+  const cv::Scalar grey = cv::mean(image(cv::Rect(0, 0, kGrey, kLines)));  // B, G, R
+  // Tolerance: the table's noise is 150 DN, about 1.3 levels of 8 bits at this stretch (white
+  // near 30000 DN), so each channel's mean over 8000 pixels has a standard error of 0.014 levels
+  // and the rounding to whole levels averages out under noise that wide; 0.25 level is over ten
+  // standard errors of a difference, while a stretch per channel puts red about 100 levels below
+  // green and blue.
+  EXPECT_NEAR(grey[2], grey[1], 0.25) << "red vs green";
+  EXPECT_NEAR(grey[0], grey[1], 0.25) << "blue vs green";
+  // Mid grey, not stretched to black or white: 12000 DN at a white point near 30000 DN.
+  EXPECT_GT(grey[1], 90.0);
+  EXPECT_LT(grey[1], 115.0);
+  // The brick stays red.
+  const cv::Scalar brick = cv::mean(image(cv::Rect(kGrey, 0, kPixels - kGrey, kLines)));
+  EXPECT_GT(brick[2], 240.0);
+  EXPECT_LT(brick[1], 30.0);
 }
 
 TEST(Quicklook, DecimatesPixelsPastTheLineLimit) {
@@ -83,8 +132,8 @@ TEST(Quicklook, DecimatesPixelsPastTheLineLimit) {
   const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   EXPECT_EQ(image.cols, 2);
   EXPECT_EQ(image.rows, Quicklook::kDecimateAboveLines + 1);
-  // Pairs average to 500 and 2500, the whole range: black then white in every line.
-  EXPECT_EQ(image.at<cv::Vec3b>(0, 0)[1], 0);
+  // Pairs average to 500 and 2500: white at 2500 (the 98th percentile), 500 at a fifth of it.
+  EXPECT_EQ(image.at<cv::Vec3b>(0, 0)[1], 51);
   EXPECT_EQ(image.at<cv::Vec3b>(0, 1)[1], 255);
   EXPECT_EQ(image.at<cv::Vec3b>(4000, 1)[1], 255);
 }

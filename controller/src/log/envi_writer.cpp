@@ -30,25 +30,37 @@ std::string exact_text(double value) {
   return std::string(buffer, result.ptr);
 }
 
-// Braces delimit the value in ENVI; a stray one would end the description early.
+// Braces delimit the value in ENVI; a stray one would end the description early. A field is one
+// line: a line break would start another.
 std::string header_safe(std::string text) {
   for (char& c : text) {
     if (c == '{') c = '(';
     if (c == '}') c = ')';
+    if (c == '\n' || c == '\r') c = ' ';
   }
   return text;
+}
+
+std::string number_list(const std::vector<double>& values) {
+  std::string text = "{";
+  for (std::size_t b = 0; b < values.size(); ++b) {
+    text += (b == 0 ? "" : ", ") + exact_text(values[b]);
+  }
+  return text + "}";
 }
 
 }  // namespace
 
 EnviWriter::EnviWriter(const std::string& path_without_ext, int pixels, int bands,
-                       std::vector<double> wavelengths_nm, std::string description)
+                       std::vector<double> wavelengths_nm, std::string description,
+                       EnviMetadata metadata)
     : raw_path_(path_without_ext + ".raw"),
       header_path_(path_without_ext + ".hdr"),
       pixels_(pixels),
       bands_(bands),
       wavelengths_nm_(std::move(wavelengths_nm)),
-      description_(header_safe(std::move(description))) {
+      description_(header_safe(std::move(description))),
+      metadata_(std::move(metadata)) {
   if (pixels_ <= 0 || bands_ <= 0) {
     throw std::invalid_argument("EnviWriter " + raw_path_ + ": pixels and bands must be > 0");
   }
@@ -57,6 +69,7 @@ EnviWriter::EnviWriter(const std::string& path_without_ext, int pixels, int band
                                 std::to_string(wavelengths_nm_.size()) + " wavelengths for " +
                                 std::to_string(bands_) + " bands");
   }
+  check(metadata_);
   raw_.open(raw_path_, std::ios::binary | std::ios::trunc);
   if (!raw_) throw std::runtime_error("cannot create " + raw_path_);
   write_header(true);
@@ -69,6 +82,34 @@ EnviWriter::~EnviWriter() {
     // Nothing sensible to do during unwinding; the header still describes a prefix.
   }
   if (header_fd_ >= 0) ::close(header_fd_);
+}
+
+void EnviWriter::check(const EnviMetadata& metadata) const {
+  if (!metadata.fwhm_nm.empty() && metadata.fwhm_nm.size() != static_cast<std::size_t>(bands_)) {
+    throw std::invalid_argument("EnviWriter " + raw_path_ + ": " +
+                                std::to_string(metadata.fwhm_nm.size()) + " fwhm values for " +
+                                std::to_string(bands_) + " bands");
+  }
+  if (metadata.default_bands) {
+    for (const int b : *metadata.default_bands) {
+      if (b < 0 || b >= bands_) {
+        throw std::invalid_argument("EnviWriter " + raw_path_ + ": default band " +
+                                    std::to_string(b) + " outside 0.." +
+                                    std::to_string(bands_ - 1));
+      }
+    }
+  }
+  for (const auto& [key, value] : metadata.fields) {
+    if (key.empty() || key.find_first_of("={}\n\r") != std::string::npos) {
+      throw std::invalid_argument("EnviWriter " + raw_path_ + ": bad header key '" + key + "'");
+    }
+  }
+}
+
+void EnviWriter::set_metadata(EnviMetadata metadata) {
+  if (finished_) throw std::logic_error("EnviWriter " + raw_path_ + ": metadata after finish()");
+  check(metadata);
+  metadata_ = std::move(metadata);
 }
 
 void EnviWriter::append_line(std::span<const std::uint16_t> bil_line) {
@@ -131,13 +172,21 @@ void EnviWriter::write_header(bool padded) {
       "interleave = bil\n"
       "byte order = 0\n";
   text += "description = {" + description_ + "}\n";
-  text +=
-      "wavelength units = Nanometers\n"
-      "wavelength = {";
-  for (std::size_t b = 0; b < wavelengths_nm_.size(); ++b) {
-    text += (b == 0 ? "" : ", ") + exact_text(wavelengths_nm_[b]);
+  text += "wavelength units = Nanometers\nwavelength = " + number_list(wavelengths_nm_) + "\n";
+  if (!metadata_.fwhm_nm.empty()) text += "fwhm = " + number_list(metadata_.fwhm_nm) + "\n";
+  if (metadata_.default_bands) {
+    // ENVI numbers bands from 1 in this field.
+    const auto& b = *metadata_.default_bands;
+    text += "default bands = {" + std::to_string(b[0] + 1) + ", " + std::to_string(b[1] + 1) +
+            ", " + std::to_string(b[2] + 1) + "}\n";
   }
-  text += "}\n";
+  if (metadata_.pixel_size_m) {
+    text += "pixel size = {" + exact_text(metadata_.pixel_size_m->first) + ", " +
+            exact_text(metadata_.pixel_size_m->second) + ", units=Meters}\n";
+  }
+  for (const auto& [key, value] : metadata_.fields) {
+    text += key + " = " + header_safe(value) + "\n";
+  }
   {
     std::ofstream out(tmp_path, std::ios::trunc | std::ios::binary);
     if (!out) throw std::runtime_error("cannot create " + tmp_path);

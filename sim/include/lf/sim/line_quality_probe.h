@@ -6,6 +6,7 @@
 #include <random>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lf/sim/camera_params.h"
@@ -37,10 +38,19 @@ class LineQualityProbe final : public LineSink {
 
   bool measures_sharpness() const { return measure_sharpness_; }
   std::int64_t lines() const { return lines_; }
-  /// The band as rendered (real focal plane), one row per line, as a 16-bit grayscale PNG: a band
-  /// image of the scan that exists without the cube. Throws std::runtime_error naming the path
-  /// on failure, or when sharpness is off or no line arrived.
+  /// The band as rendered (real focal plane), one row per line the cube keeps (not the paused
+  /// ones), as a 16-bit grayscale PNG: a band image of the scan that exists without the cube.
+  /// Stretched for the eye, DN band_stretch().first black and .second white, linear between:
+  /// unstretched, the table's 14000 DN of 65535 looked nearly black. Throws std::runtime_error
+  /// naming the path on failure, or when sharpness is off or no line arrived.
   void write_band_png(const std::string& path) const;
+  /// The 1st and 99th percentiles (DN) of the band rendered all in focus over the same lines: the
+  /// stretch hangs on the scene and the lines scanned, not on how well they were focused (blur
+  /// narrows an image's range, which a stretch of its own would widen again), so every run of a
+  /// scene, in focus or not, gets nearly the same grey scale and their band images compare.
+  std::pair<int, int> band_stretch() const;
+  static constexpr double kStretchLow = 0.01;
+  static constexpr double kStretchHigh = 0.99;
 
  private:
   const Scene& scene_;
@@ -52,7 +62,8 @@ class LineQualityProbe final : public LineSink {
   GradientEnergy as_rendered_, in_focus_;
   std::vector<float> surface_mm_, zero_dz_mm_, reflectance_;
   std::vector<std::uint16_t> line_, line_in_focus_;
-  std::vector<std::uint16_t> image_;  ///< the band as rendered, line-major
+  std::vector<std::uint16_t> image_;  ///< the band as rendered, line-major, paused lines left out
+  std::vector<std::size_t> in_focus_histogram_;  ///< DN counts of the all-in-focus band, same lines
   std::int64_t lines_ = 0;
 };
 

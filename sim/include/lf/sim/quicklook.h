@@ -8,8 +8,10 @@
 
 namespace lf::sim {
 
-/// Keeps the bands nearest 640 / 550 / 460 nm of every line and writes them as an 8-bit PNG with a
-/// per-channel 2nd-98th percentile stretch (robust to specular highlights and dead pixels).
+/// Keeps the bands nearest 640 / 550 / 460 nm of every line and writes them as an 8-bit PNG with one
+/// stretch for all three channels: black_dn (the camera's dark level) black, the 98th percentile
+/// of all three channels' samples white (robust to specular highlights and hot pixels). A grey
+/// surface so stays grey, and colours keep their ratios.
 /// Past kDecimateAboveLines lines, pixels are averaged in pairs (stored lines too, once) to bound
 /// memory; every line is kept so line-to-line focus artefacts stay visible.
 class Quicklook {
@@ -20,7 +22,8 @@ class Quicklook {
   static constexpr double kBlueNm = 460.0;
 
   /// wavelengths_nm has one entry per band (std::invalid_argument otherwise).
-  Quicklook(int pixels, int bands, const std::vector<double>& wavelengths_nm);
+  Quicklook(int pixels, int bands, const std::vector<double>& wavelengths_nm,
+            double black_dn = 0.0);
 
   /// Band indices used for red, green, blue: the nearest wavelength, the lower band on a tie.
   const std::array<int, 3>& rgb_bands() const { return rgb_bands_; }
@@ -39,6 +42,7 @@ class Quicklook {
 
   int pixels_;
   int bands_;
+  double black_dn_;
   std::array<int, 3> rgb_bands_{};
   std::int64_t lines_ = 0;
   bool decimated_ = false;
