@@ -74,6 +74,9 @@ class Planner {
     return reach_[static_cast<std::size_t>(k)][static_cast<std::size_t>(j - lo_[k])] != 0;
   }
   Cost& value(int k, int j) { return value_[k][static_cast<std::size_t>(j - lo_[k])]; }
+  const Cost& value_at(int k, int j) const {
+    return value_[static_cast<std::size_t>(k)][static_cast<std::size_t>(j - lo_[k])];
+  }
   Choice& choice(int k, int j) { return choice_[k][static_cast<std::size_t>(j - lo_[k])]; }
   /// Adds to c the lines [from, until) along move, started at the knot being solved from z_mm
   /// (sign: its direction), and tells whether the sum is better than best. The sum is cut short
@@ -85,6 +88,15 @@ class Planner {
   void tabulate();
   /// The distinct rest heights at knot k that a move may end on, once k is solved.
   void collect_targets(int k);
+  /// The best way on from rest at height j at knot k: holding to the next knot (or to the end),
+  /// then better ones among the moves cut off by the end and the complete moves.
+  struct Best {
+    Cost cost = kUnreachable;
+    Choice pick;
+  };
+  Best best_hold(int k, int j) const;
+  void try_end_moves(int k, int j, Best& best) const;
+  void try_moves(int k, int j, Best& best);
   void solve_knot(int k);
 
   std::span<const PlanLine> lines_;
@@ -251,10 +263,82 @@ void Planner::collect_targets(int k) {
   n_targets_[ku] = static_cast<std::uint8_t>(n);
 }
 
+Planner::Best Planner::best_hold(int k, int j) const {
+  const auto ku = static_cast<std::size_t>(k);
+  const std::size_t from = begin_[ku];
+  const double z = z_of(j);
+  if (k < knots_ && in_window(k + 1, j) && reachable(value_at(k + 1, j))) {
+    return {hold_cost(from, begin_[ku + 1], z) + value_at(k + 1, j), {k + 1, j, 0}};
+  }
+  // At the last knot, or a height the search leaves behind here: staying at it to the end, which
+  // beats heading for a surface the stage cannot reach before the scan ends (a drop near its end).
+  return {hold_cost(from, lines_.size(), z), {}};
+}
+
+void Planner::try_end_moves(int k, int j, Best& best) const {
+  // Heading for the last surface at the fastest setting allowed and being cut off by the end: the
+  // stretch that no move can reach in time is then at least nearer to focus.
+  const std::size_t from = begin_[static_cast<std::size_t>(k)];
+  const double start_s = knot_s(k);
+  for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
+    const int jb = end_j_[o];
+    if (jb == j || !end_j_allowed_[o]) continue;
+    const int steps = std::abs(jb - j);
+    const int idx = moves_->fastest(steps);
+    if (idx < 0) continue;
+    // Beyond the table only where the end's target lies outside every window.
+    const MoveProfile move =
+        steps <= moves_->covered_steps()
+            ? moves_->fastest_move(steps)
+            : MoveProfile(steps * p_.z_step_mm, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
+                          stage_.accel_mm_s2, stage_.decel_mm_s2);
+    if (start_s + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
+    const double sign = jb > j ? 1.0 : -1.0;
+    Cost c;
+    c.sq_mm2 = p_.move_cost_mm2;
+    if (scores_better(c, best.cost, from, lines_.size(), z_of(j), sign, move)) {
+      best = {c, {-1, jb, stage_.setting_min + idx}};
+    }
+  }
+}
+
+void Planner::try_moves(int k, int j, Best& best) {
+  const std::size_t from = begin_[static_cast<std::size_t>(k)];
+  const int max_knots = std::min(knots_ - k, max_knots_);
+  const double z = z_of(j);
+  // Targets already reached by some shorter move: a duration outside the tried set is only
+  // worth trying as the earliest arrival at a target.
+  ++stamp_;
+  for (int m = 1; m <= max_knots; ++m) {
+    const int kk = k + m;
+    const auto kku = static_cast<std::size_t>(kk);
+    const bool always_tried = tried_duration(m);
+    const std::size_t until = begin_[kku];
+    for (std::size_t o = 0; o < n_targets_[kku]; ++o) {
+      const Target& target = targets_[kku][o];
+      const int jb = target.j;
+      if (jb == j) continue;
+      std::uint32_t& arrived = arrived_stamp_[static_cast<std::size_t>(jb - lowest_j_)];
+      // Seen is skipped here whether or not the move fits, and a skipped target is not marked.
+      if (!always_tried && arrived == stamp_) continue;
+      const int steps = std::abs(jb - j);
+      const int idx = moves_->slowest(steps, m);
+      if (idx < 0) continue;
+      arrived = stamp_;
+      const MoveProfile& move = moves_->move(steps, m);
+      const double sign = jb > j ? 1.0 : -1.0;
+      Cost c = target.value;
+      c.sq_mm2 += p_.move_cost_mm2;
+      if (scores_better(c, best.cost, from, until, z, sign, move)) {
+        best = {c, {kk, jb, stage_.setting_min + idx}};
+      }
+    }
+  }
+}
+
 void Planner::solve_knot(int k) {
   const auto ku = static_cast<std::size_t>(k);
   const std::size_t from = begin_[ku];
-  const int max_knots = std::min(knots_ - k, max_knots_);
   const double start_s = knot_s(k);
   since_knot_s_.resize(lines_.size() - from);
   for (std::size_t i = from; i < lines_.size(); ++i) {
@@ -262,73 +346,11 @@ void Planner::solve_knot(int k) {
   }
   for (int j = lo_[ku]; j <= hi_[ku]; ++j) {
     if (!may_rest_at(k, j)) continue;  // stays unreachable
-    const double z = z_of(j);
-    Cost best = kUnreachable;
-    Choice pick;
-    if (k == knots_) {
-      best = hold_cost(from, lines_.size(), z);
-    } else if (in_window(k + 1, j) && reachable(value(k + 1, j))) {
-      best = hold_cost(from, begin_[ku + 1], z) + value(k + 1, j);
-      pick = {k + 1, j, 0};
-    } else {
-      // A height the search leaves behind here: staying at it to the end, which beats heading
-      // for a surface the stage cannot reach before the scan ends (a drop near its end).
-      best = hold_cost(from, lines_.size(), z);
-    }
-    // Or heading for the last surface at the fastest setting allowed and being cut off by the
-    // end: the stretch that no move can reach in time is then at least nearer to focus.
-    for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
-      const int jb = end_j_[o];
-      if (jb == j || !end_j_allowed_[o]) continue;
-      const int steps = std::abs(jb - j);
-      const int idx = moves_->fastest(steps);
-      if (idx < 0) continue;
-      // Beyond the table only where the end's target lies outside every window.
-      const MoveProfile move =
-          steps <= moves_->covered_steps()
-              ? moves_->fastest_move(steps)
-              : MoveProfile(steps * p_.z_step_mm, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
-                            stage_.accel_mm_s2, stage_.decel_mm_s2);
-      if (start_s + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
-      const double sign = jb > j ? 1.0 : -1.0;
-      Cost c;
-      c.sq_mm2 = p_.move_cost_mm2;
-      if (scores_better(c, best, from, lines_.size(), z, sign, move)) {
-        best = c;
-        pick = {-1, jb, stage_.setting_min + idx};
-      }
-    }
-    // Targets already reached by some shorter move: a duration outside the tried set is only
-    // worth trying as the earliest arrival at a target.
-    ++stamp_;
-    for (int m = 1; m <= max_knots; ++m) {
-      const int kk = k + m;
-      const auto kku = static_cast<std::size_t>(kk);
-      const bool always_tried = tried_duration(m);
-      const std::size_t until = begin_[kku];
-      for (std::size_t o = 0; o < n_targets_[kku]; ++o) {
-        const Target& target = targets_[kku][o];
-        const int jb = target.j;
-        if (jb == j) continue;
-        std::uint32_t& arrived = arrived_stamp_[static_cast<std::size_t>(jb - lowest_j_)];
-        // Seen is skipped here whether or not the move fits, and a skipped target is not marked.
-        if (!always_tried && arrived == stamp_) continue;
-        const int steps = std::abs(jb - j);
-        const int idx = moves_->slowest(steps, m);
-        if (idx < 0) continue;
-        arrived = stamp_;
-        const MoveProfile& move = moves_->move(steps, m);
-        const double sign = jb > j ? 1.0 : -1.0;
-        Cost c = target.value;
-        c.sq_mm2 += p_.move_cost_mm2;
-        if (scores_better(c, best, from, until, z, sign, move)) {
-          best = c;
-          pick = {kk, jb, stage_.setting_min + idx};
-        }
-      }
-    }
-    value(k, j) = best;
-    choice(k, j) = pick;
+    Best best = best_hold(k, j);
+    try_end_moves(k, j, best);
+    try_moves(k, j, best);
+    value(k, j) = best.cost;
+    choice(k, j) = best.pick;
   }
   collect_targets(k);
 }
