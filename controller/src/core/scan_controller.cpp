@@ -186,29 +186,10 @@ void ScanController::on_tick(Time t, Output& out) {
   const ScanObservation obs = observe(t);
   switch (phase_) {
     case Phase::kZDown:
-      if (obs.z_moving) {
-        if (compat()) {
-          compat_pairs_.add(obs.laser.valid() ? obs.laser.distance_mm : 0.0, obs.z_counts);
-        } else if (obs.laser.valid()) {
-          pairs_.push_back({obs.laser.distance_mm, std::llround(obs.laser_z_counts)});
-        }
-      } else {
-        out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
-        push_z_move(z_travel_.target(prerun_.z_initial_counts), z_travel_, t, "pre-run Z return",
-                    out);
-        phase_ = Phase::kZUp;
-      }
+      on_z_down(obs, out);
       break;
     case Phase::kZUp:
-      if (obs.z_moving) {
-        // Correct arithmetic uses the way back too: the sensor's averaging lag biases the two
-        // directions in opposite ways, so together they cancel.
-        if (!compat() && obs.laser.valid()) {
-          pairs_.push_back({obs.laser.distance_mm, std::llround(obs.laser_z_counts)});
-        }
-      } else {
-        finish_z_calibration(t, out);
-      }
+      on_z_up(obs, out);
       break;
     case Phase::kXBack:
       x_reference_counts_ = prerun_.x_initial_counts + blind_area_counts();
@@ -218,37 +199,9 @@ void ScanController::on_tick(Time t, Output& out) {
       phase_ = Phase::kXBackWait;
       break;
     case Phase::kXBackWait:
-    case Phase::kXReturnToReference: {
-      const bool back = phase_ == Phase::kXBackWait;
-      if (obs.x_moving) {
-        if (!compat() && obs.laser.valid() && config_.calibration.laser_tilt_deg > 0) {
-          (back ? back_move_ : survey_)
-              .push_back({scan_position_mm(obs.laser_x_counts, prerun_, config_.calibration),
-                          obs.laser.distance_mm});
-        }
-        break;
-      }
-      if (!surveyed()) {
-        take_reference(obs, out);
-        break;
-      }
-      if (std::llabs(obs.x_counts - (back ? survey_end_counts_ : x_reference_counts_)) >
-          kArrivedCounts) {
-        // Not started yet, or stopped short.
-        if (++reference_wait_ticks_ > kReferenceWaitTicks) {
-          stop(out, Phase::kFault, "X did not reach the end of the pre-run's survey move");
-        }
-        break;
-      }
-      reference_wait_ticks_ = 0;
-      if (back) {
-        out.commands.push_back(move_absolute(AxisId::kX, x_reference_counts_));
-        phase_ = Phase::kXReturnToReference;
-        break;
-      }
-      take_reference(obs, out);
+    case Phase::kXReturnToReference:
+      on_reference_survey(obs, out);
       break;
-    }
     case Phase::kXForward:
       if (obs.x_moving) {
         ++prerun_tick_counter_;
@@ -257,20 +210,81 @@ void ScanController::on_tick(Time t, Output& out) {
         finish_x_speed(obs, out);
       }
       break;
-    case Phase::kScanning: {
-      const double s_mm = static_cast<double>(prerun_.x_initial_counts - obs.x_counts) /
-                          config_.calibration.x_counts_per_mm;
-      if (s_mm >= config_.scan_length_mm) {
-        stop(out, Phase::kDone, "scan length reached");
-        break;
-      }
-      if (config_.policy != FocusPolicy::kNone) refocus_->refocus(obs, out);
-      refocus_->add_sample(obs);
+    case Phase::kScanning:
+      on_scanning(obs, out);
       break;
-    }
     default:
       break;
   }
+}
+
+void ScanController::on_z_down(const ScanObservation& obs, Output& out) {
+  if (obs.z_moving) {
+    if (compat()) {
+      compat_pairs_.add(obs.laser.valid() ? obs.laser.distance_mm : 0.0, obs.z_counts);
+    } else if (obs.laser.valid()) {
+      pairs_.push_back({obs.laser.distance_mm, std::llround(obs.laser_z_counts)});
+    }
+    return;
+  }
+  out.commands.push_back(set_speed(AxisId::kZ, config_.prerun_z_speed_setting));
+  push_z_move(z_travel_.target(prerun_.z_initial_counts), z_travel_, obs.t, "pre-run Z return",
+              out);
+  phase_ = Phase::kZUp;
+}
+
+void ScanController::on_z_up(const ScanObservation& obs, Output& out) {
+  if (!obs.z_moving) {
+    finish_z_calibration(obs.t, out);
+    return;
+  }
+  // Correct arithmetic uses the way back too: the sensor's averaging lag biases the two
+  // directions in opposite ways, so together they cancel.
+  if (!compat() && obs.laser.valid()) {
+    pairs_.push_back({obs.laser.distance_mm, std::llround(obs.laser_z_counts)});
+  }
+}
+
+void ScanController::on_reference_survey(const ScanObservation& obs, Output& out) {
+  const bool back = phase_ == Phase::kXBackWait;
+  if (obs.x_moving) {
+    if (!compat() && obs.laser.valid() && config_.calibration.laser_tilt_deg > 0) {
+      (back ? back_move_ : survey_)
+          .push_back({scan_position_mm(obs.laser_x_counts, prerun_, config_.calibration),
+                      obs.laser.distance_mm});
+    }
+    return;
+  }
+  if (!surveyed()) {
+    take_reference(obs, out);
+    return;
+  }
+  if (std::llabs(obs.x_counts - (back ? survey_end_counts_ : x_reference_counts_)) >
+      kArrivedCounts) {
+    // Not started yet, or stopped short.
+    if (++reference_wait_ticks_ > kReferenceWaitTicks) {
+      stop(out, Phase::kFault, "X did not reach the end of the pre-run's survey move");
+    }
+    return;
+  }
+  reference_wait_ticks_ = 0;
+  if (back) {
+    out.commands.push_back(move_absolute(AxisId::kX, x_reference_counts_));
+    phase_ = Phase::kXReturnToReference;
+    return;
+  }
+  take_reference(obs, out);
+}
+
+void ScanController::on_scanning(const ScanObservation& obs, Output& out) {
+  const double s_mm = static_cast<double>(prerun_.x_initial_counts - obs.x_counts) /
+                      config_.calibration.x_counts_per_mm;
+  if (s_mm >= config_.scan_length_mm) {
+    stop(out, Phase::kDone, "scan length reached");
+    return;
+  }
+  if (config_.policy != FocusPolicy::kNone) refocus_->refocus(obs, out);
+  refocus_->add_sample(obs);
 }
 
 void ScanController::take_reference(const ScanObservation& obs, Output& out) {

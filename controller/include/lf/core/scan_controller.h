@@ -64,6 +64,12 @@ class ScanController final : public Controller {
   /// Clamps any Z move the policies let through, and warns once about clamps.
   void guard_z_moves(Time t, Output& out);
   void on_tick(Time t, Output& out);
+  // The tick in each phase: the pre-run's Z calibration down and back, the reference survey
+  // (X back over the start and return), the scan.
+  void on_z_down(const ScanObservation& obs, Output& out);
+  void on_z_up(const ScanObservation& obs, Output& out);
+  void on_reference_survey(const ScanObservation& obs, Output& out);
+  void on_scanning(const ScanObservation& obs, Output& out);
   void start(Time t, Output& out);
   void stop(Output& out, Phase end_phase, const std::string& why);
   ScanObservation observe(Time t) const;
