@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "lf/core/map_edges.h"
 #include "lf/core/spot_target.h"
 #include "lf/core/step_sharpening.h"
 #include "planned_refocus_tuning.h"
@@ -33,22 +34,24 @@ std::optional<double> PlannedRefocus::edge_before(const Horizon& h,
   const double from_mm = std::max(h.s_mm.front(), *first_miss_mm - kEdgeSearchMm);
   const double to_mm = std::min(h.s_mm[h.mapped_lines - 1], *last_miss_mm + kEdgeSearchMm);
   const EdgeGrid g = edge_grid(from_mm, to_mm);
-  double next_mm = from_mm;
-  for (std::size_t i = 0; i + 1 < g.height_mm.size(); ++i) {
-    if (g.at_mm[i] < next_mm - 1e-9 ||
-        std::abs(g.height_mm[i + 1] - g.height_mm[i]) < config_.dof_mm) {
-      continue;
-    }
-    const auto edge = largest_step(g, g.at_mm[i], g.at_mm[i] + kSpotDiameterMm);
-    if (edge && std::abs(*edge - last_edge_mm_) >= kEdgeSearchMm) return edge;
-    next_mm = g.at_mm[i] + kSpotDiameterMm;
-  }
+  const EdgeRules rules = edge_rules();
+  if (const auto step = first_step(g, from_mm, rules)) return step;
   // No step: the end of a slope too steep to follow, if it is in view.
-  return steep_slope_end(g, from_mm, to_mm);
+  return steep_slope_end(g, from_mm, to_mm, follow_slope(), rules);
 }
 
-std::optional<double> PlannedRefocus::steep_slope_end(const EdgeGrid& g, double from_mm,
-                                                      double to_mm) const {
+EdgeRules PlannedRefocus::edge_rules() const {
+  EdgeRules rules;
+  rules.dof_mm = config_.dof_mm;
+  rules.grid_mm = kEdgeGridMm;
+  rules.spot_mm = kSpotDiameterMm;
+  rules.level_after_mm = kAfterEdgeMm;
+  rules.last_edge_mm = last_edge_mm_;
+  rules.same_edge_mm = kEdgeSearchMm;
+  return rules;
+}
+
+double PlannedRefocus::follow_slope() const {
   // A slope the camera cannot follow while scanning loses its far side too, for as long as Z
   // then takes to get there: the stone's 20 mm flank at high speed leaves the table below it out
   // of focus for 9 mm of scan. Stopping where the slope ends puts the far side in focus from the
@@ -57,49 +60,10 @@ std::optional<double> PlannedRefocus::steep_slope_end(const EdgeGrid& g, double 
   const auto fastest = static_cast<std::size_t>(
       std::clamp<std::int64_t>(config_.calibration.z_microstep_max_setting - stage_.setting_min, 0,
                                static_cast<std::int64_t>(stage_.speed_mm_s.size()) - 1));
-  const double follow = stage_.speed_mm_s[fastest] / x_speed_mm_s();
-  // Over the spot's width: at high speed the readings lie 0.6 mm apart and the narrow map between
-  // them is a staircase.
-  const auto base = static_cast<std::size_t>(std::lround(kSpotDiameterMm / kEdgeGridMm));
-  const double base_mm = static_cast<double>(base) * kEdgeGridMm;
-  const std::vector<double>& f = g.height_mm;
-  std::optional<std::size_t> start;
-  int sign = 0;
-  for (std::size_t i = 0; i + base < f.size(); ++i) {
-    const double slope = (f[i + base] - f[i]) / base_mm;
-    const int dir = slope > follow ? 1 : (slope < -follow ? -1 : 0);
-    if (start && dir == sign) continue;
-    if (start) {
-      // The steep run's last base ends at i - 1 + base; the slope ends where the map comes
-      // within half the DOF of the height there, so that the lines after it are in focus at once.
-      const std::size_t last = i - 1 + base;
-      std::size_t end = *start;
-      while (end < last && std::abs(f[end] - f[last]) > 0.5 * config_.dof_mm) ++end;
-      // It ends only where the map stays within half the DOF of it for kAfterEdgeMm: a slope
-      // that only eases for a while (noise about the threshold) goes on, and at the map's end
-      // the median window is one-sided and may flatten a slope that goes on.
-      std::size_t level = last;
-      while (level + 1 < f.size() && g.at_mm[level + 1] <= g.at_mm[last] + kAfterEdgeMm &&
-             std::abs(f[level + 1] - f[last]) <= 0.5 * config_.dof_mm) {
-        ++level;
-      }
-      const bool ends = g.at_mm[level] >= g.at_mm[last] + kAfterEdgeMm - 1e-9;
-      if (ends && std::abs(f[last] - f[*start]) > config_.dof_mm &&
-          g.at_mm[end] >= from_mm - 1e-9 && g.at_mm[end] <= to_mm + 1e-9 &&
-          std::abs(g.at_mm[end] - last_edge_mm_) >= kEdgeSearchMm) {
-        return g.at_mm[end];
-      }
-      start.reset();
-    }
-    if (dir != 0) {
-      start = i;
-      sign = dir;
-    }
-  }
-  return std::nullopt;  // none, or one that runs on to the map's end
+  return stage_.speed_mm_s[fastest] / x_speed_mm_s();
 }
 
-PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm) const {
+EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm) const {
   // The grid starts a ramp's width earlier, so that a ramp ending in the window is sharpened
   // whole.
   EdgeGrid g;
@@ -116,24 +80,8 @@ PlannedRefocus::EdgeGrid PlannedRefocus::edge_grid(double from_mm, double to_mm)
   return g;
 }
 
-std::optional<double> PlannedRefocus::largest_step(const EdgeGrid& g, double from_mm,
-                                                   double to_mm) const {
-  // The edge is the largest single change: a step the sharpening left as two cells is placed at
-  // its larger part.
-  double best_jump = 0.0, best_s = from_mm;
-  for (std::size_t i = 0; i + 1 < g.height_mm.size(); ++i) {
-    const double jump = std::abs(g.height_mm[i + 1] - g.height_mm[i]);
-    if (g.at_mm[i] >= from_mm - 1e-9 && g.at_mm[i] <= to_mm + 1e-9 && jump > best_jump) {
-      best_jump = jump;
-      best_s = g.at_mm[i];
-    }
-  }
-  if (best_jump < config_.dof_mm) return std::nullopt;
-  return best_s;
-}
-
 std::optional<double> PlannedRefocus::locate_edge(double from_mm, double to_mm) const {
-  return largest_step(edge_grid(from_mm, to_mm), from_mm, to_mm);
+  return largest_step(edge_grid(from_mm, to_mm), from_mm, to_mm, edge_rules());
 }
 
 void PlannedRefocus::consider_pause_while_moving(const ScanObservation& obs, Output& out) {

@@ -52,6 +52,7 @@
 #include <vector>
 
 #include "lf/core/controller_config.h"
+#include "lf/core/map_edges.h"
 #include "lf/core/move_profile.h"
 #include "lf/core/refocus_policy.h"
 #include "lf/core/step_sharpening.h"
@@ -127,17 +128,12 @@ class PlannedRefocus final : public RefocusPolicy {
   /// Stop X before edge, if there is one.
   void plan_pause(const ScanObservation& obs, std::optional<double> edge,
                   std::int64_t out_of_dof_lines, Output& out);
-  struct EdgeGrid {
-    std::vector<double> height_mm;  ///< the map, steps sharpened and rises placed
-    std::vector<double> at_mm;      ///< every kEdgeGridMm
-  };
-  /// The map from a ramp's width before from_mm to to_mm, as edges are located on it.
+  /// The map from a ramp's width before from_mm to to_mm, as edges are located on it
+  /// (map_edges.h), and the rules they are located by.
   EdgeGrid edge_grid(double from_mm, double to_mm) const;
-  /// The largest step on g between from_mm and to_mm, if it beats the DOF.
-  std::optional<double> largest_step(const EdgeGrid& g, double from_mm, double to_mm) const;
-  /// The end of the first slope on g ending between from_mm and to_mm that is steeper than Z
-  /// follows at the scan speed and rises or falls by more than the DOF.
-  std::optional<double> steep_slope_end(const EdgeGrid& g, double from_mm, double to_mm) const;
+  EdgeRules edge_rules() const;
+  /// Z's fastest microstep speed over X's: steeper slopes are not followed while scanning.
+  double follow_slope() const;
   /// The largest step in the map between from_mm and to_mm (sharpened), if it beats the DOF.
   std::optional<double> locate_edge(double from_mm, double to_mm) const;
   void check_pause(const ScanObservation& obs, Output& out);
