@@ -128,6 +128,69 @@ void add_compare_options(CLI::App& app, CompareOptions& o) {
   add_plots(app, o.plots, "the excerpts and bar chart", "plot_compare.py");
 }
 
+/// The scenes compared, loaded, and their names (each once).
+struct CompareScenes {
+  std::vector<sim::Scene> scenes;
+  std::vector<std::string> names;
+};
+
+CompareScenes load_scenes(const std::vector<std::string>& paths) {
+  CompareScenes c;
+  for (const auto& path : paths) {
+    c.scenes.push_back(sim::load_scene(path));
+    if (std::find(c.names.begin(), c.names.end(), c.scenes.back().name) != c.names.end()) {
+      throw InputError(path + ": a scene named '" + c.scenes.back().name + "' is already compared");
+    }
+    c.names.push_back(c.scenes.back().name);
+  }
+  return c;
+}
+
+/// --calibration's file as every run but thesis-compat believes it; nullopt: the thesis's values.
+std::optional<CompareCalibration> load_calibration(const std::optional<std::string>& path) {
+  if (!path) return std::nullopt;  // else an existing file (add_calibration)
+  RunConfig base;
+  for (const auto& w : load_run_calibration(base, *path, {})) {
+    std::cerr << "linefocus: warning: " << w << "\n";
+  }
+  return CompareCalibration{base.calibration_file, base.calibration_status,
+                            base.controller.calibration};
+}
+
+/// Runs every job on `threads` threads, each into out_dir/runs/<scene>-<controller>-<speed>-<seed>.
+/// Each run writes only its own slot, so the results are in job order whatever the threads do.
+std::vector<CompareResult> run_jobs(const CompareOptions& opt, const CompareScenes& c,
+                                    const std::optional<CompareCalibration>& calibration,
+                                    const std::vector<CompareJob>& jobs,
+                                    const std::filesystem::path& out_dir, int threads) {
+  std::vector<CompareResult> results(jobs.size());
+  std::atomic<std::size_t> next{0};
+  CompareProgress progress(jobs.size(), threads);
+  auto worker = [&](int thread) {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const CompareJob& job = jobs[i];
+      const std::string run_name = c.names[job.scene] + "-" + job.controller + "-" + job.speed +
+                                   "-" + std::to_string(job.seed);
+      try {
+        results[i] = run_compare_job(
+            c.scenes[job.scene], opt.scene_paths[job.scene], job, opt.no_vibration_artifacts,
+            calibration ? &*calibration : nullptr, out_dir / "runs" / run_name,
+            [&](double f) { progress.update(thread, f); });
+      } catch (const std::exception& e) {
+        results[i].job = job;
+        results[i].error = e.what();
+      }
+      progress.finished(thread);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& t : pool) t.join();
+  progress.close();
+  return results;
+}
+
 int run_compare(const CompareOptions& opt) {
   if (opt.scene_paths.empty()) {
     throw InputError("compare needs at least one scene file (see 'linefocus compare --help')");
@@ -137,26 +200,11 @@ int run_compare(const CompareOptions& opt) {
     throw InputError("--no-vibration-artifacts applies to the oracles, and none is compared");
   }
   // Load and check everything before any run starts.
-  std::vector<sim::Scene> scenes;
-  std::vector<std::string> names;
-  for (const auto& path : opt.scene_paths) {
-    scenes.push_back(sim::load_scene(path));
-    if (std::find(names.begin(), names.end(), scenes.back().name) != names.end()) {
-      throw InputError(path + ": a scene named '" + scenes.back().name + "' is already compared");
-    }
-    names.push_back(scenes.back().name);
-  }
-  std::optional<CompareCalibration> calibration;
-  if (opt.calibration) {  // an existing file (add_calibration)
-    RunConfig base;
-    for (const auto& w : load_run_calibration(base, *opt.calibration, {})) {
-      std::cerr << "linefocus: warning: " << w << "\n";
-    }
-    calibration = CompareCalibration{base.calibration_file, base.calibration_status,
-                                     base.controller.calibration};
-  }
+  const CompareScenes c = load_scenes(opt.scene_paths);
+  const std::vector<std::string>& names = c.names;
+  const std::optional<CompareCalibration> calibration = load_calibration(opt.calibration);
   std::vector<CompareJob> jobs;
-  for (std::size_t s = 0; s < scenes.size(); ++s) {
+  for (std::size_t s = 0; s < c.scenes.size(); ++s) {
     for (const auto& speed : opt.speeds) {
       for (const auto& controller : opt.controllers) {
         for (int seed = 1; seed <= opt.seeds; ++seed) {
@@ -177,34 +225,8 @@ int run_compare(const CompareOptions& opt) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int threads = static_cast<int>(std::min<std::size_t>(
       jobs.size(), opt.jobs > 0 ? static_cast<std::size_t>(opt.jobs) : std::min(2u, cores)));
-  // Each run writes only its own slot, so the results are in job order whatever the threads do.
-  std::vector<CompareResult> results(jobs.size());
-  std::atomic<std::size_t> next{0};
-  CompareProgress progress(jobs.size(), threads);
   const auto wall_start = std::chrono::steady_clock::now();
-  auto worker = [&](int thread) {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      const CompareJob& job = jobs[i];
-      const std::string run_name = names[job.scene] + "-" + job.controller + "-" + job.speed + "-" +
-                                   std::to_string(job.seed);
-      try {
-        results[i] = run_compare_job(scenes[job.scene], opt.scene_paths[job.scene], job,
-                                     opt.no_vibration_artifacts,
-                                     calibration ? &*calibration : nullptr,
-                                     out_dir / "runs" / run_name,
-                                     [&](double f) { progress.update(thread, f); });
-      } catch (const std::exception& e) {
-        results[i].job = job;
-        results[i].error = e.what();
-      }
-      progress.finished(thread);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& t : pool) t.join();
-  progress.close();
+  const std::vector<CompareResult> results = run_jobs(opt, c, calibration, jobs, out_dir, threads);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli_options.h"
@@ -69,40 +70,40 @@ void add_regress_options(CLI::App& app, RegressOptions& o) {
   add_jobs(app, o.jobs, INT_MAX, "threads, N >= 1 (default: every core)");
 }
 
-int run_regress(const RegressOptions& opt) {
-  const std::string& baseline_path = opt.baseline_path;
-  const bool update = opt.update;
-  const int jobs_requested = opt.jobs;
-  const std::vector<std::string>& settings = opt.settings;
-  {
-    RunConfig check;
-    for (const auto& s : settings) apply_setting(check, s, "--set");
-    check_config(check);
-  }
-  std::map<Key, std::map<std::string, double>> baseline;
-  if (!update) {
-    if (!std::filesystem::exists(baseline_path)) {
-      throw InputError(baseline_path + ": no baseline (create it with 'linefocus regress --update')");
-    }
-    YAML::Node root;
-    try {
-      root = YAML::LoadFile(baseline_path);
-    } catch (const YAML::Exception& e) {
-      throw InputError(baseline_path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
-    for (const auto& run : root["runs"]) {
-      Key k{run["scene"].as<std::string>(), run["speed"].as<std::string>(),
-            run["controller"].as<std::string>()};
-      for (const auto& kv : run["metrics"]) {
-        baseline[k][kv.first.as<std::string>()] = kv.second.as<double>();
-      }
-    }
-  }
+using Baseline = std::map<Key, std::map<std::string, double>>;
 
+Baseline read_baseline(const std::string& path) {
+  if (!std::filesystem::exists(path)) {
+    throw InputError(path + ": no baseline (create it with 'linefocus regress --update')");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  Baseline baseline;
+  for (const auto& run : root["runs"]) {
+    Key k{run["scene"].as<std::string>(), run["speed"].as<std::string>(),
+          run["controller"].as<std::string>()};
+    for (const auto& kv : run["metrics"]) {
+      baseline[k][kv.first.as<std::string>()] = kv.second.as<double>();
+    }
+  }
+  return baseline;
+}
+
+std::vector<Key> regression_set() {
   std::vector<Key> keys;
   for (const char* s : kScenes)
     for (const char* sp : kSpeeds)
       for (const char* c : kControllers) keys.push_back({s, sp, c});
+  return keys;
+}
+
+/// Each run's metrics, in the order of keys; nullopt when one failed (said on stderr).
+std::optional<std::vector<sim::RunMetrics>> run_set(const std::vector<Key>& keys,
+                                                    const RegressOptions& opt) {
   std::map<std::string, sim::Scene> scenes;
   for (const char* s : kScenes) {
     scenes[s] = sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/" + s + ".yaml");
@@ -110,13 +111,13 @@ int run_regress(const RegressOptions& opt) {
   std::vector<sim::RunMetrics> results(keys.size());
   std::vector<std::string> errors(keys.size());
   ProgressBar bar("regress " + std::to_string(keys.size()) + " runs");
-  run_parallel(keys.size(), job_threads(keys.size(), jobs_requested), [&](std::size_t i, int) {
+  run_parallel(keys.size(), job_threads(keys.size(), opt.jobs), [&](std::size_t i, int) {
     try {
       RunConfig cfg;
       cfg.controller.policy = parse_focus_policy(keys[i].controller);
       apply_speed_preset(cfg, keys[i].speed);
       cfg.controller.scan_length_mm = scenes.at(keys[i].scene).scan_length_mm;
-      for (const auto& s : settings) apply_setting(cfg, s, "--set");
+      for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
       const auto run = sim::run_scan(scenes.at(keys[i].scene), cfg.controller, cfg.rig, cfg.sim, false);
       if (run.result.final_state != ControllerState::kDone) errors[i] = run.result.end_reason;
       results[i] = run.metrics;
@@ -130,31 +131,36 @@ int run_regress(const RegressOptions& opt) {
     if (!errors[i].empty()) {
       std::cerr << "linefocus: regress: " << keys[i].scene << " " << keys[i].speed << " "
                 << keys[i].controller << " failed: " << errors[i] << "\n";
-      return 1;
+      return std::nullopt;
     }
   }
+  return results;
+}
 
-  const auto metrics = tabulated_run_metrics();
-  if (update) {
-    std::ostringstream y;
-    y << "# Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
-         "# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. "
-         "Rewrite on purpose with\n"
-         "# `linefocus regress --update`.\n";
-    y << "runs:\n";
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      y << "  - scene: " << keys[i].scene << "\n    speed: " << keys[i].speed
-        << "\n    controller: " << keys[i].controller << "\n    metrics:\n";
-      for (const auto& m : metrics) {
-        y << "      " << m.name << ": " << format_number(m.value(results[i])) << "\n";
-      }
+void write_baseline(const std::string& path, const std::vector<Key>& keys,
+                    const std::vector<sim::RunMetrics>& results) {
+  std::ostringstream y;
+  y << "# Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
+       "# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. "
+       "Rewrite on purpose with\n"
+       "# `linefocus regress --update`.\n";
+  y << "runs:\n";
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    y << "  - scene: " << keys[i].scene << "\n    speed: " << keys[i].speed
+      << "\n    controller: " << keys[i].controller << "\n    metrics:\n";
+    for (const auto& m : tabulated_run_metrics()) {
+      y << "      " << m.name << ": " << format_number(m.value(results[i])) << "\n";
     }
-    std::filesystem::create_directories(std::filesystem::path(baseline_path).parent_path());
-    write_file_atomically(baseline_path, y.str());
-    std::cout << "regress: baseline rewritten: " << baseline_path << " (" << keys.size() << " runs)\n";
-    return 0;
   }
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  write_file_atomically(path, y.str());
+  std::cout << "regress: baseline rewritten: " << path << " (" << keys.size() << " runs)\n";
+}
 
+/// Prints baseline, now and difference per metric: the number that got worse than tolerated
+/// (a run missing from the baseline counts as one).
+int print_regressions(const Baseline& baseline, const std::vector<Key>& keys,
+                      const std::vector<sim::RunMetrics>& results) {
   int regressions = 0;
   std::printf("%-6s %-6s %-13s %-24s %11s %11s %11s\n", "scene", "speed", "controller", "metric",
               "baseline", "now", "diff");
@@ -166,7 +172,7 @@ int run_regress(const RegressOptions& opt) {
       ++regressions;
       continue;
     }
-    for (const auto& m : metrics) {
+    for (const auto& m : tabulated_run_metrics()) {
       if (!m.regress_tolerance) continue;  // not a quality metric: counts, speeds
       const std::string name(m.name);
       const auto b = it->second.find(name);
@@ -180,7 +186,24 @@ int run_regress(const RegressOptions& opt) {
                   diff, worse ? "  REGRESSED" : "");
     }
   }
-  if (regressions) {
+  return regressions;
+}
+
+int run_regress(const RegressOptions& opt) {
+  {
+    RunConfig check;
+    for (const auto& s : opt.settings) apply_setting(check, s, "--set");
+    check_config(check);
+  }
+  const Baseline baseline = opt.update ? Baseline{} : read_baseline(opt.baseline_path);
+  const std::vector<Key> keys = regression_set();
+  const auto results = run_set(keys, opt);
+  if (!results) return 1;
+  if (opt.update) {
+    write_baseline(opt.baseline_path, keys, *results);
+    return 0;
+  }
+  if (const int regressions = print_regressions(baseline, keys, *results)) {
     std::printf("regress: %d metric(s) regressed beyond tolerance\n", regressions);
     return 1;
   }

@@ -108,117 +108,140 @@ struct Job {
   std::uint64_t seed;
 };
 
-int run_sweep(const SweepOptions& opt) {
-  if (opt.scenes.empty()) throw InputError("sweep: give at least one scene file");
-  if (opt.varies.empty()) throw InputError("sweep: give at least one --vary KEY=SPEC");
-  RunConfig base;
-  base.controller.policy = parse_focus_policy(opt.controller);
-  for (const auto& s : opt.settings) apply_setting(base, s, "--set");
-  for (const auto& sp : opt.speeds) apply_speed_preset(base, sp);  // validates the names
-  const auto metrics = tabulated_run_metrics();
-  const RunMetric* chosen = find_tabulated_run_metric(opt.metric);  // a known one (--metric)
-  const std::size_t metric_index = tabulated_index(chosen->field);
-  // A metric neither better high nor low (a count): the best is the highest.
-  const int direction = chosen->better == Better::kNeither ? 1 : chosen->improvement_sign();
-
+/// The grid: the varied keys and their points, the defaults one of them.
+struct SweepGrid {
   std::vector<VariedKey> keys;
+  std::vector<std::vector<double>> points;
+  std::size_t default_point = 0;
+};
+
+/// base with the speed, the scene's scan length (when given), the --set overrides (which may
+/// change it) and the point's values applied, in that order.
+RunConfig point_config(const RunConfig& base, const SweepOptions& opt, const SweepGrid& grid,
+                       std::size_t point, const std::string& speed,
+                       const sim::Scene* scene = nullptr) {
+  RunConfig cfg = base;
+  apply_speed_preset(cfg, speed);
+  if (scene) cfg.controller.scan_length_mm = scene->scan_length_mm;
+  for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
+  for (std::size_t k = 0; k < grid.keys.size(); ++k) {
+    apply_setting(cfg, grid.keys[k].key + "=" + n(grid.points[point][k]), "--vary");
+  }
+  return cfg;
+}
+
+SweepGrid make_grid(const SweepOptions& opt, RunConfig& base) {  // parse_vary reads base
+  SweepGrid g;
   for (const auto& v : opt.varies) {
-    keys.push_back(parse_vary(v, base));
-    for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
-      if (keys[k].key == keys.back().key) {
-        throw InputError("--vary " + keys.back().key +
+    g.keys.push_back(parse_vary(v, base));
+    for (std::size_t k = 0; k + 1 < g.keys.size(); ++k) {
+      if (g.keys[k].key == g.keys.back().key) {
+        throw InputError("--vary " + g.keys.back().key +
                          " is given twice: put all its values in one --vary (e.g. " +
-                         keys.back().key + "=1,2,3)");
+                         g.keys.back().key + "=1,2,3)");
       }
     }
   }
-  auto points = grid_points(keys);
+  g.points = grid_points(g.keys);
   // The defaults are a point of their own unless the grid already holds them.
   std::vector<double> defaults;
-  for (const auto& k : keys) defaults.push_back(config_value(base, k.key));
-  std::size_t default_point = points.size();
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    if (points[p] == defaults) default_point = p;
+  for (const auto& k : g.keys) defaults.push_back(config_value(base, k.key));
+  g.default_point = g.points.size();
+  for (std::size_t p = 0; p < g.points.size(); ++p) {
+    if (g.points[p] == defaults) g.default_point = p;
   }
-  if (default_point == points.size()) points.push_back(defaults);
+  if (g.default_point == g.points.size()) g.points.push_back(defaults);
   // Each point's keys checked against each other as a scan checks its config, before any run:
   // in a job the error would only count as a failed run.
   for (const auto& speed : opt.speeds) {
-    for (const auto& point : points) {
-      RunConfig cfg = base;
-      apply_speed_preset(cfg, speed);
-      for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
-      std::string where;
-      for (std::size_t k = 0; k < keys.size(); ++k) {
-        apply_setting(cfg, keys[k].key + "=" + n(point[k]), "--vary");
-        where += (k ? "," : "") + keys[k].key + "=" + n(point[k]);
-      }
+    for (std::size_t p = 0; p < g.points.size(); ++p) {
+      RunConfig cfg = point_config(base, opt, g, p, speed);
       const auto conflict = config_conflict(cfg);
-      if (conflict) throw InputError("--vary point " + where + ": " + conflict->problem);
+      if (!conflict) continue;
+      std::string where;
+      for (std::size_t k = 0; k < g.keys.size(); ++k) {
+        where += (k ? "," : "") + g.keys[k].key + "=" + n(g.points[p][k]);
+      }
+      throw InputError("--vary point " + where + ": " + conflict->problem);
     }
   }
+  return g;
+}
 
-  std::vector<sim::Scene> scenes;
-  for (const auto& path : opt.scenes) scenes.push_back(sim::load_scene(path));
-
+/// Every job's metrics, and whether its scan got to the end.
+struct SweepRuns {
   std::vector<Job> jobs;
+  std::vector<sim::RunMetrics> results;
+  std::vector<char> ok;
+  int threads = 1;
+  double wall_s = 0.0;
+};
+
+/// Runs every scene x speed x point x seed on the threads, in that order.
+SweepRuns run_jobs(const SweepOptions& opt, const RunConfig& base, const SweepGrid& grid,
+                   const std::vector<sim::Scene>& scenes) {
+  SweepRuns r;
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     for (std::size_t sp = 0; sp < opt.speeds.size(); ++sp) {
-      for (std::size_t p = 0; p < points.size(); ++p) {
+      for (std::size_t p = 0; p < grid.points.size(); ++p) {
         for (int seed = 1; seed <= opt.seeds; ++seed) {
-          jobs.push_back({s, sp, p, static_cast<std::uint64_t>(seed)});
+          r.jobs.push_back({s, sp, p, static_cast<std::uint64_t>(seed)});
         }
       }
     }
   }
-  std::vector<sim::RunMetrics> results(jobs.size());
-  std::vector<char> ok(jobs.size(), 0);
-  const int threads = job_threads(jobs.size(), opt.jobs);
-  ProgressBar bar("sweep " + std::to_string(jobs.size()) + " runs");
+  const std::size_t count = r.jobs.size();
+  r.results.resize(count);
+  r.ok.assign(count, 0);
+  r.threads = job_threads(count, opt.jobs);
+  ProgressBar bar("sweep " + std::to_string(count) + " runs");
   std::mutex progress_mutex;
   std::size_t done = 0;
   const auto start = std::chrono::steady_clock::now();
-  run_parallel(jobs.size(), threads, [&](std::size_t i, int) {
-    const Job& job = jobs[i];
+  run_parallel(count, r.threads, [&](std::size_t i, int) {
+    const Job& job = r.jobs[i];
     try {
-      RunConfig cfg = base;
-      apply_speed_preset(cfg, opt.speeds[job.speed]);
-      cfg.controller.scan_length_mm = scenes[job.scene].scan_length_mm;
-      for (const auto& s : opt.settings) apply_setting(cfg, s, "--set");
-      for (std::size_t k = 0; k < keys.size(); ++k) {
-        apply_setting(cfg, keys[k].key + "=" + n(points[job.point][k]), "--vary");
-      }
+      RunConfig cfg =
+          point_config(base, opt, grid, job.point, opt.speeds[job.speed], &scenes[job.scene]);
       cfg.sim.seed = job.seed;
       const auto run = sim::run_scan(scenes[job.scene], cfg.controller, cfg.rig, cfg.sim, false);
-      results[i] = run.metrics;
-      ok[i] = run.result.final_state == ControllerState::kDone;
+      r.results[i] = run.metrics;
+      r.ok[i] = run.result.final_state == ControllerState::kDone;
     } catch (const std::exception&) {
-      ok[i] = 0;
+      r.ok[i] = 0;
     }
     std::lock_guard<std::mutex> lock(progress_mutex);
     ++done;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = elapsed / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
+    const double eta = elapsed / static_cast<double>(done) * static_cast<double>(count - done);
     char phase[48];
-    std::snprintf(phase, sizeof phase, "%zu/%zu, %.0f s left", done, jobs.size(), eta);
-    bar.update(phase, static_cast<double>(done) / static_cast<double>(jobs.size()));
+    std::snprintf(phase, sizeof phase, "%zu/%zu, %.0f s left", done, count, eta);
+    bar.update(phase, static_cast<double>(done) / static_cast<double>(count));
   });
   bar.finish();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
 
-  // sweep.csv: one row per scene, speed and point; mean and sample spread over the seeds.
+/// sweep.csv: one row per scene, speed and point; mean and sample spread over the seeds. Prints
+/// the best point per scene and speed by opt.metric.
+std::string report(const SweepOptions& opt, const SweepGrid& grid,
+                   const std::vector<sim::Scene>& scenes, const SweepRuns& runs) {
+  const auto metrics = tabulated_run_metrics();
+  const RunMetric* chosen = find_tabulated_run_metric(opt.metric);  // a known one (--metric)
+  const std::size_t metric_index = tabulated_index(chosen->field);
+  // A metric neither better high nor low (a count): the best is the highest.
+  const int direction = chosen->better == Better::kNeither ? 1 : chosen->improvement_sign();
+  const auto& keys = grid.keys;
+  const auto& points = grid.points;
+  const std::size_t default_point = grid.default_point;
   std::ostringstream csv;
   csv << "scene,speed";
   for (const auto& k : keys) csv << "," << k.key;
   csv << ",is_default,seeds,failed";
   for (const auto& m : metrics) csv << "," << m.name << "_mean," << m.name << "_sd";
   csv << "\n";
-  std::cout << "sweep: " << jobs.size() << " runs in " << std::fixed;
-  std::cout.precision(1);
-  std::cout << wall_s << " s on " << threads << " threads (" << static_cast<double>(jobs.size()) / wall_s
-            << " runs/s)\n";
-  std::cout.unsetf(std::ios::fixed);
   std::cout << "best " << opt.metric << " per scene and speed:\n";
   std::size_t j = 0;
   for (std::size_t s = 0; s < scenes.size(); ++s) {
@@ -228,12 +251,12 @@ int run_sweep(const SweepOptions& opt) {
         std::vector<std::vector<double>> per_metric(metrics.size());
         int failed = 0;
         for (int seed = 0; seed < opt.seeds; ++seed, ++j) {
-          if (!ok[j]) {
+          if (!runs.ok[j]) {
             ++failed;
             continue;
           }
           for (std::size_t m = 0; m < metrics.size(); ++m) {
-            per_metric[m].push_back(metrics[m].value(results[j]));
+            per_metric[m].push_back(metrics[m].value(runs.results[j]));
           }
         }
         csv << scenes[s].name << "," << opt.speeds[sp];
@@ -265,9 +288,30 @@ int run_sweep(const SweepOptions& opt) {
       std::cout << buf;
     }
   }
+  return csv.str();
+}
+
+int run_sweep(const SweepOptions& opt) {
+  if (opt.scenes.empty()) throw InputError("sweep: give at least one scene file");
+  if (opt.varies.empty()) throw InputError("sweep: give at least one --vary KEY=SPEC");
+  RunConfig base;
+  base.controller.policy = parse_focus_policy(opt.controller);
+  for (const auto& s : opt.settings) apply_setting(base, s, "--set");
+  for (const auto& sp : opt.speeds) apply_speed_preset(base, sp);  // validates the names
+  const SweepGrid grid = make_grid(opt, base);
+  std::vector<sim::Scene> scenes;
+  for (const auto& path : opt.scenes) scenes.push_back(sim::load_scene(path));
+
+  const SweepRuns runs = run_jobs(opt, base, grid, scenes);
+  std::cout << "sweep: " << runs.jobs.size() << " runs in " << std::fixed;
+  std::cout.precision(1);
+  std::cout << runs.wall_s << " s on " << runs.threads << " threads ("
+            << static_cast<double>(runs.jobs.size()) / runs.wall_s << " runs/s)\n";
+  std::cout.unsetf(std::ios::fixed);
+  const std::string csv = report(opt, grid, scenes, runs);
   std::filesystem::create_directories(opt.out);
   const std::filesystem::path path = std::filesystem::path(opt.out) / "sweep.csv";
-  write_file_atomically(path, csv.str());
+  write_file_atomically(path, csv);
   std::cout << "wrote " << path.string() << "\n";
   return 0;
 }
