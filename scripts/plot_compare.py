@@ -15,7 +15,8 @@ Writes into the folder:
   compare_bars.png      the compare table as bars: in-DOF fraction on the track (with the spread
                         over seeds), RMS track defocus and the sharpness ratio per controller.
 
-Needs only Debian's python3-matplotlib and python3-numpy; imports plot_run.py from this folder.
+Needs only Debian's python3-matplotlib and python3-numpy; imports run_data.py and
+excerpt_figure.py from this folder.
 """
 import csv
 import os
@@ -26,8 +27,13 @@ from script_start import start  # noqa: E402
 
 if __name__ == "__main__":
     start(__doc__)
-import plot_run  # noqa: E402
-from plot_run import plt, np  # noqa: E402
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import run_data  # noqa: E402
+from excerpt_figure import excerpt_figure, panel  # noqa: E402
 from figure_file import save_figure  # noqa: E402
 
 COLOURS = {"none": "tab:gray", "thesis": "tab:blue", "thesis-compat": "tab:orange",
@@ -67,18 +73,18 @@ def plot_excerpts(folder, scene, controllers):
         path = run_folder(folder, scene, controller, speed)
         if not path:
             continue
-        image, what = plot_run.band_image(path)
+        image, what = run_data.band_image(path)
         if image is None:
             continue
-        lines = plot_run.read_lines_csv(os.path.join(path, "lines.csv"))
-        config = plot_run.yaml_scalars(os.path.join(path, "config.yaml"))
-        p = plot_run.panel(label, path, image, what, lines, config)
-        p["figures"] = plot_run.Figures(path, lines)
+        lines = run_data.read_lines_csv(os.path.join(path, "lines.csv"))
+        config = run_data.yaml_scalars(os.path.join(path, "config.yaml"))
+        p = panel(label, path, image, what, lines, config)
+        p["figures"] = run_data.Figures(path, lines)
         shown.append(p)
     if not shown:
         return None
     out = os.path.join(folder, "excerpts_%s.png" % scene)
-    plot_run.excerpt_figure(shown, "%s: the same scene under each controller (scan downwards)" %
+    excerpt_figure(shown, "%s: the same scene under each controller (scan downwards)" %
                             scene, out, closeups=3, reference_in_focus=False)
     return out
 

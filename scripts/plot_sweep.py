@@ -23,7 +23,6 @@ message saying which is missing).
 """
 import argparse
 import csv
-import math
 import os
 import sys
 
