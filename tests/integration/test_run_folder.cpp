@@ -110,5 +110,24 @@ TEST(RunFolder, CubeMatchesItsHeaderAndHasContent) {
   EXPECT_LT(lo + 100, hi) << "cube values are (nearly) constant";
 }
 
+// The twin's X travel ends 245 mm from the start in the scan's direction (rig_config.cpp), where
+// its limit switch closes: a 300 mm scan ends there at once, named, with the partial run kept,
+// instead of standing at the switch until the simulation's time limit.
+TEST(RunFolder, AScanLongerThanTheXTravelEndsAtTheLimitSwitch) {
+  const auto dir = work_dir("x-limit");
+  const auto r = test::run_linefocus(std::string("scan ") + LF_SOURCE_DIR +
+                                         "/scenes/flat.yaml --no-cube "
+                                         "--set controller.scan_length_mm=300 --out run",
+                                     dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("X reached its limit switch at the low-count end"),
+            std::string::npos)
+      << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("245."), std::string::npos) << r.stderr_text;
+  EXPECT_EQ(r.stderr_text.find("time limit"), std::string::npos) << r.stderr_text;
+  EXPECT_TRUE(fs::exists(dir / "run.partial" / "events.jsonl"));
+  EXPECT_FALSE(fs::exists(dir / "run"));
+}
+
 }  // namespace
 }  // namespace lf

@@ -183,6 +183,10 @@ void ScanController::on_tick(Time t, Output& out) {
     stop(out, Phase::kFault, "a stage reported a fault");
     return;
   }
+  if (const auto why = x_limit_reached()) {
+    stop(out, Phase::kFault, *why);
+    return;
+  }
   const ScanObservation obs = observe(t);
   switch (phase_) {
     case Phase::kZDown:

@@ -1,5 +1,6 @@
 // What keeps the scan controller's commands safe whatever its inputs: readings that are no
-// distance become dropouts before any policy sees them, and no Z move leaves the travel.
+// distance become dropouts before any policy sees them, no Z move leaves the travel, and a closed
+// X limit switch ends the run.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,21 @@
 #include "lf/core/scan_controller.h"
 
 namespace lf {
+
+std::optional<std::string> ScanController::x_limit_reached() const {
+  if (!x_state_->limit_low && !x_state_->limit_high) return std::nullopt;
+  // The rig's stage worker raises an alarm on a closed limit switch and the run stops; the twin
+  // closes its switches at the same travel ends, and without this a scan longer than the travel
+  // would stand at the switch until the simulation's time limit.
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "X reached its limit switch at the %s-count end of its travel, %.1f mm from where "
+                "the run started: the scan is longer than the X travel from there",
+                x_state_->limit_low ? "low" : "high",
+                std::abs(static_cast<double>(x_state_->position_counts - prerun_.x_initial_counts)) /
+                    config_.calibration.x_counts_per_mm);
+  return std::string(text);
+}
 
 std::optional<std::pair<std::int64_t, std::int64_t>> ScanController::z_command_range() const {
   return std::pair{z_travel_.low_counts(), z_travel_.high_counts()};

@@ -93,6 +93,8 @@ class ScanController final : public Controller {
   /// Warns where the pre-run's Z counts per mm is not believable, and falls back to the
   /// calibrated one if there is one.
   void check_z_counts_per_mm(Time t, Output& out);
+  /// Why the run must end because X's limit switch is closed, if it is.
+  std::optional<std::string> x_limit_reached() const;
   bool compat() const { return config_.policy == FocusPolicy::kThesisCompat; }
   std::int64_t blind_area_counts() const;
 
