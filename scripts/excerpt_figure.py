@@ -103,7 +103,7 @@ def window_candidates(panels, lo, hi):
             rows = window_rows(p, x0, x1)
             out = p["lines"]["defocus_mm"][rows] > dof
             share = float(np.mean(out)) if rows.size else 0.0
-            if share < 0.5:
+            if share < 0.25:
                 scores.append((0.0, whole[1]))
                 continue
             # The sharpest panel's contrast over the lines this one has out of focus (and 0.3 mm
