@@ -325,10 +325,16 @@ void Planner::try_moves(int k, int j, Best& best) {
       const int idx = moves_->slowest(steps, m);
       if (idx < 0) continue;
       arrived = stamp_;
-      const MoveProfile& move = moves_->move(steps, m);
-      const double sign = jb > j ? 1.0 : -1.0;
       Cost c = target.value;
       c.sq_mm2 += p_.move_cost_mm2;
+      // Already no better before its lines are added (most candidates): not scored at all, as
+      // scores_better would return at once.
+      if (c.sq_mm2 >= recheck_sq_mm2(c, best.cost, p_.miss_cost_mm2) &&
+          !better(c, best.cost, p_.miss_cost_mm2)) {
+        continue;
+      }
+      const MoveProfile& move = moves_->move(steps, m);
+      const double sign = jb > j ? 1.0 : -1.0;
       if (scores_better(c, best.cost, from, until, z, sign, move)) {
         best = {c, {kk, jb, stage_.setting_min + idx}};
       }
