@@ -7,6 +7,7 @@
 
 #include "lf/sim/line_defocus.h"
 #include "lf/sim/png_file.h"
+#include "lf/sim/random_stream.h"
 
 namespace lf::sim {
 namespace {
@@ -18,13 +19,6 @@ CameraParams one_band(CameraParams camera) {
   return camera;
 }
 
-// A stream of its own, so that measuring sharpness or not leaves the harness's draws alone.
-std::mt19937_64 probe_stream(std::uint64_t seed) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    std::uint32_t{0x5a4e}};
-  return std::mt19937_64(seq);
-}
-
 }  // namespace
 
 LineQualityProbe::LineQualityProbe(const Scene& scene, const CameraParams& camera,
@@ -33,7 +27,7 @@ LineQualityProbe::LineQualityProbe(const Scene& scene, const CameraParams& camer
       camera_(camera),
       measure_sharpness_(measure_sharpness),
       band_(scene, one_band(camera)),
-      rng_(probe_stream(seed)),
+      rng_(random_stream(seed, RandomStream::kLineProbe)),
       next_(next) {
   const auto pixels = static_cast<std::size_t>(camera.pixels);
   surface_mm_.resize(pixels);
