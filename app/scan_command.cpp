@@ -7,6 +7,8 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cli_args.h"
 #include "embedded_scene.h"
@@ -142,98 +144,57 @@ void print_config_keys(RunConfig& cfg) {
                "calibration.z_speed.* rising with the setting within each step mode\n";
 }
 
-int run_scan(const ScanOptions& opt) {
+// The run as the command line asks for it, validated before any file is written.
+struct PreparedScan {
   RunConfig cfg;
-  if (opt.help_keys) {
-    print_config_keys(cfg);
-    return 0;
-  }
+  sim::Scene scene;
+  bool embedded = false;  ///< the default run: the embedded lego scene, fewer bands
+  std::optional<sim::OracleOptions> oracle_opts;
+  std::string controller_name;
+  std::string run_name;
+  std::vector<std::string> calibration_warnings;
+};
 
-  // Validate everything before any file is written. The oracle is not a controller policy: the
-  // controller runs `none` and the oracle drives Z (lf/sim/oracle_driver.h).
+PreparedScan prepare_scan(const ScanOptions& opt) {
+  PreparedScan p;
+  RunConfig& cfg = p.cfg;
+  // The oracle is not a controller policy: the controller runs `none` and the oracle drives Z
+  // (lf/sim/oracle_driver.h).
   const bool oracle = is_oracle(opt.run.controller);
   cfg.controller.policy = simulated_controller_policy(opt.run.controller);
   if (opt.no_vibration_artifacts && !oracle) {
     throw InputError("--no-vibration-artifacts applies to the oracles only");
   }
   apply_speed_preset(cfg, opt.run.speed);
-  sim::Scene scene;
-  const bool embedded = !opt.run.scene_path;
-  if (embedded) {
-    scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
-    scene.name = "lego";
+  p.embedded = !opt.run.scene_path;
+  if (p.embedded) {
+    p.scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+    p.scene.name = "lego";
     cfg.scene_path = "(embedded) scenes/lego.yaml";
     cfg.rig.camera.bands = kDefaultRunBands;
   } else {
-    scene = sim::load_scene(*opt.run.scene_path);
+    p.scene = sim::load_scene(*opt.run.scene_path);
     cfg.scene_path = *opt.run.scene_path;
   }
-  cfg.controller.scan_length_mm = scene.scan_length_mm;
+  cfg.controller.scan_length_mm = p.scene.scan_length_mm;
   // The calibration's values replace the thesis's beliefs; --set still wins.
-  const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
+  p.calibration_warnings = apply_run_options(opt.run, cfg);
   cfg.sim.render_cube = !opt.run.no_cube;
-  if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(scene, cfg);
+  if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(p.scene, cfg);
+  if (oracle) p.oracle_opts = oracle_options(cfg, opt.run.controller, opt.no_vibration_artifacts);
+  p.controller_name = oracle ? opt.run.controller : std::string(to_string(cfg.controller.policy));
+  p.run_name = p.scene.name + "-" + p.controller_name + "-" + cfg.speed + "-" +
+               std::to_string(cfg.sim.seed);
+  return p;
+}
 
-  std::optional<sim::OracleOptions> oracle_opts;
-  if (oracle) oracle_opts = oracle_options(cfg, opt.run.controller, opt.no_vibration_artifacts);
-  const std::string controller_name =
-      oracle ? opt.run.controller : std::string(to_string(cfg.controller.policy));
-  const std::string run_name =
-      scene.name + "-" + controller_name + "-" + cfg.speed + "-" + std::to_string(cfg.sim.seed);
-  const std::filesystem::path out = run_folder_path(opt.run, run_name);
-  if (embedded && cfg.sim.render_cube) {
-    std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
-              << "to stay small; --set camera.bands=160 gives the full cube\n";
-  }
-
-  for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
-
-  RunFolder folder(out, opt.run.force);
-  {
-    std::ofstream c(folder.file("config.yaml"));
-    c << resolved_config_yaml(cfg);
-    if (oracle) c << oracle_config_yaml(opt.run.controller, *oracle_opts);
-    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
-  }
-  EventLogWriter events(folder.file("events.jsonl").string());
-  ScanController controller(cfg.controller);
-  Session session(controller, &events);
-  RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
-                   "linefocus simulated scan of " + scene.name,
-                   {scene.name, controller_name, cfg.speed, cfg.sim.seed});
-  sim::SimHarness harness(scene, cfg.rig, cfg.sim);
-  // Sharpness renders the focus band twice per line; with --no-cube the scan stays a fast
-  // metrics-only run (use `linefocus compare` for sharpness without a cube).
-  sim::LineQualityProbe probe(scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed, &writer);
-  std::optional<sim::OracleDriver> oracle_driver;
-  if (oracle) {
-    oracle_driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm, *oracle_opts);
-    harness.set_z_driver(&*oracle_driver);
-  }
-  ProgressBar bar("scan " + run_name);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const sim::RunResult result = harness.run(session, &probe, [&](ControllerState s, double f) {
-    bar.update(std::string(to_string(s)), f);
-  });
-  bar.update(std::string(to_string(result.final_state)), 1.0);
-  bar.finish();
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  events.flush();
-  const sim::RunMetrics m = writer.finish(result);
-  if (cfg.sim.render_cube && probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
-  if (result.final_state != ControllerState::kDone) {
-    std::cerr << "linefocus: scan failed: " << result.end_reason << " (partial run kept in "
-              << folder.work_path().string() << ")\n";
-    return 1;
-  }
-  folder.commit();
-
+void print_summary(const PreparedScan& p, const sim::RunResult& result, const sim::RunMetrics& m,
+                   double wall_s) {
   const PreRunSummary prerun = result.prerun.value_or(PreRunSummary{});
   const double spm = prerun.z_steps_per_mm, spm_err = prerun.z_steps_per_mm_stderr;
   const double xsps = prerun.x_counts_per_s, dref = prerun.reference_distance_mm;
-  std::cout << "linefocus scan: " << scene.name << " (" << controller_name
-            << ", " << cfg.speed << " speed, seed " << cfg.sim.seed << ")\n";
+  std::cout << "linefocus scan: " << p.scene.name << " (" << p.controller_name
+            << ", " << p.cfg.speed << " speed, seed " << p.cfg.sim.seed << ")\n";
   std::cout << "  pre-run      Z " << fmt("%.1f", spm)
             << (spm_err > 0 ? " +- " + fmt("%.1f", spm_err) : std::string()) << " counts/mm, X "
             << fmt("%.1f", xsps) << " counts/s, reference " << fmt("%.3f", dref) << " mm\n";
@@ -245,8 +206,8 @@ int run_scan(const ScanOptions& opt) {
   std::cout << "  out of focus longest " << fmt("%.2f", m.longest_out_of_focus_mm) << " mm (from x = "
             << fmt("%.2f", m.longest_out_of_focus_start_mm) << " mm)\n";
   std::cout << "  image        sharpness "
-            << (cfg.sim.render_cube ? fmt("%.3f", m.sharpness_ratio) + " of all-in-focus"
-                                    : std::string("n/a (--no-cube)"))
+            << (p.cfg.sim.render_cube ? fmt("%.3f", m.sharpness_ratio) + " of all-in-focus"
+                                      : std::string("n/a (--no-cube)"))
             << ", distortion RMS " << fmt("%.2f", m.rms_distortion_px)
             << " px, max " << fmt("%.2f", m.max_distortion_px) << " px, " << m.artifact_lines
             << " jitter lines\n";
@@ -265,17 +226,81 @@ int run_scan(const ScanOptions& opt) {
       std::cerr << "linefocus: warning: t = " << fmt("%.1f", w->t_s) << " s: " << d.text << "\n";
     }
   }
-  if (oracle_driver) {
-    const auto& r = oracle_driver->replayed();
-    std::cout << "  oracle       " << oracle_driver->plan().moves.size() << " moves planned for "
-              << oracle_driver->planned_lines() << " lines: " << oracle_driver->plan().out_of_dof_lines
-              << " out of DOF planned, " << r.out_of_dof_lines << " replayed; " << r.jitter_lines
-              << " jitter lines replayed"
-              << (oracle_driver->vibration_replans() > 0
-                      ? " after " + std::to_string(oracle_driver->vibration_replans()) + " re-plans"
-                      : std::string())
-              << "\n";
+}
+
+void print_oracle_summary(const sim::OracleDriver& oracle) {
+  const auto& r = oracle.replayed();
+  std::cout << "  oracle       " << oracle.plan().moves.size() << " moves planned for "
+            << oracle.planned_lines() << " lines: " << oracle.plan().out_of_dof_lines
+            << " out of DOF planned, " << r.out_of_dof_lines << " replayed; " << r.jitter_lines
+            << " jitter lines replayed"
+            << (oracle.vibration_replans() > 0
+                    ? " after " + std::to_string(oracle.vibration_replans()) + " re-plans"
+                    : std::string())
+            << "\n";
+}
+
+int run_scan(const ScanOptions& opt) {
+  if (opt.help_keys) {
+    RunConfig defaults;
+    print_config_keys(defaults);
+    return 0;
   }
+  PreparedScan p = prepare_scan(opt);
+  RunConfig& cfg = p.cfg;
+  const std::filesystem::path out = run_folder_path(opt.run, p.run_name);
+  if (p.embedded && cfg.sim.render_cube) {
+    std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
+              << "to stay small; --set camera.bands=160 gives the full cube\n";
+  }
+  for (const auto& w : p.calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
+
+  RunFolder folder(out, opt.run.force);
+  {
+    std::ofstream c(folder.file("config.yaml"));
+    c << resolved_config_yaml(cfg);
+    if (p.oracle_opts) c << oracle_config_yaml(opt.run.controller, *p.oracle_opts);
+    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
+  }
+  EventLogWriter events(folder.file("events.jsonl").string());
+  ScanController controller(cfg.controller);
+  Session session(controller, &events);
+  RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
+                   "linefocus simulated scan of " + p.scene.name,
+                   {p.scene.name, p.controller_name, cfg.speed, cfg.sim.seed});
+  sim::SimHarness harness(p.scene, cfg.rig, cfg.sim);
+  // Sharpness renders the focus band twice per line; with --no-cube the scan stays a fast
+  // metrics-only run (use `linefocus compare` for sharpness without a cube).
+  sim::LineQualityProbe probe(p.scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed,
+                              &writer);
+  std::optional<sim::OracleDriver> oracle_driver;
+  if (p.oracle_opts) {
+    oracle_driver.emplace(p.scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
+                          *p.oracle_opts);
+    harness.set_z_driver(&*oracle_driver);
+  }
+  ProgressBar bar("scan " + p.run_name);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const sim::RunResult result = harness.run(session, &probe, [&](ControllerState s, double f) {
+    bar.update(std::string(to_string(s)), f);
+  });
+  bar.update(std::string(to_string(result.final_state)), 1.0);
+  bar.finish();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  events.flush();
+  const sim::RunMetrics m = writer.finish(result);
+  if (cfg.sim.render_cube && probe.lines() > 0) {
+    probe.write_band_png(folder.file("focus_band.png").string());
+  }
+  if (result.final_state != ControllerState::kDone) {
+    std::cerr << "linefocus: scan failed: " << result.end_reason << " (partial run kept in "
+              << folder.work_path().string() << ")\n";
+    return 1;
+  }
+  folder.commit();
+  print_summary(p, result, m, wall_s);
+  if (oracle_driver) print_oracle_summary(*oracle_driver);
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
   if (opt.plots) return run_plot_script("plot_run.py", folder.final_path()) ? 0 : 1;
   return 0;
