@@ -120,9 +120,20 @@ RigCameraRecording open_rig_camera(const RigCamera& c, const RunFolder& folder,
 #endif
 }
 
-int run_rig_scan(const RigGlobalOptions& global, const RigScanOptions& opt) {
-  require_rig_mode(global);
+// The run as the command line and the rig file ask for it, validated before any file is written.
+struct PreparedRigScan {
   RunConfig cfg;
+  RigFile rig;
+  EmulatedFault fault;
+  sim::Scene scene;  ///< the emulated world's; empty on real ports
+  std::string scene_name = "hw";
+  std::string controller_name;
+  std::vector<std::string> calibration_warnings;
+};
+
+PreparedRigScan prepare_rig_scan(const RigGlobalOptions& global, const RigScanOptions& opt) {
+  PreparedRigScan p;
+  RunConfig& cfg = p.cfg;
   if (is_oracle(opt.run.controller)) {
     throw InputError("--controller " + opt.run.controller +
                      " needs the simulator's ground truth: use 'linefocus scan'");
@@ -133,183 +144,197 @@ int run_rig_scan(const RigGlobalOptions& global, const RigScanOptions& opt) {
     throw InputError("a scene file needs --emulate: on real ports the object is on the table");
   }
   if (!global.emulate && opt.fault) throw InputError("--fault needs --emulate");
-  const RigFile rig = global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
-  if (global.emulate && (rig.x.type != "ximc" || rig.z.type != "ximc")) {
+  p.rig = global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
+  if (global.emulate && (p.rig.x.type != "ximc" || p.rig.z.type != "ximc")) {
     throw InputError("rig --emulate emulates XIMC stages only (the rig file names a zaber stage)");
   }
-  const EmulatedFault fault = opt.fault ? parse_emulated_fault(*opt.fault) : EmulatedFault{};
-
-  sim::Scene scene;
-  std::string scene_name = "hw";
+  if (opt.fault) p.fault = parse_emulated_fault(*opt.fault);
   if (global.emulate) {
     if (opt.run.scene_path) {
-      scene = sim::load_scene(*opt.run.scene_path);
+      p.scene = sim::load_scene(*opt.run.scene_path);
       cfg.scene_path = *opt.run.scene_path;
     } else {
-      scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
-      scene.name = "lego";
+      p.scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+      p.scene.name = "lego";
       cfg.scene_path = "(embedded) scenes/lego.yaml";
     }
-    scene_name = scene.name;
-    cfg.controller.scan_length_mm = scene.scan_length_mm;
+    p.scene_name = p.scene.name;
+    cfg.controller.scan_length_mm = p.scene.scan_length_mm;
   } else {
     cfg.scene_path = "(real rig)";
   }
-  const std::vector<std::string> calibration_warnings = apply_run_options(opt.run, cfg);
+  p.calibration_warnings = apply_run_options(opt.run, cfg);
   // The controller keeps Z inside the rig file's safe range too, not only inside its own travel:
   // the Z driver clamps a target beyond it, which would move Z where no plan expects it. Narrowed
   // here, config.yaml records the range the controller worked in, and replay sees the same.
   ControllerConfig& controller_cfg = cfg.controller;
-  controller_cfg.z_low_counts = std::max(controller_cfg.z_low_counts, rig.z_safe_min_counts);
-  controller_cfg.z_high_counts = std::min(controller_cfg.z_high_counts, rig.z_safe_max_counts);
+  controller_cfg.z_low_counts = std::max(controller_cfg.z_low_counts, p.rig.z_safe_min_counts);
+  controller_cfg.z_high_counts = std::min(controller_cfg.z_high_counts, p.rig.z_safe_max_counts);
   if (controller_cfg.z_low_counts >= controller_cfg.z_high_counts) {
     throw InputError("controller.z_low_counts..z_high_counts does not overlap the rig file's "
-                     "z_safe_range " + std::to_string(rig.z_safe_min_counts) + ".." +
-                     std::to_string(rig.z_safe_max_counts));
+                     "z_safe_range " + std::to_string(p.rig.z_safe_min_counts) + ".." +
+                     std::to_string(p.rig.z_safe_max_counts));
   }
   // The twin's camera renders only in the emulated world; on real ports the rig file's camera
   // (if any) writes its own cube.
   cfg.sim.render_cube = global.emulate && !opt.run.no_cube;
-  for (const auto& w : calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
+  p.controller_name = std::string(to_string(cfg.controller.policy));
+  return p;
+}
 
-  const std::string controller_name(to_string(cfg.controller.policy));
-  const std::string run_name = "rig-" + std::string(global.emulate ? "emulated-" : "") +
-                               scene_name + "-" + controller_name + "-" + cfg.speed;
-  RunFolder folder(run_folder_path(opt.run, run_name), opt.run.force);
-  {
-    // config.yaml stays what `linefocus replay` reads back; the rig's side goes next to it.
-    std::ofstream c(folder.file("config.yaml"));
-    c << resolved_config_yaml(cfg);
-    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
-    std::ofstream rf(folder.file("rig.yaml"));
-    rf << "mode: " << (global.emulate ? "emulated" : "hardware") << "\n" << rig_file_yaml(rig);
-    if (!rf) throw std::runtime_error(folder.file("rig.yaml").string() + ": write failed");
-  }
-
-  std::optional<std::string> failure;
+// What a rig run leaves, once its event log is closed.
+struct RigRunOutcome {
   hw::RealtimeResult result;
   sim::RunMetrics metrics;
   std::optional<EmulatorReport> report;
-  std::int64_t lines = 0;
   std::optional<hw::CameraRecorderStats> camera_stats;
-  if (global.emulate && rig.camera.type != "none") {
-    std::cerr << "linefocus: warning: --emulate records the twin's camera; the rig file's "
-              << rig.camera.type << " camera is not opened\n";
+};
+
+RigRunOutcome run_on_rig(const RigGlobalOptions& global, PreparedRigScan& p, RunFolder& folder) {
+  RunConfig& cfg = p.cfg;
+  const RigFile& rig = p.rig;
+  RigRunOutcome o;
+  EventLogWriter events(folder.file("events.jsonl").string());
+  ScanController controller(cfg.controller);
+  Session session(controller, &events);
+  RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
+                   "linefocus " + std::string(global.emulate ? "emulated " : "") +
+                       "rig scan of " + p.scene_name);
+  // Sharpness needs the twin's scene: only the emulated world has one.
+  std::optional<sim::LineQualityProbe> probe;
+  if (global.emulate) {
+    probe.emplace(p.scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed, &writer);
   }
+  const hw::RealtimeClock clock;
+  std::optional<EmulatedRig> emulated;
+  RigPorts ports{rig.laser_port, rig.x.port, rig.z.port};
+  if (global.emulate) {
+    emulated.emplace(p.scene, cfg.rig, cfg.sim, &*probe, clock, p.fault);
+    ports = emulated->ports();
+  }
+  RigCameraRecording camera;
+  if (!global.emulate) camera = open_rig_camera(rig.camera, folder, clock);
+  LineCamera* line_camera = camera.recorder ? camera.recorder.get() : nullptr;
+  if (emulated) line_camera = &emulated->camera();
   {
-    EventLogWriter events(folder.file("events.jsonl").string());
-    ScanController controller(cfg.controller);
-    Session session(controller, &events);
-    RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
-                     "linefocus " + std::string(global.emulate ? "emulated " : "") +
-                         "rig scan of " + scene_name);
-    // Sharpness needs the twin's scene: only the emulated world has one.
-    std::optional<sim::LineQualityProbe> probe;
-    if (global.emulate) probe.emplace(scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed, &writer);
-    const hw::RealtimeClock clock;
-    std::optional<EmulatedRig> emulated;
-    RigPorts ports{rig.laser_port, rig.x.port, rig.z.port};
-    if (global.emulate) {
-      emulated.emplace(scene, cfg.rig, cfg.sim, &*probe, clock, fault);
-      ports = emulated->ports();
-    }
-    RigCameraRecording camera;
-    if (!global.emulate) camera = open_rig_camera(rig.camera, folder, clock);
-    LineCamera* line_camera = camera.recorder ? camera.recorder.get() : nullptr;
-    if (emulated) line_camera = &emulated->camera();
-    {
-      RigDevices devices(rig, ports, clock);
-      hw::RealtimeHarness harness(devices.realtime(line_camera), devices.params(), clock);
-      const std::atomic<bool>& interrupted = install_interrupt_flag();
-      std::cerr << "linefocus: rig scan running (" << (global.emulate ? "emulated rig" : rig.path)
-                << "); Ctrl-C stops every axis\n";
-      result = harness.run(session, &interrupted);
-    }
-    if (camera.recorder) {
-      // Stops acquisition (if the harness did not) and waits for the last line to be written.
-      camera.recorder->command(CameraCommand{CameraCommand::Kind::kStop}, clock.now());
-      camera_stats = camera.recorder->stats();
-      camera.cube->finish();
-    }
-    double max_z_speed = 0.0;
-    if (emulated) {
-      report = emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
-      lines = emulated->lines();
-      max_z_speed = emulated->max_z_speed_mm_s();
-    }
-    sim::RunResult r;
-    r.final_state = result.final_state;
-    r.end_reason = result.end_reason;
-    r.sim_time_s = result.duration_s;
-    r.lines = lines;
-    r.max_z_speed_mm_s = max_z_speed;
-    r.prerun = result.prerun;
-    r.diagnostics = result.diagnostics;
-    events.flush();  // here, where a failure to write it is seen
-    metrics = writer.finish(r);
-  }  // the event log is closed here, whatever happened
+    RigDevices devices(rig, ports, clock);
+    hw::RealtimeHarness harness(devices.realtime(line_camera), devices.params(), clock);
+    const std::atomic<bool>& interrupted = install_interrupt_flag();
+    std::cerr << "linefocus: rig scan running (" << (global.emulate ? "emulated rig" : rig.path)
+              << "); Ctrl-C stops every axis\n";
+    o.result = harness.run(session, &interrupted);
+  }
+  if (camera.recorder) {
+    // Stops acquisition (if the harness did not) and waits for the last line to be written.
+    camera.recorder->command(CameraCommand{CameraCommand::Kind::kStop}, clock.now());
+    o.camera_stats = camera.recorder->stats();
+    camera.cube->finish();
+  }
+  sim::RunResult r;
+  r.final_state = o.result.final_state;
+  r.end_reason = o.result.end_reason;
+  r.sim_time_s = o.result.duration_s;
+  r.prerun = o.result.prerun;
+  r.diagnostics = o.result.diagnostics;
+  if (emulated) {
+    o.report = emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
+    r.lines = emulated->lines();
+    r.max_z_speed_mm_s = emulated->max_z_speed_mm_s();
+  }
+  events.flush();  // here, where a failure to write it is seen
+  o.metrics = writer.finish(r);
+  return o;
+}  // the event log is closed here, whatever happened
 
-  // Which cube lines a real camera took over ground already scanned, from the X positions in the
-  // log (the same as 'linefocus rig cube-lines' does on a folder a run left when it died).
-  std::optional<std::int64_t> paused_cube_lines;
-  if (camera_stats) {
-    try {
-      paused_cube_lines = hw::write_cube_lines_of_run(folder.work_path(),
-                                                      cfg.controller.calibration.x_counts_per_mm)
-                              .paused;
-    } catch (const std::exception& e) {
-      std::cerr << "linefocus: warning: cube_lines.csv not written: " << e.what() << "\n";
-    }
-  }
-
-  {
-    std::ofstream h(folder.file("harness.yaml"));
-    h << harness_yaml(result, report ? &*report : nullptr, camera_stats ? &*camera_stats : nullptr,
-                      paused_cube_lines);
-  }
-  if (!global.emulate) {
-    // No camera and no ground truth on real ports: no lines, no focus metrics to report.
-    std::filesystem::remove(folder.file("lines.csv"));
-    std::filesystem::remove(folder.file("metrics.yaml"));
-  }
-  for (const auto& w : result.warnings) std::cerr << "linefocus: warning: " << w.text << "\n";
-  if (camera_stats && camera_stats->error) {
-    std::cerr << "linefocus: warning: the camera stopped recording after " << camera_stats->lines
-              << " lines: " << *camera_stats->error << "\n";
-  }
-
-  if (!result.ok()) {
-    std::cerr << "linefocus: rig scan stopped: " << result.end_reason
-              << ". Stop sent to X and Z; everything up to here is in "
-              << folder.work_path().string() << "\n";
-    return result.end == hw::RealtimeResult::End::kInterrupted ? 130 : 1;
-  }
-  folder.commit();
-  const PreRunSummary prerun = result.prerun.value_or(PreRunSummary{});
+void print_rig_summary(const RigGlobalOptions& global, const PreparedRigScan& p,
+                       const RigRunOutcome& o, std::optional<std::int64_t> paused_cube_lines,
+                       const RunFolder& folder) {
+  const PreRunSummary prerun = o.result.prerun.value_or(PreRunSummary{});
   const double spm = prerun.z_steps_per_mm, xsps = prerun.x_counts_per_s;
   const double dref = prerun.reference_distance_mm;
-  std::cout << "linefocus rig scan: " << scene_name << " (" << controller_name << ", "
-            << cfg.speed << " speed, " << (global.emulate ? "emulated rig" : rig.path) << ")\n";
+  const sim::RunMetrics& m = o.metrics;
+  std::cout << "linefocus rig scan: " << p.scene_name << " (" << p.controller_name << ", "
+            << p.cfg.speed << " speed, " << (global.emulate ? "emulated rig" : p.rig.path)
+            << ")\n";
   std::cout << "  pre-run      Z " << fmt("%.1f", spm) << " counts/mm, X " << fmt("%.1f", xsps)
             << " counts/s, reference " << fmt("%.3f", dref) << " mm\n";
   if (global.emulate) {
-    std::cout << "  lines        " << metrics.lines << "\n";
-    std::cout << "  in DOF       track " << fmt("%.1f", 100 * metrics.in_dof_track)
-              << " %, whole line " << fmt("%.1f", 100 * metrics.in_dof_line) << " %\n";
-    std::cout << "  defocus      RMS " << fmt("%.3f", metrics.rms_defocus_mm) << " mm, max "
-              << fmt("%.3f", metrics.max_defocus_mm) << " mm (track)\n";
+    std::cout << "  lines        " << m.lines << "\n";
+    std::cout << "  in DOF       track " << fmt("%.1f", 100 * m.in_dof_track)
+              << " %, whole line " << fmt("%.1f", 100 * m.in_dof_line) << " %\n";
+    std::cout << "  defocus      RMS " << fmt("%.3f", m.rms_defocus_mm) << " mm, max "
+              << fmt("%.3f", m.max_defocus_mm) << " mm (track)\n";
   }
-  if (camera_stats) {
-    std::cout << "  camera       " << camera_stats->lines << " lines in cube.raw";
+  if (o.camera_stats) {
+    std::cout << "  camera       " << o.camera_stats->lines << " lines in cube.raw";
     if (paused_cube_lines && *paused_cube_lines > 0) {
       std::cout << ", " << *paused_cube_lines
                 << " over ground already scanned (cube_lines.csv 'paused': not the scan)";
     }
     std::cout << "\n";
   }
-  std::cout << "  refocus      " << metrics.adjustments << " adjustments\n";
-  std::cout << "  time         " << fmt("%.1f", result.duration_s) << " s wall clock\n";
+  std::cout << "  refocus      " << m.adjustments << " adjustments\n";
+  std::cout << "  time         " << fmt("%.1f", o.result.duration_s) << " s wall clock\n";
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
+}
+
+int run_rig_scan(const RigGlobalOptions& global, const RigScanOptions& opt) {
+  require_rig_mode(global);
+  PreparedRigScan p = prepare_rig_scan(global, opt);
+  for (const auto& w : p.calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
+  const std::string run_name = "rig-" + std::string(global.emulate ? "emulated-" : "") +
+                               p.scene_name + "-" + p.controller_name + "-" + p.cfg.speed;
+  RunFolder folder(run_folder_path(opt.run, run_name), opt.run.force);
+  {
+    // config.yaml stays what `linefocus replay` reads back; the rig's side goes next to it.
+    std::ofstream c(folder.file("config.yaml"));
+    c << resolved_config_yaml(p.cfg);
+    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
+    std::ofstream rf(folder.file("rig.yaml"));
+    rf << "mode: " << (global.emulate ? "emulated" : "hardware") << "\n" << rig_file_yaml(p.rig);
+    if (!rf) throw std::runtime_error(folder.file("rig.yaml").string() + ": write failed");
+  }
+  if (global.emulate && p.rig.camera.type != "none") {
+    std::cerr << "linefocus: warning: --emulate records the twin's camera; the rig file's "
+              << p.rig.camera.type << " camera is not opened\n";
+  }
+  const RigRunOutcome o = run_on_rig(global, p, folder);
+
+  // Which cube lines a real camera took over ground already scanned, from the X positions in the
+  // log (the same as 'linefocus rig cube-lines' does on a folder a run left when it died).
+  std::optional<std::int64_t> paused_cube_lines;
+  if (o.camera_stats) {
+    try {
+      paused_cube_lines = hw::write_cube_lines_of_run(folder.work_path(),
+                                                      p.cfg.controller.calibration.x_counts_per_mm)
+                              .paused;
+    } catch (const std::exception& e) {
+      std::cerr << "linefocus: warning: cube_lines.csv not written: " << e.what() << "\n";
+    }
+  }
+  {
+    std::ofstream h(folder.file("harness.yaml"));
+    h << harness_yaml(o.result, o.report ? &*o.report : nullptr,
+                      o.camera_stats ? &*o.camera_stats : nullptr, paused_cube_lines);
+  }
+  if (!global.emulate) {
+    // No camera and no ground truth on real ports: no lines, no focus metrics to report.
+    std::filesystem::remove(folder.file("lines.csv"));
+    std::filesystem::remove(folder.file("metrics.yaml"));
+  }
+  for (const auto& w : o.result.warnings) std::cerr << "linefocus: warning: " << w.text << "\n";
+  if (o.camera_stats && o.camera_stats->error) {
+    std::cerr << "linefocus: warning: the camera stopped recording after "
+              << o.camera_stats->lines << " lines: " << *o.camera_stats->error << "\n";
+  }
+  if (!o.result.ok()) {
+    std::cerr << "linefocus: rig scan stopped: " << o.result.end_reason
+              << ". Stop sent to X and Z; everything up to here is in "
+              << folder.work_path().string() << "\n";
+    return o.result.end == hw::RealtimeResult::End::kInterrupted ? 130 : 1;
+  }
+  folder.commit();
+  print_rig_summary(global, p, o, paused_cube_lines, folder);
   return 0;
 }
 
