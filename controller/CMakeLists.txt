@@ -11,4 +11,6 @@ target_link_libraries(lf_controller_core PUBLIC Eigen3::Eigen)
 # the event log and cube writers (lf/log), the only controller code that touches files.
 file(GLOB_RECURSE LF_CONTROLLER_RUNTIME_SOURCES CONFIGURE_DEPENDS src/runtime/*.cpp src/log/*.cpp)
 add_library(lf_controller STATIC ${LF_CONTROLLER_RUNTIME_SOURCES})
-target_link_libraries(lf_controller PUBLIC lf_controller_core)
+# nlohmann-json (header only) reads and writes the event log; it is not the core's.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(lf_controller PUBLIC lf_controller_core PRIVATE nlohmann_json::nlohmann_json)

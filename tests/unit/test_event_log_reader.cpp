@@ -1,11 +1,15 @@
 // The event log reader against the writer: every Input variant and Output field formats, parses
-// back bit for bit and formats to the same text; bad lines are errors that name the line.
+// back bit for bit and formats to the same text, strings of any bytes included; the checked-in
+// logs write back unchanged; bad lines are errors that name the line and the field.
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,10 +17,11 @@
 #include "lf/core/scan_controller.h"
 #include "lf/log/event_format.h"
 #include "lf/log/event_log_reader.h"
-#include "lf/log/json_value.h"
+#include "lf/log/event_log_writer.h"
 #include "lf/runtime/session.h"
 #include "lf/sim/scene.h"
 #include "lf/sim/sim_harness.h"
+#include "scratch_dir.h"
 
 namespace lf {
 namespace {
@@ -234,6 +239,28 @@ TEST(EventLogReader, ASimulatedRunRoundTripsLineByLine) {
   }
 }
 
+// The checked-in logs, written by the writer of their day, read and write back to the same bytes:
+// logs written before and after a change to the writer compare equal.
+TEST(EventLogReader, EveryCheckedInLogWritesBackByteForByte) {
+  int logs = 0;
+  const std::filesystem::path golden = std::filesystem::path(LF_SOURCE_DIR) / "data" / "golden";
+  for (const auto& entry : std::filesystem::directory_iterator(golden)) {
+    const std::filesystem::path path = entry.path() / "events.jsonl";
+    if (!std::filesystem::exists(path)) continue;
+    ++logs;
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << f.rdbuf();
+    const EventLog log = read_event_log(path.string());
+    ASSERT_GT(log.records.size(), 100u) << path;
+    EXPECT_FALSE(log.truncated_final_record) << path;
+    std::string again;
+    for (const auto& r : log.records) again += to_json_record(r.index, r.input, r.output) + "\n";
+    EXPECT_EQ(again, bytes.str()) << path;
+  }
+  EXPECT_GE(logs, 3);
+}
+
 std::string three_lines() {
   std::string text;
   for (std::uint64_t n = 0; n < 3; ++n) {
@@ -304,17 +331,211 @@ TEST(EventLogReader, ATruncatedFinalRecordIsReportedAndTheRestKept) {
   EXPECT_FALSE(all.truncated_final_record);
 }
 
-TEST(JsonValue, NumbersKeepTheirExactText) {
-  const json::Value v = json::parse(R"({"a":-0,"b":1e-300,"c":9223372036854775807,"d":[1,2]})");
-  ASSERT_EQ(v.members.size(), 4u);
-  EXPECT_TRUE(std::signbit(json::to_double(v.members[0].second)));
-  EXPECT_EQ(json::to_double(v.members[1].second), 1e-300);
-  EXPECT_EQ(json::to_int64(v.members[2].second), std::numeric_limits<std::int64_t>::max());
-  EXPECT_THROW(json::to_int64(v.members[1].second), std::invalid_argument);
-  EXPECT_EQ(v.members[3].second.items.size(), 2u);
-  EXPECT_THROW(json::parse("[1,]"), json::ParseError);
-  EXPECT_THROW(json::parse("01"), json::ParseError);
-  EXPECT_THROW(json::parse(std::string(100, '[')), json::ParseError);
+// A log of three records with the second line replaced by `line`.
+std::string with_second_line(const std::string& line) {
+  const std::string good = three_lines();
+  const auto second = good.find('\n') + 1;
+  const auto third = good.find('\n', second) + 1;
+  return good.substr(0, second) + line + "\n" + good.substr(third);
+}
+
+// Line 2 as a record of n=1 whose input is `in` (JSON text), the output idle.
+std::string with_second_input(const std::string& in) {
+  return with_second_line("{\"n\":1,\"in\":" + in + ",\"out\":{\"state\":\"idle\"}}");
+}
+
+std::string laser_with_mm(const std::string& mm) {
+  return "{\"type\":\"laser\",\"mm\":" + mm + ",\"status\":\"valid\",\"t\":1,\"t_arrival\":2}";
+}
+
+std::string axis_with_moving(const std::string& moving) {
+  return "{\"type\":\"axis\",\"axis\":\"X\",\"pos\":0,\"moving\":" + moving +
+         ",\"limit_low\":0,\"limit_high\":0,\"fault\":0,\"t\":1}";
+}
+
+std::string line_with(const std::string& line, const std::string& t) {
+  return "{\"type\":\"line\",\"line\":" + line + ",\"sharpness\":1,\"mean\":2,\"t\":" + t + "}";
+}
+
+// The input of a record whose input is `in` (JSON text).
+Input input_of(const std::string& in) {
+  return parse_event_record("{\"n\":1,\"in\":" + in + ",\"out\":{\"state\":\"idle\"}}").input;
+}
+
+TEST(EventLogReader, NumbersComeBackExactly) {
+  // -0 keeps its sign; whole numbers never pass through a double.
+  const double minus_zero = std::get<DisplacementSample>(input_of(laser_with_mm("-0"))).distance_mm;
+  EXPECT_EQ(minus_zero, 0.0);
+  EXPECT_TRUE(std::signbit(minus_zero));
+  EXPECT_EQ(std::get<DisplacementSample>(input_of(laser_with_mm("1e-300"))).distance_mm, 1e-300);
+  EXPECT_EQ(std::get<DisplacementSample>(input_of(laser_with_mm("170"))).distance_mm, 170.0);
+  EXPECT_EQ(std::get<DisplacementSample>(input_of(laser_with_mm("-5"))).distance_mm, -5.0);
+  const auto line =
+      std::get<LineStats>(input_of(line_with("9223372036854775807", "-9223372036854775808")));
+  EXPECT_EQ(line.line, std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(line.t_sample.time_since_epoch().count(), std::numeric_limits<std::int64_t>::min());
+
+  expect_error(with_second_input(line_with("1e-300", "1")),
+               "events.jsonl:2: in.line: expected a whole number, got 1e-300");
+  expect_error(with_second_input(line_with("12.0", "1")),
+               "events.jsonl:2: in.line: expected a whole number, got 12.0");
+  expect_error(with_second_input(line_with("9223372036854775808", "1")),
+               "events.jsonl:2: in.line: whole number 9223372036854775808 is out of range");
+  expect_error(with_second_input(line_with("99999999999999999999", "1")),
+               "events.jsonl:2: in.line: whole number 99999999999999999999 is out of range");
+  expect_error(with_second_input(line_with("[1,2]", "1")),
+               "events.jsonl:2: in.line: expected a whole number, got a list");
+  expect_error(with_second_input(line_with("1", "null")),
+               "events.jsonl:2: in.t: expected a whole number, got null");
+  expect_error(with_second_line("{\"n\":-1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{"
+                                "\"state\":\"idle\"}}"),
+               "events.jsonl:2: n: expected a whole number, got -1");
+  // Flags are the numbers 0 and 1 as the writer writes them.
+  for (const char* moving : {"1.0", "-0", "2"}) {
+    expect_error(with_second_input(axis_with_moving(moving)),
+                 std::string("events.jsonl:2: in.moving: expected 0 or 1, got ") + moving);
+  }
+  expect_error(with_second_input(axis_with_moving("true")),
+               "events.jsonl:2: in.moving: expected 0 or 1, got true/false");
+  EXPECT_TRUE(std::get<AxisState>(input_of(axis_with_moving("1"))).moving);
+}
+
+TEST(EventLogReader, NonFiniteAndMalformedNumbersAreNamedWithTheirField) {
+  for (const char* mm : {"NaN", "nan", "Infinity", "-Infinity", "inf", "01", "1.", ".5", "+1",
+                         "0x10", "1e", "--1"}) {
+    expect_error(with_second_input(laser_with_mm(mm)), "events.jsonl:2: column ");
+    expect_error(with_second_input(laser_with_mm(mm)), ": in.mm: ");
+  }
+  for (const char* mm : {"1e999", "-1e999", "1e400"}) {
+    expect_error(with_second_input(laser_with_mm(mm)),
+                 std::string(": in.mm: number ") + mm + " is not a finite double");
+  }
+  expect_error(with_second_input(laser_with_mm("\"12.5\"")),
+               "events.jsonl:2: in.mm: expected a number, got a string");
+  expect_error(with_second_input(laser_with_mm("true")),
+               "events.jsonl:2: in.mm: expected a number, got true/false");
+  // The field of a diagnostic's value, in a list.
+  expect_error(with_second_line("{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{"
+                                "\"state\":\"idle\",\"diagnostics\":[{\"name\":\"a\"},"
+                                "{\"name\":\"b\",\"v\":NaN}]}}"),
+               ": out.diagnostics[1].v: ");
+  expect_error(with_second_line("{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{"
+                                "\"state\":\"idle\",\"diagnostics\":[{\"name\":\"b\","
+                                "\"v\":\"x\"}]}}"),
+               "events.jsonl:2: out.diagnostics[0].v: expected a number, got a string");
+}
+
+TEST(EventLogReader, MalformedJsonIsAnErrorNamingTheColumn) {
+  const std::string tick =
+      "{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{\"state\":\"idle\"}}";
+  expect_error(with_second_line("[1,]"), "events.jsonl:2: column 4: ");
+  expect_error(with_second_line(tick + " {}"), "events.jsonl:2: column ");
+  expect_error(with_second_line(tick + ","), "events.jsonl:2: column ");
+  expect_error(with_second_line("{\"n\":1,}"), "events.jsonl:2: column ");
+  expect_error(with_second_line("{\"n\":1 /* comment */}"), "events.jsonl:2: column ");
+  expect_error(with_second_line("{'n':1}"), "events.jsonl:2: column 2: ");
+  expect_error(with_second_line(std::string(100, '[')),
+               "events.jsonl:2: [0][0][0]");  // the path of the innermost list
+  expect_error(with_second_line(std::string(100, '[')), "nested more than 64 levels deep");
+  expect_error(with_second_line("\xEF\xBB\xBF" + tick),
+               "events.jsonl:2: column 1: a byte order mark");
+  // Strings: a raw control character, a bad escape, bytes that are not UTF-8, a lone surrogate.
+  for (const char* bad : {"va\tlid", "va\\qlid", "va\xfflid", "\\ud800", "\xc3"}) {
+    expect_error(with_second_input(std::string("{\"type\":\"laser\",\"mm\":1,\"status\":\"") + bad +
+                                   "\",\"t\":1,\"t_arrival\":2}"),
+                 "events.jsonl:2: column ");
+    expect_error(with_second_input(std::string("{\"type\":\"laser\",\"mm\":1,\"status\":\"") + bad +
+                                   "\",\"t\":1,\"t_arrival\":2}"),
+                 ": in.status: ");
+  }
+  // A key twice: the second would silently win.
+  expect_error(with_second_line("{\"n\":1,\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{"
+                                "\"state\":\"idle\"}}"),
+               "events.jsonl:2: n: duplicate key");
+  expect_error(with_second_input("{\"type\":\"tick\",\"t\":1,\"t\":2}"),
+               "events.jsonl:2: in.t: duplicate key");
+  // A key or value with a line break still gives a one-line message (expect_error checks).
+  expect_error(with_second_input("{\"type\":\"tick\",\"t\":1,\"a\\nb\":2}"),
+               "events.jsonl:2: in.a\\nb: unknown key");
+  expect_error(with_second_input("{\"type\":\"warp\\r\\n\",\"t\":1}"),
+               "unknown input type 'warp\\r\\n'");
+}
+
+TEST(EventLogReader, EscapesOtherWritersUseReadAsTheTextTheyStandFor) {
+  const std::string line =
+      "{\"n\":1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{\"state\":\"idle\",\"diagnostics\":"
+      "[{\"name\":\"x\",\"text\":\"\\u00e9\\/\\b\\f\\r\\ud83d\\ude00\\u0000.\"}]}}";
+  const EventLog log = parse_event_log(with_second_line(line), "events.jsonl");
+  EXPECT_EQ(log.records.at(1).output.diagnostics.at(0).text,
+            std::string("\xC3\xA9/\b\f\r\xF0\x9F\x98\x80\0.", 12));
+}
+
+// The texts of a run (diagnostics, a fault's reason) are any bytes the controller chose: control
+// characters, quotes, backslashes and UTF-8 come back the same, each record still one line.
+const std::string kAwkwardText =
+    "line one\nline two\ttabbed \"quoted\" back\\slash 5 \xC2\xB5m \xC3\xA9t\xC3\xA9 "
+    "\xE6\x97\xA5 \xF0\x9F\x98\x80 \x01\x1f\x7f\r\n\b\f/ end";
+
+Output awkward_output() {
+  Output o;
+  o.state = ControllerState::kFault;
+  o.diagnostics = {
+      make_warning(ns(2500000000), {{"key\nwith\tbreaks \"\xC2\xB5\"", 1.5}}, kAwkwardText),
+      Diagnostic{"name\nwith a break", {}, "\n", {}},
+      Diagnostic{"\xC3\xA9", {{"v", 2.0}}, kAwkwardText + kAwkwardText, {}}};
+  o.end = RunEnd{RunEnd::Kind::kFault, "stage fault:\n" + kAwkwardText};
+  return o;
+}
+
+TEST(EventLogReader, StringsComeBackByteForByte) {
+  const Output o = awkward_output();
+  const std::string text = to_json_record(7, Input{TimerTick{ns(2500000000)}}, o);
+  EXPECT_EQ(text.find('\n'), std::string::npos) << text;
+  for (char c : text) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << text;
+  EXPECT_NE(text.find(R"(line one\nline two\ttabbed \"quoted\" back\\slash)"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find(R"(\u0001\u001f)"), std::string::npos) << text;
+  EXPECT_NE(text.find("5 \xC2\xB5m \xC3\xA9t\xC3\xA9 \xE6\x97\xA5 \xF0\x9F\x98\x80"),
+            std::string::npos)
+      << "UTF-8 is written as it is: " << text;
+  const EventRecord r = parse_event_record(text);
+  EXPECT_EQ(r.output, o);
+  EXPECT_EQ(r.output.diagnostics.at(0).text, kAwkwardText);
+  EXPECT_EQ(r.output.diagnostics.at(0).values.at(1).first, "key\nwith\tbreaks \"\xC2\xB5\"");
+  EXPECT_EQ(r.output.diagnostics.at(1).name, "name\nwith a break");
+  EXPECT_EQ(r.output.diagnostics.at(1).text, "\n");
+  EXPECT_EQ(r.output.end->reason, "stage fault:\n" + kAwkwardText);
+  EXPECT_EQ(to_json_record(r.index, r.input, r.output), text);
+}
+
+TEST(EventLogReader, AWrittenLogWithSuchStringsReadsBackTheSame) {
+  const test::ScratchDir dir("event_log_strings");
+  const std::string path = (dir / "events.jsonl").string();
+  std::vector<std::pair<Input, Output>> written;
+  {
+    EventLogWriter writer(path);
+    for (int i = 0; i < 600; ++i) {  // more than one write's worth
+      const Input in = TimerTick{ns(i * 1000000)};
+      Output o = (i % 3 == 0) ? awkward_output() : Output{};
+      writer.record(in, o);
+      written.emplace_back(in, o);
+    }
+    writer.flush();
+  }
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << f.rdbuf();
+  const EventLog log = read_event_log(path);
+  ASSERT_EQ(log.records.size(), written.size());
+  EXPECT_FALSE(log.truncated_final_record);
+  std::string again;
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    EXPECT_EQ(log.records[i].input, written[i].first) << i;
+    EXPECT_EQ(log.records[i].output, written[i].second) << i;
+    const auto& r = log.records[i];
+    again += to_json_record(r.index, r.input, r.output) + "\n";
+  }
+  EXPECT_EQ(again, bytes.str());
 }
 
 }  // namespace

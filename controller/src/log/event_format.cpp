@@ -1,7 +1,10 @@
 #include "lf/log/event_format.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -10,53 +13,167 @@
 namespace lf {
 namespace {
 
-std::string ns(Time t) { return std::to_string(t.time_since_epoch().count()); }
-std::string b(bool v) { return v ? "1" : "0"; }
-
-std::string quoted(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-    } else {
-      out += c;
-    }
+// A string as JSON text, by nlohmann-json's serializer: '"', '\\' and every control character
+// escaped (\n, \t, \u001f ...), anything else as it is, UTF-8 included, so the reader gives back
+// the same bytes. Bytes that are not UTF-8 cannot be JSON; they are written as U+FFFD (the
+// controller's texts are ASCII). Printable ASCII without '"' or '\\', which the serializer would
+// copy as it is (every key and name the log has), is copied here: a call to dump() costs a few
+// times what the rest of a record does.
+void append_string(std::string& out, std::string_view s) {
+  if (std::all_of(s.begin(), s.end(),
+                  [](char c) { return c >= 0x20 && c < 0x7F && c != '"' && c != '\\'; })) {
+    out += '"';
+    out += s;
+    out += '"';
+    return;
   }
-  out += '"';
-  return out;
+  out += nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-std::string command_json(const Command& command) {
-  return std::visit(
-      [](const auto& c) -> std::string {
+// One JSON object, member by member, in the order the log has always had. Strings go through
+// nlohmann-json (append_string); numbers do not: dump() writes whole doubles with ".0" (170.0,
+// -0.0) and small ones in fixed point (0.0001 where std::to_chars writes 1e-04), and the log keeps
+// format_number's shortest form, so that logs written before and after compare byte for byte.
+// Integers are plain decimal, as dump() writes them too. The members are appended as they come,
+// not gathered in a json object first: a diagnostic's values keep their order and could even
+// repeat a key.
+class Object {
+ public:
+  explicit Object(std::string& out) : out_(out) { out_ += '{'; }
+  Object(const Object&) = delete;
+  Object& operator=(const Object&) = delete;
+
+  Object& text(std::string_view key, std::string_view value) {
+    name(key);
+    append_string(out_, value);
+    return *this;
+  }
+  template <typename Int>
+  requires std::is_integral_v<Int> Object& whole(std::string_view key, Int value) {
+    name(key);
+    out_ += std::to_string(value);
+    return *this;
+  }
+  Object& number(std::string_view key, double value) {
+    name(key);
+    out_ += format_number(value);
+    return *this;
+  }
+  Object& time(std::string_view key, Time t) { return whole(key, t.time_since_epoch().count()); }
+  // The log's flags are 0 and 1, not true and false.
+  Object& flag(std::string_view key, bool value) { return whole(key, value ? 1 : 0); }
+  /// Starts the member key; the caller appends its value (an object or a list) to the text.
+  std::string& member(std::string_view key) {
+    name(key);
+    return out_;
+  }
+  void close() { out_ += '}'; }
+
+ private:
+  void name(std::string_view key) {
+    if (!first_) out_ += ',';
+    first_ = false;
+    append_string(out_, key);
+    out_ += ':';
+  }
+
+  std::string& out_;
+  bool first_ = true;
+};
+
+void append_command(std::string& out, const Command& command) {
+  Object o(out);
+  std::visit(
+      [&](const auto& c) {
         using T = std::decay_t<decltype(c)>;
         if constexpr (std::is_same_v<T, AxisCommand>) {
           static constexpr const char* kKinds[] = {"move_abs", "move_rel", "set_speed", "stop"};
-          return std::string("{\"axis\":\"") + std::string(to_string(c.axis)) + "\",\"cmd\":\"" +
-                 kKinds[static_cast<int>(c.kind)] + "\",\"v\":" + std::to_string(c.value) + "}";
+          o.text("axis", to_string(c.axis))
+              .text("cmd", kKinds[static_cast<int>(c.kind)])
+              .whole("v", c.value);
         } else {
-          return std::string("{\"camera\":\"") +
-                 (c.kind == CameraCommand::Kind::kStart ? "start" : "stop") + "\"}";
+          o.text("camera", c.kind == CameraCommand::Kind::kStart ? "start" : "stop");
         }
       },
       command);
+  o.close();
 }
 
-std::string diagnostic_json(const Diagnostic& d) {
-  std::string s = "{\"name\":" + quoted(d.name);
-  // Appended piece by piece: "," + quoted(k) makes GCC 12 warn falsely (-Wrestrict).
-  for (const auto& [k, v] : d.values) {
-    s += ',';
-    s += quoted(k);
-    s += ':';
-    s += format_number(v);
+void append_diagnostic(std::string& out, const Diagnostic& d) {
+  Object o(out);
+  o.text("name", d.name);
+  for (const auto& [k, v] : d.values) o.number(k, v);
+  if (!d.text.empty()) o.text("text", d.text);
+  o.close();
+}
+
+void append_input(std::string& out, const Input& input) {
+  Object o(out);
+  std::visit(
+      [&](const auto& in) {
+        using T = std::decay_t<decltype(in)>;
+        if constexpr (std::is_same_v<T, AxisState>) {
+          o.text("type", "axis")
+              .text("axis", to_string(in.axis))
+              .whole("pos", in.position_counts)
+              .flag("moving", in.moving)
+              .flag("limit_low", in.limit_low)
+              .flag("limit_high", in.limit_high)
+              .flag("fault", in.fault)
+              .time("t", in.t_sample);
+        } else if constexpr (std::is_same_v<T, DisplacementSample>) {
+          o.text("type", "laser")
+              .number("mm", in.distance_mm)
+              .text("status", to_string(in.status))
+              .time("t", in.t_sample)
+              .time("t_arrival", in.t_arrival);
+        } else if constexpr (std::is_same_v<T, LineStats>) {
+          o.text("type", "line")
+              .whole("line", in.line)
+              .number("sharpness", in.sharpness)
+              .number("mean", in.mean)
+              .time("t", in.t_sample);
+        } else if constexpr (std::is_same_v<T, TimerTick>) {
+          o.text("type", "tick").time("t", in.t);
+        } else {
+          o.text("type", "operator")
+              .text("request", in.kind == OperatorRequest::Kind::kStartScan ? "start_scan" : "stop")
+              .time("t", in.t);
+        }
+      },
+      input);
+  o.close();
+}
+
+void append_output(std::string& out, const Output& output) {
+  Object o(out);
+  o.text("state", to_string(output.state));
+  if (output.wake_at) o.time("wake_at", *output.wake_at);
+  if (!output.commands.empty()) {
+    std::string& list = o.member("commands");
+    list += '[';
+    for (std::size_t i = 0; i < output.commands.size(); ++i) {
+      if (i) list += ',';
+      append_command(list, output.commands[i]);
+    }
+    list += ']';
   }
-  if (!d.text.empty()) s += ",\"text\":" + quoted(d.text);
-  s += '}';
-  return s;
+  // The typed results are logged after the output's own diagnostics (result_diagnostics.h).
+  const std::vector<Diagnostic> results = result_diagnostics(output);
+  if (!output.diagnostics.empty() || !results.empty()) {
+    std::string& list = o.member("diagnostics");
+    list += '[';
+    bool first = true;
+    for (const auto* ds : {&output.diagnostics, &results}) {
+      for (const Diagnostic& d : *ds) {
+        if (!first) list += ',';
+        first = false;
+        append_diagnostic(list, d);
+      }
+    }
+    list += ']';
+  }
+  o.close();
 }
 
 }  // namespace
@@ -69,66 +186,25 @@ std::string format_number(double value) {
 }
 
 std::string to_json(const Input& input) {
-  return std::visit(
-      [](const auto& in) -> std::string {
-        using T = std::decay_t<decltype(in)>;
-        if constexpr (std::is_same_v<T, AxisState>) {
-          return "{\"type\":\"axis\",\"axis\":\"" + std::string(to_string(in.axis)) +
-                 "\",\"pos\":" + std::to_string(in.position_counts) + ",\"moving\":" +
-                 b(in.moving) + ",\"limit_low\":" + b(in.limit_low) + ",\"limit_high\":" +
-                 b(in.limit_high) + ",\"fault\":" + b(in.fault) + ",\"t\":" + ns(in.t_sample) +
-                 "}";
-        } else if constexpr (std::is_same_v<T, DisplacementSample>) {
-          return "{\"type\":\"laser\",\"mm\":" + format_number(in.distance_mm) +
-                 ",\"status\":\"" + std::string(to_string(in.status)) + "\",\"t\":" +
-                 ns(in.t_sample) + ",\"t_arrival\":" + ns(in.t_arrival) + "}";
-        } else if constexpr (std::is_same_v<T, LineStats>) {
-          return "{\"type\":\"line\",\"line\":" + std::to_string(in.line) + ",\"sharpness\":" +
-                 format_number(in.sharpness) + ",\"mean\":" + format_number(in.mean) +
-                 ",\"t\":" + ns(in.t_sample) + "}";
-        } else if constexpr (std::is_same_v<T, TimerTick>) {
-          return "{\"type\":\"tick\",\"t\":" + ns(in.t) + "}";
-        } else {
-          return std::string("{\"type\":\"operator\",\"request\":\"") +
-                 (in.kind == OperatorRequest::Kind::kStartScan ? "start_scan" : "stop") +
-                 "\",\"t\":" + ns(in.t) + "}";
-        }
-      },
-      input);
+  std::string s;
+  append_input(s, input);
+  return s;
 }
 
 std::string to_json(const Output& output) {
-  std::string s = "{\"state\":\"" + std::string(to_string(output.state)) + "\"";
-  if (output.wake_at) s += ",\"wake_at\":" + ns(*output.wake_at);
-  if (!output.commands.empty()) {
-    s += ",\"commands\":[";
-    for (std::size_t i = 0; i < output.commands.size(); ++i) {
-      if (i) s += ',';
-      s += command_json(output.commands[i]);
-    }
-    s += ']';
-  }
-  // The typed results are logged after the output's own diagnostics (result_diagnostics.h).
-  const std::vector<Diagnostic> results = result_diagnostics(output);
-  if (!output.diagnostics.empty() || !results.empty()) {
-    s += ",\"diagnostics\":[";
-    bool first = true;
-    for (const auto* list : {&output.diagnostics, &results}) {
-      for (const Diagnostic& d : *list) {
-        if (!first) s += ',';
-        first = false;
-        s += diagnostic_json(d);
-      }
-    }
-    s += ']';
-  }
-  s += '}';
+  std::string s;
+  append_output(s, output);
   return s;
 }
 
 std::string to_json_record(std::uint64_t index, const Input& input, const Output& output) {
-  return "{\"n\":" + std::to_string(index) + ",\"in\":" + to_json(input) +
-         ",\"out\":" + to_json(output) + "}";
+  std::string s;
+  Object o(s);
+  o.whole("n", index);
+  append_input(o.member("in"), input);
+  append_output(o.member("out"), output);
+  o.close();
+  return s;
 }
 
 }  // namespace lf

@@ -10,14 +10,22 @@
 #include <utility>
 
 #include "lf/core/input_error.h"
-#include "lf/log/json_value.h"
 #include "lf/log/result_diagnostics.h"
+#include "event_json_value.h"
 
 namespace lf {
 namespace {
 
-using json::Value;
-using Kind = json::Value::Kind;
+using event_json::Value;
+using Kind = Value::Kind;
+using Number = Value::Number;
+using event_json::describe;
+using event_json::number_text;
+using event_json::parse_json;
+using event_json::shown;
+using event_json::to_double;
+using event_json::to_int64;
+using event_json::to_uint64;
 
 // The writer's names (event_format.cpp); the round-trip test keeps the two in step.
 constexpr std::array<std::string_view, 4> kAxisCommandNames = {"move_abs", "move_rel", "set_speed",
@@ -31,8 +39,7 @@ constexpr std::array<std::string_view, 4> kAxisCommandNames = {"move_abs", "move
 class Fields {
  public:
   Fields(const Value& v, std::string path) : path_(std::move(path)) {
-    if (!v.is(Kind::kObject))
-      fail(path_, "expected an object, got " + std::string(json::describe(v.kind)));
+    if (!v.is(Kind::kObject)) fail(path_, "expected an object, got " + describe(v));
     for (const auto& m : v.members) {
       for (const auto* seen : members_) {
         if (seen->first == m.first) fail(sub(m.first), "duplicate key");
@@ -43,7 +50,7 @@ class Fields {
   }
 
   std::string sub(std::string_view key) const {
-    return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+    return path_.empty() ? shown(key) : path_ + "." + shown(key);
   }
 
   const Value* maybe(std::string_view key) {
@@ -71,7 +78,7 @@ class Fields {
 
   std::int64_t int64(std::string_view key) {
     try {
-      return json::to_int64(need(key));
+      return to_int64(need(key));
     } catch (const std::invalid_argument& e) {
       fail(sub(key), e.what());
     }
@@ -82,30 +89,30 @@ class Fields {
     const std::int64_t p = int64(key);
     if (p < std::numeric_limits<std::int32_t>::min() ||
         p > std::numeric_limits<std::int32_t>::max()) {
-      fail(sub(key), std::to_string(p) + " counts is outside the 32-bit range stage controllers "
-                                         "report");
+      fail(sub(key),
+           std::to_string(p) + " counts is outside the 32-bit range stage controllers report");
     }
     return p;
   }
   double number(std::string_view key) {
     try {
-      return json::to_double(need(key));
+      return to_double(need(key));
     } catch (const std::invalid_argument& e) {
       fail(sub(key), e.what());
     }
   }
+  /// The log's flags are the numbers 0 and 1, written so: not true, 1.0 or -0.
   bool flag(std::string_view key) {
     const Value& v = need(key);
-    if (!v.is(Kind::kNumber) || (v.text != "0" && v.text != "1")) {
-      fail(sub(key), "expected 0 or 1, got " +
-                         (v.is(Kind::kNumber) ? v.text : std::string(json::describe(v.kind))));
+    if (!v.is(Kind::kNumber) || v.number != Number::kUnsigned || v.u > 1) {
+      fail(sub(key),
+           "expected 0 or 1, got " + (v.is(Kind::kNumber) ? number_text(v) : describe(v)));
     }
-    return v.text == "1";
+    return v.u == 1;
   }
   std::string string(std::string_view key) {
     const Value& v = need(key);
-    if (!v.is(Kind::kString))
-      fail(sub(key), "expected a string, got " + std::string(json::describe(v.kind)));
+    if (!v.is(Kind::kString)) fail(sub(key), "expected a string, got " + describe(v));
     return v.text;
   }
   Time time(std::string_view key) { return Time(Duration(int64(key))); }
@@ -119,7 +126,7 @@ class Fields {
     }
     std::string known;
     for (auto n : names) known += (known.empty() ? "" : ", ") + std::string(n);
-    fail(sub(key), "unknown value '" + s + "' (known: " + known + ")");
+    fail(sub(key), "unknown value '" + shown(s) + "' (known: " + known + ")");
   }
 
  private:
@@ -173,7 +180,8 @@ Input parse_input(const Value& v) {
     r.t = f.time("t");
     input = r;
   } else {
-    fail("in.type", "unknown input type '" + type + "' (known: axis, laser, line, tick, operator)");
+    fail("in.type",
+         "unknown input type '" + shown(type) + "' (known: axis, laser, line, tick, operator)");
   }
   f.done();
   return input;
@@ -197,8 +205,7 @@ Command parse_command(const Value& v, const std::string& path) {
 }
 
 Diagnostic parse_diagnostic(const Value& v, const std::string& path) {
-  if (!v.is(Kind::kObject))
-    fail(path, "expected an object, got " + std::string(json::describe(v.kind)));
+  if (!v.is(Kind::kObject)) fail(path, "expected an object, got " + describe(v));
   // {"name":..., <key>:<number>..., "text":...}: the values keep their order; a value may even be
   // called "text" (a number), the text itself is the string.
   if (v.members.empty() || v.members.front().first != "name" ||
@@ -210,7 +217,7 @@ Diagnostic parse_diagnostic(const Value& v, const std::string& path) {
   bool have_text = false;
   for (std::size_t i = 1; i < v.members.size(); ++i) {
     const auto& [key, value] = v.members[i];
-    const std::string p = path + "." + key;
+    const std::string p = path + "." + shown(key);
     if (have_text) fail(p, "nothing may follow the diagnostic's text");
     if (key == "text" && value.is(Kind::kString)) {
       d.text = value.text;
@@ -218,7 +225,7 @@ Diagnostic parse_diagnostic(const Value& v, const std::string& path) {
       continue;
     }
     try {
-      d.values.emplace_back(key, json::to_double(value));
+      d.values.emplace_back(key, to_double(value));
     } catch (const std::invalid_argument& e) {
       fail(p, e.what());
     }
@@ -276,16 +283,11 @@ std::string seconds(Time t) {
 }  // namespace
 
 EventRecord parse_event_record(std::string_view line) {
-  Value root;
-  try {
-    root = json::parse(line);
-  } catch (const json::ParseError& e) {
-    throw InputError("column " + std::to_string(e.offset() + 1) + ": " + e.what());
-  }
+  const Value root = parse_json(line);
   Fields f(root, "");
   EventRecord r;
   try {
-    r.index = json::to_uint64(f.need("n"));
+    r.index = to_uint64(f.need("n"));
   } catch (const std::invalid_argument& e) {
     fail("n", e.what());
   }

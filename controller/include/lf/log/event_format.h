@@ -1,7 +1,8 @@
 #pragma once
 // Event log records as JSON lines: one line per dispatch, {"n":..,"in":{..},"out":{..}}.
-// Numbers are written in their shortest exactly round-tripping form, so a log read back gives
-// the same bits; times are integer nanoseconds.
+// Numbers are written in their shortest exactly round-tripping form (std::to_chars, not
+// nlohmann-json's dump()), so a log read back gives the same bits; times are integer nanoseconds.
+// Strings are escaped by nlohmann-json, control characters included, and read back byte for byte.
 #include <cstdint>
 #include <string>
 
@@ -9,6 +10,7 @@
 
 namespace lf {
 
+/// The shortest text that reads back as the same double; "null" for NaN and the infinities.
 std::string format_number(double value);
 std::string to_json(const Input& input);
 std::string to_json(const Output& output);

@@ -1,7 +1,9 @@
 #pragma once
 // Reads events.jsonl (the format event_format.h writes) back into the contract's types, exactly:
-// every Input variant, every Output field, the same bits for every number. Strict: an unknown or
-// missing key, a wrong type or a record out of sequence is an error naming the line.
+// every Input variant, every Output field, the same bits for every number, the same bytes for
+// every string. Parsed by nlohmann-json. Strict: malformed JSON (NaN, a number beyond a double, a
+// duplicate key included), an unknown or missing key, a wrong type or a record out of sequence is
+// a one-line error naming the line and the field.
 #include <cstdint>
 #include <optional>
 #include <string>
