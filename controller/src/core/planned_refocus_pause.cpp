@@ -1,6 +1,6 @@
 // pause-and-adjust: where the plan leaves lines out of focus at a step, or at a slope too steep to
 // follow, find the edge (the step, or where the slope ends) in the map, stop X just before it,
-// adjust Z for the other side, back X up for a run-up, resume (planned_refocus.h).
+// adjust Z for the other side, back X up for a run-up, resume (docs/planner.md).
 #include "lf/core/planned_refocus.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// A move under way cut short for a better plan, when that pays for the stop (planned_refocus.h).
+// A move under way cut short for a better plan, when that pays for the stop (docs/planner.md).
 //
 // Why: a plan is made on the map as it stands. A slow move of a few seconds (a gentle slope
 // followed at a low setting) can start just before a step comes into view at the map's end; run

@@ -3,7 +3,7 @@
 // map with its ramps sharpened into steps (step_sharpening.h). An edge is a step larger than the
 // depth of field, placed at its largest single change, or the end of a slope steeper than Z
 // follows at the scan speed, placed where the map comes within half the depth of field of the
-// height after it (planned_refocus.h explains why each).
+// height after it (docs/planner.md explains why each).
 #include <optional>
 #include <vector>
 

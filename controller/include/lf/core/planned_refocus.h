@@ -1,52 +1,12 @@
 #pragma once
 // The `planned` and `pause-and-adjust` policies: refocus when and as the surface ahead needs, not
-// on a fixed period (the thesis's own next step, section 6).
-//
-// The laser maps the track laser_offset_mm ahead of the camera line (6.5 s at normal speed, 2.2 s
-// at high). Whenever the Z stage is at rest, the policy plans the best Z trajectory over what is
-// mapped (z_trajectory_planner.h: most camera lines in the depth of field, then the least RMS
-// defocus) with the calibrated stage: speeds per setting, ramps, command latency, the speed
-// limits, and the vibration limit below. It starts the plan's first move when the plan starts it
-// now, and plans again when that move is over. Only the controller's own readings go in: the map
-// (track_height_map.h) rejects outliers, bridges short dropouts and holds over long ones.
-//
-// A move under way is cut short only when that pays: a new command stops the 8SMC1's motor at
-// once and pauses it (z_pause_s) before the new move, and the stop kicks the camera. So while a
-// move runs, the policy compares, on the map as it has grown since, the move run to its end and
-// the best plan from there, against the best plan from where a command now would stop it. It
-// sends that plan's first move only if it keeps at least a line more in focus, or the like in
-// defocus, by the planner's own cost (planned_refocus_retarget.cpp). A step that comes into view
-// during a slow move of a few seconds is then met in time. Only moves in the microstep range are
-// cut at once: a stepper stopped at once from full-step speed may lose steps. Any move may be
-// stopped softly instead (the stage decelerates as at a move's end and rests, and the best plan
-// from there follows): a climb towards a height the surface has left since is given up as soon as
-// the map shows it, also where the stop's kick would exceed the vibration limit.
-//
-// Vibration: the camera rocks when the Z stage runs long in full-step mode (settings above the
-// microstep range). Lightly damped and driven near its frequency, the rocking grows with the time
-// spent there, hence with the move's length at a given speed. The thesis saw artifacts (> 0.5 px)
-// for 5.4-7.1 mm full-step moves and none for shorter ones (5.6.6): the planner allows full-step
-// moves up to 5 mm * max_vibration_px / 0.5 px, and none with max_vibration_px = 0. Every plan,
-// whether its first move is due or not, has its shake forecast with the vibration belief
-// (ControllerConfig::vibration, vibration_forecast.h) driven by every move made so far, and is made
-// again with stricter rules while the forecast exceeds max_vibration_px
-// (vibration_limited_plan.h).
-//
-// Travel: plans stay inside [z_low_counts, z_high_counts]; when the map shows a surface the focal
-// plane cannot reach within the depth of field, a warning names where, as soon as it is mapped.
-//
-// pause-and-adjust: when the plan leaves camera lines out of focus (a step higher than the stage
-// can climb in the time the scan gives it), the policy finds the edge in the map, plans up to it,
-// stops X with the camera line just before it, moves Z to the height after it, backs X up by
-// twice the distance it needs to reach the scan speed, and resumes: the camera passes the stop at
-// full speed, one line per pitch, instead of crowding lines onto the edge while X gathers speed
-// (at high speed 12 lines over the first 0.37 mm); it resumes once the camera's forecast swing is
-// within the vibration limit. The lines captured while X stands still or
-// goes back over ground already scanned show strips of the object already in the scan; the
-// harness marks them. Where no step is found, the edge is the end of a slope steeper than Z
-// follows at the scan speed (the stone's flank at high speed): the slope itself is lost as
-// without the stop, but the ground after it is in focus from its start instead of seconds later.
-// Steps and slopes that come into view during a move are looked for every 0.5 s as well.
+// on a fixed period (the thesis's own next step, section 6). Whenever Z rests, the policy plans
+// the best Z trajectory over what the laser has mapped (z_trajectory_planner.h) with the
+// calibrated stage and the vibration limit, starts the plan's first move when it is due, and while
+// a move runs weighs cutting it short or stopping it softly for a better plan
+// (planned_refocus_retarget.cpp). pause-and-adjust also stops X before an edge the plan cannot
+// meet, adjusts Z, backs X up and resumes (planned_refocus_pause.cpp, map_edges.h). Why each rule
+// is as it is: docs/planner.md.
 #include <cstdint>
 #include <optional>
 #include <vector>

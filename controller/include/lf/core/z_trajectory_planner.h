@@ -1,47 +1,10 @@
 #pragma once
 // The best Z trajectory for a known surface under the stage's limits. Pure: the caller gives it the
-// camera lines (time, surface height on the track) and the Z stage's kinematics. The oracle
-// (sim/oracle_driver.h) gives it the true surface and stage over the whole scan, which makes it the
-// physical limit of refocusing; the `planned` policy (planned_refocus.h) gives it what the laser
-// has mapped ahead and the calibrated stage, and re-plans as the map grows.
-//
-// Objective, in this order: most lines with the track pixel inside the depth of field, then the
-// least sum of squared track defocus (the lowest RMS).
-//
-// Method: dynamic programming over rest states. The Z stage (StageModel, the 8SMC1) can only run
-// rest-to-rest trapezoids: a command during a move stops the motor and pauses, and a speed change
-// needs a new command. A trajectory is therefore a chain of complete moves, each starting from rest
-// at the speed of one integer setting. The planner puts move starts on knots every knot_period_s
-// and rest heights on a z_step_mm grid, and searches backwards from the end of the scan for the
-// best chain of:
-// - hold: stay at rest until the next knot;
-// - move: start at a knot and be at rest, at a later knot, on the surface height there plus one
-//   of nine offsets (0, +-1/4, +-1/2, +-3/4, +-0.95 dof), at the slowest setting that arrives in
-//   time (the trapezoid closest to a straight line between the two rest states). Durations tried:
-//   1-8 knots, then every 2nd knot to 16, every 4th to 32, every 8th to max_move_s, and for each
-//   target the earliest knot the fastest allowed setting reaches.
-// Only the rest heights a chain can reach are solved: the start height and the targets of moves
-// arriving at that knot or before (on flat ground about a sixth of the window's grid).
-// A hold followed by the fastest move places a step anywhere on the knot grid, which is what the
-// step problem needs: the out-of-focus stretch of an unavoidable miss is as short as the fastest
-// move allows and, through the RMS term, centred on the step. Two endings besides: holding to the
-// end of the plan at a height the search leaves behind, and a move towards the last surface cut
-// off by the end. A drop shortly before the end of a scan that no move can reach in time is best
-// not chased at all: the upper side stays in focus to the end, and what is lost anyway is only
-// approached.
-//
-// How close to the true limit: the result is exactly optimal within that family, scored on the
-// real camera line times with the closed-form moves (move_profile.h, tested against StageModel).
-// Outside it: interrupting a running move (in the stage model an instant stop, an artefact a
-// physical limit must not exploit); resting further than dof + 0.5 mm from every surface height
-// within 1 s except to the end (time at rest there is time out of focus); move starts between
-// knots (a placement error up to about one knot period, 0.2 mm of scan at normal speed, that
-// shows only in the RMS);
-// rest heights off the targets (at most half a z step from the grid, far inside the 2.5 mm DOF);
-// moves of untried durations between a long hold and an arrival (a slightly straighter path, again
-// only RMS). On the hand-solved cases (ramps within and beyond the speed limit, steps up and down)
-// it reaches the analytic in-DOF optimum to within the line and knot quantisation
-// (tests/unit/test_z_trajectory_planner.cpp).
+// camera lines (time, surface height on the track) and the Z stage's kinematics; the oracles give
+// it the true surface, the planned policies what the laser has mapped. Objective: most lines in
+// the depth of field, then the least sum of squared defocus. Method: dynamic programming over rest
+// states on a grid of knots and rest heights, a trajectory being a chain of complete rest-to-rest
+// moves (docs/planner.md explains the family searched and how close it comes to the true limit).
 #include <cstdint>
 #include <span>
 #include <vector>
