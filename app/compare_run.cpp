@@ -1,19 +1,12 @@
 #include "compare_run.h"
 
-#include <fstream>
 #include <optional>
-#include <stdexcept>
 
-#include "lf/core/scan_controller.h"
-#include "lf/log/event_log_writer.h"
-#include "lf/runtime/session.h"
-#include "lf/sim/line_quality_probe.h"
 #include "lf/sim/oracle_driver.h"
-#include "lf/sim/sim_harness.h"
 #include "oracle_config.h"
 #include "run_config.h"
 #include "run_folder.h"
-#include "run_writer.h"
+#include "sim_run.h"
 
 namespace lf::app {
 
@@ -40,37 +33,22 @@ CompareResult run_compare_job(const sim::Scene& scene, const std::string& scene_
   if (oracle) oracle_opts = oracle_options(cfg, job.controller, no_vibration_artifacts);
 
   RunFolder folder(folder_path, false);
-  {
-    std::ofstream c(folder.file("config.yaml"));
-    c << resolved_config_yaml(cfg);
-    if (oracle) c << oracle_config_yaml(job.controller, *oracle_opts);
-    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
-  }
-  EventLogWriter events(folder.file("events.jsonl").string());
-  ScanController controller(cfg.controller);
-  Session session(controller, &events);
-  RunWriter writer(folder, cfg.rig.camera, false,
-                   "linefocus compare run of " + scene.name + " (" + job.controller + ")");
-  sim::LineQualityProbe probe(scene, cfg.rig.camera, true, cfg.sim.seed, &writer);
-  sim::SimHarness harness(scene, cfg.rig, cfg.sim);
-  std::optional<sim::OracleDriver> driver;
-  if (oracle) {
-    driver.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm, *oracle_opts);
-    harness.set_z_driver(&*driver);
-  }
-  const sim::RunResult result =
-      harness.run(session, &probe, [&](ControllerState, double f) { progress(f); });
-
+  SimRunSpec spec;
+  spec.controller = job.controller;
+  spec.oracle = oracle_opts;
+  spec.description = "linefocus compare run of " + scene.name + " (" + job.controller + ")";
+  spec.measure_sharpness = true;
+  spec.write_focus_band = true;
+  const SimRunOutcome run =
+      run_sim(scene, cfg, spec, folder, [&](ControllerState, double f) { progress(f); });
   CompareResult out;
   out.job = job;
-  events.flush();
-  out.metrics = writer.finish(result);
-  if (probe.lines() > 0) probe.write_band_png(folder.file("focus_band.png").string());
-  out.ok = result.final_state == ControllerState::kDone;
+  out.metrics = run.metrics;
+  out.ok = run.done();
   if (out.ok) {
     folder.commit();
   } else {
-    out.error = result.end_reason;
+    out.error = run.result.end_reason;
   }
   return out;
 }

@@ -1,6 +1,5 @@
 #include "scan_command.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,12 +14,8 @@
 #include "focus_command.h"
 #include "lf/core/input_error.h"
 #include "lf/core/scan_controller.h"
-#include "lf/log/event_log_writer.h"
-#include "lf/runtime/session.h"
-#include "lf/sim/line_quality_probe.h"
 #include "lf/sim/oracle_driver.h"
 #include "lf/sim/scene.h"
-#include "lf/sim/sim_harness.h"
 #include "oracle_config.h"
 #include "plot_scripts.h"
 #include "progress_bar.h"
@@ -28,6 +23,7 @@
 #include "run_folder.h"
 #include "run_options.h"
 #include "run_writer.h"
+#include "sim_run.h"
 
 namespace lf::app {
 namespace {
@@ -228,14 +224,13 @@ void print_summary(const PreparedScan& p, const sim::RunResult& result, const si
   }
 }
 
-void print_oracle_summary(const sim::OracleDriver& oracle) {
-  const auto& r = oracle.replayed();
-  std::cout << "  oracle       " << oracle.plan().moves.size() << " moves planned for "
-            << oracle.planned_lines() << " lines: " << oracle.plan().out_of_dof_lines
-            << " out of DOF planned, " << r.out_of_dof_lines << " replayed; " << r.jitter_lines
-            << " jitter lines replayed"
-            << (oracle.vibration_replans() > 0
-                    ? " after " + std::to_string(oracle.vibration_replans()) + " re-plans"
+void print_oracle_summary(const OracleRunSummary& oracle) {
+  const auto& r = oracle.replayed;
+  std::cout << "  oracle       " << oracle.moves << " moves planned for " << oracle.planned_lines
+            << " lines: " << oracle.out_of_dof_planned << " out of DOF planned, "
+            << r.out_of_dof_lines << " replayed; " << r.jitter_lines << " jitter lines replayed"
+            << (oracle.vibration_replans > 0
+                    ? " after " + std::to_string(oracle.vibration_replans) + " re-plans"
                     : std::string())
             << "\n";
 }
@@ -256,51 +251,29 @@ int run_scan(const ScanOptions& opt) {
   for (const auto& w : p.calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
 
   RunFolder folder(out, opt.run.force);
-  {
-    std::ofstream c(folder.file("config.yaml"));
-    c << resolved_config_yaml(cfg);
-    if (p.oracle_opts) c << oracle_config_yaml(opt.run.controller, *p.oracle_opts);
-    if (!c) throw std::runtime_error(folder.file("config.yaml").string() + ": write failed");
-  }
-  EventLogWriter events(folder.file("events.jsonl").string());
-  ScanController controller(cfg.controller);
-  Session session(controller, &events);
-  RunWriter writer(folder, cfg.rig.camera, cfg.sim.render_cube,
-                   "linefocus simulated scan of " + p.scene.name,
-                   {p.scene.name, p.controller_name, cfg.speed, cfg.sim.seed});
-  sim::SimHarness harness(p.scene, cfg.rig, cfg.sim);
+  SimRunSpec spec;
+  spec.controller = opt.run.controller;
+  spec.oracle = p.oracle_opts;
+  spec.description = "linefocus simulated scan of " + p.scene.name;
+  spec.info = {p.scene.name, p.controller_name, cfg.speed, cfg.sim.seed};
   // Sharpness renders the focus band twice per line; with --no-cube the scan stays a fast
   // metrics-only run (use `linefocus compare` for sharpness without a cube).
-  sim::LineQualityProbe probe(p.scene, cfg.rig.camera, cfg.sim.render_cube, cfg.sim.seed,
-                              &writer);
-  std::optional<sim::OracleDriver> oracle_driver;
-  if (p.oracle_opts) {
-    oracle_driver.emplace(p.scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm,
-                          *p.oracle_opts);
-    harness.set_z_driver(&*oracle_driver);
-  }
+  spec.measure_sharpness = cfg.sim.render_cube;
+  spec.write_focus_band = cfg.sim.render_cube;
   ProgressBar bar("scan " + p.run_name);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const sim::RunResult result = harness.run(session, &probe, [&](ControllerState s, double f) {
+  const SimRunOutcome run = run_sim(p.scene, cfg, spec, folder, [&](ControllerState s, double f) {
     bar.update(std::string(to_string(s)), f);
   });
-  bar.update(std::string(to_string(result.final_state)), 1.0);
+  bar.update(std::string(to_string(run.result.final_state)), 1.0);
   bar.finish();
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  events.flush();
-  const sim::RunMetrics m = writer.finish(result);
-  if (cfg.sim.render_cube && probe.lines() > 0) {
-    probe.write_band_png(folder.file("focus_band.png").string());
-  }
-  if (result.final_state != ControllerState::kDone) {
-    std::cerr << "linefocus: scan failed: " << result.end_reason << " (partial run kept in "
+  if (!run.done()) {
+    std::cerr << "linefocus: scan failed: " << run.result.end_reason << " (partial run kept in "
               << folder.work_path().string() << ")\n";
     return 1;
   }
   folder.commit();
-  print_summary(p, result, m, wall_s);
-  if (oracle_driver) print_oracle_summary(*oracle_driver);
+  print_summary(p, run.result, run.metrics, run.wall_s);
+  if (run.oracle) print_oracle_summary(*run.oracle);
   std::cout << "  run folder   " << folder.final_path().string() << "\n";
   if (opt.plots) return run_plot_script("plot_run.py", folder.final_path()) ? 0 : 1;
   return 0;
