@@ -150,7 +150,7 @@ CompareScenes load_scenes(const std::vector<std::string>& paths) {
 std::optional<CompareCalibration> load_calibration(const std::optional<std::string>& path) {
   if (!path) return std::nullopt;  // else an existing file (add_calibration)
   RunConfig base;
-  for (const auto& w : load_run_calibration(base, *path, {})) {
+  for (const auto& w : load_run_calibration(base, *path)) {
     std::cerr << "linefocus: warning: " << w << "\n";
   }
   return CompareCalibration{base.calibration_file, base.calibration_status,

@@ -36,19 +36,22 @@ std::string sim_rig_identity(RunConfig& cfg) {
   return std::string("sim twin ") + buf;
 }
 
-std::vector<std::string> load_run_calibration(RunConfig& cfg, const std::string& path,
-                                              const std::vector<std::string>& settings) {
-  std::vector<std::string> warnings;
+std::optional<CalibrationFile> read_run_calibration(RunConfig& cfg, const std::string& path,
+                                                   std::vector<std::string>& warnings) {
   cfg.calibration_file = path;
   if (!std::filesystem::exists(path)) {
     cfg.calibration_status = "missing: the thesis's values";
     warnings.push_back("no calibration file " + path +
                        ": using the thesis's values (run 'linefocus calibrate all')");
-    return warnings;
+    return std::nullopt;
   }
-  const CalibrationFile file = read_calibration_file(path);
+  CalibrationFile file = read_calibration_file(path);
   apply_calibration(file, cfg.controller.calibration);
-  for (const auto& s : settings) apply_setting(cfg, s, "--set");
+  return file;
+}
+
+void check_run_calibration(RunConfig& cfg, const CalibrationFile& file, const std::string& path,
+                           std::vector<std::string>& warnings) {
   const auto stale = stale_entries(file, sim_rig_identity(cfg), std::chrono::system_clock::now());
   cfg.calibration_status = stale.empty() ? "loaded" : "stale";
   for (const auto& s : stale) {
@@ -57,6 +60,13 @@ std::vector<std::string> load_run_calibration(RunConfig& cfg, const std::string&
   if (file.empty()) {
     cfg.calibration_status = "empty: the thesis's values";
     warnings.push_back("calibration file " + path + " holds no values: using the thesis's");
+  }
+}
+
+std::vector<std::string> load_run_calibration(RunConfig& cfg, const std::string& path) {
+  std::vector<std::string> warnings;
+  if (const auto file = read_run_calibration(cfg, path, warnings)) {
+    check_run_calibration(cfg, *file, path, warnings);
   }
   return warnings;
 }
