@@ -25,6 +25,47 @@ struct PendingCommand {
   Command command;
 };
 
+/// The commands whose latency is over by now reach the stages and the camera; the camera's start
+/// starts the Z driver too.
+void apply_due_commands(std::deque<PendingCommand>& pending, Time now, TwinWorld& world,
+                        ZDriver* z_driver) {
+  while (!pending.empty() && pending.front().apply_at <= now) {
+    const Command c = pending.front().command;
+    pending.pop_front();
+    if (const auto* ac = std::get_if<AxisCommand>(&c)) {
+      world.stage(ac->axis).command(*ac, now);
+    } else if (const auto* cc = std::get_if<CameraCommand>(&c)) {
+      if (cc->kind == CameraCommand::Kind::kStart && !world.capturing()) {
+        world.start_capture(to_seconds(now));
+        if (z_driver) {
+          z_driver->start(to_seconds(now), world.stage(AxisId::kX), world.stage(AxisId::kZ),
+                          world.z_focal_mm());
+        }
+      } else if (cc->kind == CameraCommand::Kind::kStop) {
+        world.stop_capture();
+      }
+    }
+  }
+}
+
+/// One step of the Z driver: its commands join the controller's after the same latency.
+void drive_z(ZDriver& z_driver, Time now, Session& session, Duration latency,
+             std::deque<PendingCommand>& pending, RunResult& result) {
+  Output driven;
+  z_driver.step(to_seconds(now), driven);
+  // The oracles move Z past the controller: they are held to the controller's range as the
+  // Session holds the controller.
+  const auto range = session.controller().z_command_range();
+  if (const auto outside = z_move_outside(driven, range)) {
+    throw std::logic_error("the Z driver commanded Z move_absolute " + std::to_string(*outside) +
+                           " counts, outside the controller's Z range " +
+                           std::to_string(range->first) + ".." + std::to_string(range->second) +
+                           " (t = " + std::to_string(to_seconds(now)) + " s)");
+  }
+  for (const auto& c : driven.commands) pending.push_back({now + latency, c});
+  for (auto& d : driven.diagnostics) result.diagnostics.push_back(std::move(d));
+}
+
 }  // namespace
 
 SimHarness::SimHarness(const Scene& scene, const RigConfig& rig, const SimParams& sim)
@@ -73,40 +114,10 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
   int progress_counter = 0;
   for (std::int64_t step = 1; step <= steps_max; ++step) {
     now = time_from_seconds(static_cast<double>(step) * sim_.dt_s);
-    while (!pending.empty() && pending.front().apply_at <= now) {
-      const Command c = pending.front().command;
-      pending.pop_front();
-      if (const auto* ac = std::get_if<AxisCommand>(&c)) {
-        world.stage(ac->axis).command(*ac, now);
-      } else if (const auto* cc = std::get_if<CameraCommand>(&c)) {
-        if (cc->kind == CameraCommand::Kind::kStart && !world.capturing()) {
-          world.start_capture(to_seconds(now));
-          if (z_driver_) {
-            z_driver_->start(to_seconds(now), world.stage(AxisId::kX), world.stage(AxisId::kZ),
-                             world.z_focal_mm());
-          }
-        } else if (cc->kind == CameraCommand::Kind::kStop) {
-          world.stop_capture();
-        }
-      }
-    }
+    apply_due_commands(pending, now, world, z_driver_);
     if (world.capturing() && z_driver_) {
-      Output driven;
-      z_driver_->step(to_seconds(now), driven);
-      // The oracles move Z past the controller: they are held to the controller's range as the
-      // Session holds the controller.
-      const auto range = session.controller().z_command_range();
-      if (const auto outside = z_move_outside(driven, range)) {
-        throw std::logic_error("the Z driver commanded Z move_absolute " +
-                               std::to_string(*outside) + " counts, outside the controller's Z " +
-                               "range " + std::to_string(range->first) + ".." +
-                               std::to_string(range->second) + " (t = " +
-                               std::to_string(to_seconds(now)) + " s)");
-      }
-      for (const auto& c : driven.commands) {
-        pending.push_back({now + duration_from_seconds(rig_.timing.command_latency_s), c});
-      }
-      for (auto& d : driven.diagnostics) result.diagnostics.push_back(std::move(d));
+      drive_z(*z_driver_, now, session, duration_from_seconds(rig_.timing.command_latency_s),
+              pending, result);
     }
     world.step();
 
