@@ -88,6 +88,79 @@ TargetDifference compare_targets(const std::vector<Output>& recorded,
   return d;
 }
 
+/// What a replay found: the outputs against the recorded ones, and for a what-if the refocus
+/// adjustments and Z targets of both.
+struct ReplayReport {
+  const RunReplayOptions& options;
+  const EventLog& log;
+  const ReplayResult& result;
+  int adjustments_recorded = 0;
+  int adjustments_replayed = 0;
+  TargetDifference targets;
+};
+
+void print_identity(const ReplayReport& r, std::ostream& out) {
+  const std::size_t n = r.result.dispatched;
+  if (r.result.identical == n) {
+    out << "  " << n << "/" << n << " outputs identical\n";
+    return;
+  }
+  const auto& d = *r.result.first_divergence;
+  out << "  " << r.result.identical << "/" << n << " outputs identical; first divergence at input "
+      << d.index << ", t = " << seconds(d.t) << " s\n";
+  out << "    input     " << to_json(r.log.records[d.index].input) << "\n";
+  out << "    expected  " << to_json(d.expected) << "\n";
+  out << "    got       " << to_json(d.got) << "\n";
+}
+
+void print_what_if(const ReplayReport& r, std::ostream& out) {
+  out << "  what-if      ";
+  for (const auto& s : r.options.settings) out << s << " ";
+  out << "\n  outputs      " << r.result.identical << "/" << r.result.dispatched << " identical";
+  if (r.result.first_divergence) {
+    out << "; first divergence at input " << r.result.first_divergence->index
+        << ", t = " << seconds(r.result.first_divergence->t) << " s";
+  }
+  out << "\n  adjustments  " << r.adjustments_recorded << " recorded, " << r.adjustments_replayed
+      << " replayed\n";
+  out << "  Z targets    during the scan the commanded Z target differs at " << r.targets.differing
+      << " of " << r.targets.compared << " inputs: mean " << mm(r.targets.mean_abs_mm)
+      << " mm, max " << mm(r.targets.max_abs_mm) << " mm\n";
+  out << "  (open loop: the replayed controller sees the recorded positions, not what its own "
+         "commands would have done; run 'linefocus scan' for a closed-loop answer)\n";
+}
+
+void write_replay_yaml(const ReplayReport& r, const std::filesystem::path& path) {
+  const ReplayResult& result = r.result;
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "run" << YAML::Value << r.options.run_dir.string();
+  y << YAML::Key << "settings" << YAML::Value << YAML::Flow << r.options.settings;
+  y << YAML::Key << "outputs" << YAML::Value << result.dispatched;
+  y << YAML::Key << "identical" << YAML::Value << result.identical;
+  y << YAML::Key << "truncated_final_record" << YAML::Value
+    << r.log.truncated_final_record.has_value();
+  if (result.first_divergence) {
+    y << YAML::Key << "first_divergence" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "input" << YAML::Value << result.first_divergence->index;
+    y << YAML::Key << "t_s" << YAML::Value
+      << format_number(to_seconds(result.first_divergence->t));
+    y << YAML::Key << "expected" << YAML::Value << to_json(result.first_divergence->expected);
+    y << YAML::Key << "got" << YAML::Value << to_json(result.first_divergence->got);
+    y << YAML::EndMap;
+  }
+  y << YAML::Key << "adjustments_recorded" << YAML::Value << r.adjustments_recorded;
+  y << YAML::Key << "adjustments_replayed" << YAML::Value << r.adjustments_replayed;
+  y << YAML::Key << "z_target_differences" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "compared" << YAML::Value << r.targets.compared;
+  y << YAML::Key << "differing" << YAML::Value << r.targets.differing;
+  y << YAML::Key << "mean_abs_mm" << YAML::Value << format_number(r.targets.mean_abs_mm);
+  y << YAML::Key << "max_abs_mm" << YAML::Value << format_number(r.targets.max_abs_mm);
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+  write_file_atomically(path, std::string(y.c_str()) + "\n");
+}
+
 }  // namespace
 
 int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream& err) {
@@ -105,7 +178,6 @@ int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream&
   if (log.records.empty()) throw InputError(events_path.string() + ": no records to replay");
 
   const ReplayResult result = replay_events(cfg.controller, log.records);
-  const std::size_t n = result.dispatched;
   const bool what_if = !options.settings.empty();
   out << "linefocus replay " << options.run_dir.string()
       << " (open loop: the recorded inputs, in order, through a fresh controller built from "
@@ -116,70 +188,21 @@ int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream&
   std::vector<Output> recorded;
   recorded.reserve(log.records.size());
   for (const auto& r : log.records) recorded.push_back(r.output);
-  const int adj_recorded = adjustments(recorded);
-  const int adj_replayed = adjustments(result.outputs);
-  const auto targets =
-      compare_targets(recorded, result.outputs, recorded_z_steps_per_mm(log.records));
-
-  if (!what_if) {
-    if (result.identical == n) {
-      out << "  " << n << "/" << n << " outputs identical\n";
-    } else {
-      const auto& d = *result.first_divergence;
-      out << "  " << result.identical << "/" << n
-          << " outputs identical; first divergence at input " << d.index << ", t = " << seconds(d.t)
-          << " s\n";
-      out << "    input     " << to_json(log.records[d.index].input) << "\n";
-      out << "    expected  " << to_json(d.expected) << "\n";
-      out << "    got       " << to_json(d.got) << "\n";
-    }
+  const ReplayReport report{
+      options,
+      log,
+      result,
+      adjustments(recorded),
+      adjustments(result.outputs),
+      compare_targets(recorded, result.outputs, recorded_z_steps_per_mm(log.records))};
+  if (what_if) {
+    print_what_if(report, out);
   } else {
-    out << "  what-if      ";
-    for (const auto& s : options.settings) out << s << " ";
-    out << "\n  outputs      " << result.identical << "/" << n << " identical";
-    if (result.first_divergence) {
-      out << "; first divergence at input " << result.first_divergence->index
-          << ", t = " << seconds(result.first_divergence->t) << " s";
-    }
-    out << "\n  adjustments  " << adj_recorded << " recorded, " << adj_replayed << " replayed\n";
-    out << "  Z targets    during the scan the commanded Z target differs at " << targets.differing
-        << " of " << targets.compared << " inputs: mean " << mm(targets.mean_abs_mm) << " mm, max "
-        << mm(targets.max_abs_mm) << " mm\n";
-    out << "  (open loop: the replayed controller sees the recorded positions, not what its own "
-           "commands would have done; run 'linefocus scan' for a closed-loop answer)\n";
+    print_identity(report, out);
   }
-
-  if (options.out_yaml) {
-    YAML::Emitter y;
-    y << YAML::BeginMap;
-    y << YAML::Key << "run" << YAML::Value << options.run_dir.string();
-    y << YAML::Key << "settings" << YAML::Value << YAML::Flow << options.settings;
-    y << YAML::Key << "outputs" << YAML::Value << n;
-    y << YAML::Key << "identical" << YAML::Value << result.identical;
-    y << YAML::Key << "truncated_final_record" << YAML::Value
-      << log.truncated_final_record.has_value();
-    if (result.first_divergence) {
-      y << YAML::Key << "first_divergence" << YAML::Value << YAML::BeginMap;
-      y << YAML::Key << "input" << YAML::Value << result.first_divergence->index;
-      y << YAML::Key << "t_s" << YAML::Value
-        << format_number(to_seconds(result.first_divergence->t));
-      y << YAML::Key << "expected" << YAML::Value << to_json(result.first_divergence->expected);
-      y << YAML::Key << "got" << YAML::Value << to_json(result.first_divergence->got);
-      y << YAML::EndMap;
-    }
-    y << YAML::Key << "adjustments_recorded" << YAML::Value << adj_recorded;
-    y << YAML::Key << "adjustments_replayed" << YAML::Value << adj_replayed;
-    y << YAML::Key << "z_target_differences" << YAML::Value << YAML::BeginMap;
-    y << YAML::Key << "compared" << YAML::Value << targets.compared;
-    y << YAML::Key << "differing" << YAML::Value << targets.differing;
-    y << YAML::Key << "mean_abs_mm" << YAML::Value << format_number(targets.mean_abs_mm);
-    y << YAML::Key << "max_abs_mm" << YAML::Value << format_number(targets.max_abs_mm);
-    y << YAML::EndMap;
-    y << YAML::EndMap;
-    write_file_atomically(*options.out_yaml, std::string(y.c_str()) + "\n");
-  }
+  if (options.out_yaml) write_replay_yaml(report, *options.out_yaml);
   if (what_if) return 0;
-  return result.identical == n ? 0 : 1;
+  return result.identical == result.dispatched ? 0 : 1;
 }
 
 }  // namespace lf::app
