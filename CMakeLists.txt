@@ -29,6 +29,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCVParts REQUIRED)
+# PNG files (libspng-dev): written by the program, read for height images.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 add_subdirectory(controller)
 add_subdirectory(sim)

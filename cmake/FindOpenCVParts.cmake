@@ -1,6 +1,8 @@
-# Finds the three OpenCV modules linefocus uses (core, imgproc, imgcodecs) from Debian's split
-# -dev packages, which ship headers and libraries but no OpenCVConfig.cmake.
-# Defines the imported target OpenCV::parts.
+# Finds the OpenCV modules linefocus uses from Debian's split -dev packages, which ship headers and
+# libraries but no OpenCVConfig.cmake. Defines the imported targets OpenCV::parts (core and
+# imgproc, what the program links) and OpenCV::imgcodecs (image files: only the tests, which
+# read the program's PNGs back with a decoder other than its own; the module pulls in GDAL,
+# GDCM, HEIF, poppler and HDF5, most of a program's start-up).
 find_path(OpenCVParts_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
 find_library(OpenCVParts_core_LIBRARY opencv_core)
 find_library(OpenCVParts_imgproc_LIBRARY opencv_imgproc)
@@ -12,6 +14,9 @@ if(OpenCVParts_FOUND AND NOT TARGET OpenCV::parts)
   add_library(OpenCV::parts INTERFACE IMPORTED)
   set_target_properties(OpenCV::parts PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES "${OpenCVParts_INCLUDE_DIR}"
-    INTERFACE_LINK_LIBRARIES
-      "${OpenCVParts_imgcodecs_LIBRARY};${OpenCVParts_imgproc_LIBRARY};${OpenCVParts_core_LIBRARY}")
+    INTERFACE_LINK_LIBRARIES "${OpenCVParts_imgproc_LIBRARY};${OpenCVParts_core_LIBRARY}")
+  add_library(OpenCV::imgcodecs INTERFACE IMPORTED)
+  set_target_properties(OpenCV::imgcodecs PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OpenCVParts_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${OpenCVParts_imgcodecs_LIBRARY};OpenCV::parts")
 endif()

@@ -12,7 +12,7 @@ fi
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev libspng-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libaravis-dev libusb-1.0-0-dev zlib1g-dev

@@ -18,7 +18,7 @@ function(lf_add_test_area name dir)
     target_compile_definitions(${name} PRIVATE LF_LINEFOCUS_BIN="$<TARGET_FILE:linefocus>"
       LF_WITH_ARAVIS=$<BOOL:${LF_WITH_ARAVIS}>)
   else()
-    target_link_libraries(${name} PRIVATE lf_sim GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE lf_sim OpenCV::imgcodecs GTest::gtest_main)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include "lf/core/input_error.h"
+#include "lf/sim/png_file.h"
 #include "lf/sim/scene.h"
 #include "lf/sim/scene_generators.h"
 #include "scene_yaml.h"
@@ -177,7 +177,7 @@ HeightField load_height_image(const MapReader& r, const GridSpec& grid) {
                                          : std::pair<double, double>{0.0, 0.0};
   const std::filesystem::path full = ctx.dir / file;
   const YAML::Mark mark = r.get("image").Mark();
-  // Checked first so a typo'd path gives our message, not also OpenCV's log warning.
+  // Checked first so that a typo'd path gives this message rather than the decoder's.
   std::error_code ec;
   if (!std::filesystem::is_regular_file(full, ec)) {
     fail(ctx, mark, r.path("image"), "cannot read image '" + full.string() + "'");
@@ -191,18 +191,19 @@ HeightField load_height_image(const MapReader& r, const GridSpec& grid) {
              std::to_string(size->height) + " px: at most " + std::to_string(kMaxImageSidePx) +
              " x " + std::to_string(kMaxImageSidePx));
   }
-  const cv::Mat img = cv::imread(full.string(), cv::IMREAD_UNCHANGED);
-  if (img.empty()) fail(ctx, mark, r.path("image"), "cannot read image '" + full.string() + "'");
-  if (img.channels() != 1 || (img.depth() != CV_16U && img.depth() != CV_8U)) {
-    fail(ctx, mark, r.path("image"), "expected a single-channel 8- or 16-bit image");
+  GrayPng img;
+  try {
+    img = read_gray_png(full.string());
+  } catch (const std::runtime_error& e) {
+    fail(ctx, mark, r.path("image"), e.what());
   }
-  // Converted straight into the heights (no second copy of a large image). Columns run along +x,
-  // rows along +y; pixel (0, 0) is centred on origin_mm.
-  std::vector<float> heights(static_cast<std::size_t>(img.rows) *
-                             static_cast<std::size_t>(img.cols));
-  cv::Mat grey(img.rows, img.cols, CV_32F, heights.data());
-  img.convertTo(grey, CV_32F, scale_mm);
-  const HeightField image(img.cols, img.rows, origin.first, origin.second, mm_per_px,
+  // Columns run along +x, rows along +y; pixel (0, 0) is centred on origin_mm.
+  std::vector<float> heights(img.samples.size());
+  for (std::size_t i = 0; i < heights.size(); ++i) {
+    heights[i] = static_cast<float>(img.samples[i] * scale_mm);
+  }
+  const HeightField image(static_cast<int>(img.width), static_cast<int>(img.height), origin.first,
+                          origin.second, mm_per_px,
                           std::move(heights));
   return fill_grid(grid, [&](double x, double y) {
     const bool inside = x >= image.x_min_mm() && x <= image.x_max_mm() && y >= image.y_min_mm() &&
