@@ -28,8 +28,9 @@
 namespace lf::app {
 namespace {
 
-// Bands of the built-in default run: 1600 x 40 x ~1270 lines x 2 bytes = 163 MB, written in a few
-// seconds; the full 160 bands would be 650 MB.
+// Bands a scan renders unless --set camera.bands says otherwise: 1600 x 40 x ~1270 lines x 2
+// bytes = 163 MB for lego, written in a few seconds; the full 160 bands would be 650 MB (1.1 GB
+// for the arm at high speed).
 constexpr int kDefaultRunBands = 40;
 
 struct ScanOptions {
@@ -52,7 +53,9 @@ HelpText scan_help() {
       R"(Simulates one scan of SCENE on the digital twin of the thesis rig: the controller runs the
 pre-run (Z steps/mm against the laser, reference distance at the camera line, blind-area map and
 X speed), then scans while refocusing the camera with the chosen policy. Without a scene it runs
-the built-in default: scenes/lego.yaml, normal speed, the thesis controller, 40 of 160 bands.
+the built-in default: scenes/lego.yaml, normal speed, the thesis controller. The cube holds 40 of
+the camera's 160 bands (about 160 MB for lego); --set camera.bands=160 gives all of them, four
+times the size (650 MB for lego, 1.1 GB for the arm at high speed).
 )";
   h.footer =
       R"(
@@ -69,7 +72,7 @@ exit codes: 0 success, 1 runtime failure, 2 bad usage or bad input.
 
 RunOptionsHelp scan_option_help() {
   RunOptionsHelp h;
-  h.scene = "the scene to scan (default: the built-in scenes/lego.yaml, 40 of 160 bands)";
+  h.scene = "the scene to scan (default: the built-in scenes/lego.yaml)";
   h.controller =
       "none | thesis | thesis-compat | planned | pause-and-adjust | oracle | oracle-lookahead\n"
       "  none           pre-run and scan, Z never moves during the scan\n"
@@ -144,7 +147,7 @@ void print_config_keys(RunConfig& cfg) {
 struct PreparedScan {
   RunConfig cfg;
   sim::Scene scene;
-  bool embedded = false;  ///< the default run: the embedded lego scene, fewer bands
+  bool embedded = false;  ///< the default run: the embedded lego scene
   std::optional<sim::OracleOptions> oracle_opts;
   std::string controller_name;
   std::string run_name;
@@ -167,12 +170,12 @@ PreparedScan prepare_scan(const ScanOptions& opt) {
     p.scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
     p.scene.name = "lego";
     cfg.scene_path = "(embedded) scenes/lego.yaml";
-    cfg.rig.camera.bands = kDefaultRunBands;
   } else {
     p.scene = sim::load_scene(*opt.run.scene_path);
     cfg.scene_path = *opt.run.scene_path;
   }
   cfg.controller.scan_length_mm = p.scene.scan_length_mm;
+  cfg.rig.camera.bands = kDefaultRunBands;  // --set camera.bands below wins
   // The calibration's values replace the thesis's beliefs; --set still wins.
   p.calibration_warnings = apply_run_options(opt.run, cfg);
   cfg.sim.render_cube = !opt.run.no_cube;
@@ -244,9 +247,9 @@ int run_scan(const ScanOptions& opt) {
   PreparedScan p = prepare_scan(opt);
   RunConfig& cfg = p.cfg;
   const std::filesystem::path out = run_folder_path(opt.run, p.run_name);
-  if (p.embedded && cfg.sim.render_cube) {
-    std::cerr << "linefocus: default run renders " << cfg.rig.camera.bands << " of 160 bands "
-              << "to stay small; --set camera.bands=160 gives the full cube\n";
+  if (cfg.sim.render_cube && cfg.rig.camera.bands == kDefaultRunBands) {
+    std::cerr << "linefocus: the cube has " << kDefaultRunBands << " of the camera's 160 bands "
+              << "to stay small; --set camera.bands=160 gives the full cube (4x the size)\n";
   }
   for (const auto& w : p.calibration_warnings) std::cerr << "linefocus: warning: " << w << "\n";
 

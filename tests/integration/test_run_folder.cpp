@@ -110,6 +110,23 @@ TEST(RunFolder, CubeMatchesItsHeaderAndHasContent) {
   EXPECT_LT(lo + 100, hi) << "cube values are (nearly) constant";
 }
 
+// One default for every scan, a scene file's as the built-in run's: 40 of the 160 bands, unless
+// --set camera.bands says otherwise, and a note on stderr that says so.
+TEST(RunFolder, EveryScanRendersFortyBandsUnlessToldOtherwise) {
+  const auto dir = work_dir("bands");
+  const std::string scan = std::string("scan ") + LF_SOURCE_DIR +
+                           "/scenes/flat.yaml --set camera.pixels=64 --calibration none ";
+  auto r = test::run_linefocus(scan + "--out forty", dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_EQ(parse_envi_header(slurp(dir / "forty" / "cube.hdr")).at("bands"), "40");
+  EXPECT_NE(r.stderr_text.find("40 of the camera's 160 bands"), std::string::npos)
+      << r.stderr_text;
+  r = test::run_linefocus(scan + "--set camera.bands=160 --out all", dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_EQ(parse_envi_header(slurp(dir / "all" / "cube.hdr")).at("bands"), "160");
+  EXPECT_EQ(r.stderr_text.find("of the camera's 160 bands"), std::string::npos) << r.stderr_text;
+}
+
 // The twin's X travel ends 245 mm from the start in the scan's direction (rig_config.cpp), where
 // its limit switch closes: a 300 mm scan ends there at once, named, with the partial run kept,
 // instead of standing at the switch until the simulation's time limit.
