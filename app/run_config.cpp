@@ -216,7 +216,7 @@ void apply_setting(RunConfig& cfg, const std::string& assignment, const std::str
   }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  if (key == "controller.policy") {
+  if (key == kPolicyKey) {
     cfg.controller.policy = parse_focus_policy(text);
     return;
   }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -45,6 +46,9 @@ std::optional<std::string> value_problem(const ConfigKey& k, double v);
 
 /// Stores v, which value_problem accepted, where k points.
 void store_value(const ConfigKey& k, double v);
+
+/// The key that names the controller's policy (by name, not a number).
+inline constexpr std::string_view kPolicyKey = "controller.policy";
 
 /// Applies "dotted.key=value". Throws lf::InputError naming the key and the problem (unknown key,
 /// not a number, out of range).

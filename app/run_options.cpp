@@ -28,8 +28,8 @@ namespace {
 FocusPolicy run_policy(const RunOptions& o, FocusPolicy from_controller) {
   FocusPolicy policy = from_controller;
   for (const auto& s : o.settings) {
-    if (s.starts_with("controller.policy=")) {
-      policy = parse_focus_policy(s.substr(std::string_view("controller.policy=").size()));
+    if (s.size() > kPolicyKey.size() && s.starts_with(kPolicyKey) && s[kPolicyKey.size()] == '=') {
+      policy = parse_focus_policy(s.substr(kPolicyKey.size() + 1));
     }
   }
   return policy;

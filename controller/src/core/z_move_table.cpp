@@ -26,9 +26,12 @@ ZMoveTableKey move_table_key(const PlanStage& stage, const PlanParams& params) {
 }
 
 ZMoveTable::ZMoveTable(ZMoveTableKey key, int max_knots)
-    : key_(std::move(key)), max_knots_(max_knots) {
-  cover(0);
-}
+    : key_(std::move(key)),
+      max_knots_(max_knots),
+      slowest_(static_cast<std::size_t>(max_knots + 1), -1),
+      moves_(static_cast<std::size_t>(max_knots + 1),
+             MoveProfile(0.0, 1.0, key_.accel_mm_s2, key_.decel_mm_s2)),
+      fastest_moves_(1, MoveProfile(0.0, 1.0, key_.accel_mm_s2, key_.decel_mm_s2)) {}
 
 MoveProfile ZMoveTable::profile(double distance_mm, int speed_index) const {
   return MoveProfile(distance_mm, key_.speed_mm_s[static_cast<std::size_t>(speed_index)],
@@ -59,15 +62,15 @@ int ZMoveTable::slowest_in_time(double distance_mm, double time_s, int max_index
 }
 
 void ZMoveTable::cover(int max_steps) {
-  if (max_steps <= covered_steps_ && !fastest_moves_.empty()) return;
-  const int from = fastest_moves_.empty() ? 0 : covered_steps_ + 1;
+  if (max_steps <= covered_steps_) return;
+  const int from = covered_steps_ + 1;
   const std::size_t rows = static_cast<std::size_t>(max_steps + 1);
   const std::size_t row = static_cast<std::size_t>(max_knots_ + 1);
   const MoveProfile none(0.0, 1.0, key_.accel_mm_s2, key_.decel_mm_s2);
   slowest_.resize(rows * row, -1);
   moves_.resize(rows * row, none);
   fastest_moves_.resize(rows, none);
-  for (int d = std::max(from, 1); d <= max_steps; ++d) {
+  for (int d = from; d <= max_steps; ++d) {
     const double distance = d * key_.z_step_mm;
     const int allowed = fastest(d);
     for (int m = 1; m <= max_knots_; ++m) {

@@ -179,18 +179,21 @@ void Planner::tabulate() {
   // Any two rest heights are at most the span of all windows apart.
   const int span =
       *std::max_element(hi_.begin(), hi_.end()) - *std::min_element(lo_.begin(), lo_.end());
-  max_knots_ = std::max(1, static_cast<int>(p_.max_move_s / p_.knot_period_s + 1e-9));
-  moves_ = &tables_.table(stage_, p_, std::max(max_steps, span), max_knots_);
   lowest_j_ = *std::min_element(lo_.begin(), lo_.end());
-  arrived_stamp_.assign(
-      static_cast<std::size_t>(*std::max_element(hi_.begin(), hi_.end()) - lowest_j_ + 1), 0);
-  stamp_ = 0;
+  const int highest_j = *std::max_element(hi_.begin(), hi_.end());
   // Where the last surface lies is known before the search: its targets are the same from every
-  // rest height and knot.
+  // rest height and knot, and the table covers the moves to them from every window too.
   for (std::size_t o = 0; o < kOffsetsDof.size(); ++o) {
     end_j_[o] = target_j(knots_, o);
     end_j_allowed_[o] = z_of(end_j_[o]) >= stage_.z_min_mm && z_of(end_j_[o]) <= stage_.z_max_mm;
+    if (!end_j_allowed_[o]) continue;
+    max_steps = std::max({max_steps, std::abs(end_j_[o] - lowest_j_),
+                          std::abs(end_j_[o] - highest_j)});
   }
+  max_knots_ = std::max(1, static_cast<int>(p_.max_move_s / p_.knot_period_s + 1e-9));
+  moves_ = &tables_.table(stage_, p_, std::max(max_steps, span), max_knots_);
+  arrived_stamp_.assign(static_cast<std::size_t>(highest_j - lowest_j_ + 1), 0);
+  stamp_ = 0;
   targets_.assign(static_cast<std::size_t>(knots_) + 1, {});
   n_targets_.assign(static_cast<std::size_t>(knots_) + 1, 0);
 }
@@ -286,12 +289,7 @@ void Planner::try_end_moves(int k, int j, Best& best) const {
     const int steps = std::abs(jb - j);
     const int idx = moves_->fastest(steps);
     if (idx < 0) continue;
-    // Beyond the table only where the end's target lies outside every window.
-    const MoveProfile move =
-        steps <= moves_->covered_steps()
-            ? moves_->fastest_move(steps)
-            : MoveProfile(steps * p_.z_step_mm, stage_.speed_mm_s[static_cast<std::size_t>(idx)],
-                          stage_.accel_mm_s2, stage_.decel_mm_s2);
+    const MoveProfile& move = moves_->fastest_move(steps);
     if (start_s + move.duration_s() <= lines_.back().t_s) continue;  // a complete move
     const double sign = jb > j ? 1.0 : -1.0;
     Cost c;
