@@ -134,6 +134,132 @@ fs::path sibling(const fs::path& prefix, const std::string& suffix) {
   return prefix.parent_path() / (prefix.filename().string() + suffix);
 }
 
+/// The run's name, object and speed from <dir>/<object>_<speed>.
+ThesisRunLog run_named(const fs::path& prefix) {
+  ThesisRunLog log;
+  log.name = prefix.filename().string();
+  const auto us = log.name.rfind('_');
+  log.object = us == std::string::npos ? log.name : log.name.substr(0, us);
+  log.speed = us == std::string::npos ? "" : log.name.substr(us + 1);
+  if (log.speed != "normal" && log.speed != "high") {
+    throw InputError(prefix.string() + ": a thesis run is named <object>_normal or <object>_high");
+  }
+  return log;
+}
+
+/// The printed distance is the raw count's, to cout's 6 significant digits.
+void check_printed_distance(const fs::path& cal, const CsvRow& row, const ThesisCalibrationRow& r) {
+  const double from_raw = thesis_sensor_distance_mm(r.raw_count);
+  const double half_digit = 0.5 * std::pow(10.0, std::floor(std::log10(from_raw)) - 5);
+  if (!(std::abs(r.displacement_mm - from_raw) <= half_digit * (1 + 1e-9))) {
+    std::ostringstream os;
+    os.precision(9);
+    os << where(cal, row, "displacement_mm") << ": " << r.displacement_mm
+       << " is not the distance of raw_count " << r.raw_count << " (" << from_raw
+       << " mm, printed to 6 digits)";
+    throw InputError(os.str());
+  }
+}
+
+ThesisCalibrationRow calibration_row(const fs::path& cal, const CsvRow& row, int previous_index) {
+  ThesisCalibrationRow r;
+  r.index = number<int>(cal, row, "index");
+  check_index(cal, row, r.index, previous_index);
+  r.displacement_mm = number<double>(cal, row, "displacement_mm");
+  // The Standa controller counts steps from 0 in a signed 32-bit register; the positions
+  // start at 1000000 (docs/rig.md).
+  r.zstage_steps =
+      in_range(cal, row, "zstage_steps", number<std::int64_t>(cal, row, "zstage_steps"), 0,
+               2147483647.0, "a Z stage position in steps");
+  r.raw_count = in_range(cal, row, "raw_count", number<int>(cal, row, "raw_count"),
+                         ild1302::kRawMin, ild1302::kRawMax, "the sensor's valid 12-bit counts");
+  check_printed_distance(cal, row, r);
+  r.flag = row.fields.at("flag");
+  return r;
+}
+
+std::vector<ThesisCalibrationRow> read_calibration_rows(const fs::path& cal) {
+  std::vector<ThesisCalibrationRow> rows;
+  for (const auto& row :
+       read_csv(cal, {"index", "displacement_mm", "zstage_steps", "raw_count", "flag"})) {
+    rows.push_back(calibration_row(cal, row, rows.empty() ? 0 : rows.back().index));
+  }
+  return rows;
+}
+
+ThesisRefocusRow refocus_row(const fs::path& ref, const CsvRow& row, int previous_index) {
+  ThesisRefocusRow r;
+  r.index = number<int>(ref, row, "index");
+  check_index(ref, row, r.index, previous_index);
+  // The X stage's 490 mm travel; the Z stage's 100 mm (docs/rig.md).
+  r.x_mm = in_range(ref, row, "x_mm", optional_number<double>(ref, row, "x_mm"), -490, 490,
+                    "a scan position on the X stage's 490 mm travel");
+  r.adjust_mm = in_range(ref, row, "adjust_mm", optional_number<double>(ref, row, "adjust_mm"),
+                         -100, 100, "an adjustment on the Z stage's 100 mm travel");
+  // V = int(0.75 * tv): the speed the program sent, a count of steps per second
+  // (docs/thesis-method.md).
+  r.velocity = in_range(ref, row, "velocity", optional_number<std::int64_t>(ref, row, "velocity"),
+                        0, 1e6, "a printed stage speed");
+  r.flag = row.fields.at("flag");
+  // Without the audit: clean rows only (fixed rows may have used the law).
+  r.testable = r.flag.empty() && r.adjust_mm && r.velocity;
+  return r;
+}
+
+std::vector<ThesisRefocusRow> read_refocus_rows(const fs::path& ref) {
+  std::vector<ThesisRefocusRow> rows;
+  for (const auto& row : read_csv(ref, {"index", "x_mm", "adjust_mm", "velocity", "flag"})) {
+    rows.push_back(refocus_row(ref, row, rows.empty() ? 0 : rows.back().index));
+  }
+  return rows;
+}
+
+/// The audit's verdict on each of this run's refocus rows, by index.
+std::map<int, bool> audited_testable(const fs::path& audit, const std::string& run) {
+  std::map<int, bool> testable;
+  for (const auto& row : read_csv(audit, {"run", "index", "testable"})) {
+    if (row.fields.at("run") != run) continue;
+    const std::string& t = row.fields.at("testable");
+    if (t != "True" && t != "False") {
+      throw InputError(where(audit, row, "testable") + ": expected True or False, got '" + t + "'");
+    }
+    testable[number<int>(audit, row, "index")] = t == "True";
+  }
+  return testable;
+}
+
+/// An audit that names the run replaces the clean-rows guess; one that does not leaves it.
+void apply_audit(const fs::path& audit, ThesisRunLog& log) {
+  const std::map<int, bool> testable = audited_testable(audit, log.name);
+  if (testable.empty()) return;
+  for (auto& r : log.refocus) {
+    const auto it = testable.find(r.index);
+    r.testable = it != testable.end() && it->second && r.adjust_mm && r.velocity;
+  }
+  log.testable_from = "audit_refocus.csv";
+}
+
+void read_printed_z_steps_per_mm(const fs::path& summary, ThesisRunLog& log) {
+  for (const auto& row : read_csv(summary, {"run", "printed_zsteps_per_mm"})) {
+    if (row.fields.at("run") == log.name) {
+      log.printed_z_steps_per_mm = in_range(
+          summary, row, "printed_zsteps_per_mm", number<int>(summary, row, "printed_zsteps_per_mm"),
+          1, 100000, "Z steps per mm, 1555 on the thesis's flat table");
+    }
+  }
+}
+
+/// Steps per mm need two readings; a run without refocus rows has nothing to replay.
+void check_replayable(const ThesisRunLog& log, const fs::path& cal, const fs::path& ref) {
+  if (log.calibration.size() < 2) {
+    throw InputError(
+        cal.string() + ": " +
+        (log.calibration.empty() ? std::string("no rows") : std::string("a single row")) +
+        ": the pre-run's Z steps per mm need at least two");
+  }
+  if (log.refocus.empty()) throw InputError(ref.string() + ": no rows (no refocus events)");
+}
+
 }  // namespace
 
 bool is_thesis_run(const fs::path& prefix) {
@@ -163,106 +289,21 @@ std::vector<std::string> thesis_runs_in(const fs::path& dir) {
 }
 
 ThesisRunLog read_thesis_run(const fs::path& prefix) {
-  ThesisRunLog log;
-  log.name = prefix.filename().string();
-  const auto us = log.name.rfind('_');
-  log.object = us == std::string::npos ? log.name : log.name.substr(0, us);
-  log.speed = us == std::string::npos ? "" : log.name.substr(us + 1);
-  if (log.speed != "normal" && log.speed != "high") {
-    throw InputError(prefix.string() + ": a thesis run is named <object>_normal or <object>_high");
-  }
-
-  const fs::path cal = sibling(prefix, "_calibration.csv");
-  for (const auto& row :
-       read_csv(cal, {"index", "displacement_mm", "zstage_steps", "raw_count", "flag"})) {
-    ThesisCalibrationRow r;
-    r.index = number<int>(cal, row, "index");
-    check_index(cal, row, r.index, log.calibration.empty() ? 0 : log.calibration.back().index);
-    r.displacement_mm = number<double>(cal, row, "displacement_mm");
-    // The Standa controller counts steps from 0 in a signed 32-bit register; the positions
-    // start at 1000000 (docs/rig.md).
-    r.zstage_steps =
-        in_range(cal, row, "zstage_steps", number<std::int64_t>(cal, row, "zstage_steps"), 0,
-                 2147483647.0, "a Z stage position in steps");
-    r.raw_count = in_range(cal, row, "raw_count", number<int>(cal, row, "raw_count"),
-                           ild1302::kRawMin, ild1302::kRawMax, "the sensor's valid 12-bit counts");
-    // The printed distance is the raw count's, to cout's 6 significant digits.
-    const double from_raw = thesis_sensor_distance_mm(r.raw_count);
-    const double half_digit = 0.5 * std::pow(10.0, std::floor(std::log10(from_raw)) - 5);
-    if (!(std::abs(r.displacement_mm - from_raw) <= half_digit * (1 + 1e-9))) {
-      std::ostringstream os;
-      os.precision(9);
-      os << where(cal, row, "displacement_mm") << ": " << r.displacement_mm
-         << " is not the distance of raw_count " << r.raw_count << " (" << from_raw
-         << " mm, printed to 6 digits)";
-      throw InputError(os.str());
-    }
-    r.flag = row.fields.at("flag");
-    log.calibration.push_back(r);
-  }
-
-  const fs::path ref = sibling(prefix, "_refocus.csv");
-  for (const auto& row : read_csv(ref, {"index", "x_mm", "adjust_mm", "velocity", "flag"})) {
-    ThesisRefocusRow r;
-    r.index = number<int>(ref, row, "index");
-    check_index(ref, row, r.index, log.refocus.empty() ? 0 : log.refocus.back().index);
-    // The X stage's 490 mm travel; the Z stage's 100 mm (docs/rig.md).
-    r.x_mm = in_range(ref, row, "x_mm", optional_number<double>(ref, row, "x_mm"), -490, 490,
-                      "a scan position on the X stage's 490 mm travel");
-    r.adjust_mm = in_range(ref, row, "adjust_mm", optional_number<double>(ref, row, "adjust_mm"),
-                           -100, 100, "an adjustment on the Z stage's 100 mm travel");
-    // V = int(0.75 * tv): the speed the program sent, a count of steps per second
-    // (docs/thesis-method.md).
-    r.velocity = in_range(ref, row, "velocity", optional_number<std::int64_t>(ref, row, "velocity"),
-                          0, 1e6, "a printed stage speed");
-    r.flag = row.fields.at("flag");
-    // Without the audit: clean rows only (fixed rows may have used the law).
-    r.testable = r.flag.empty() && r.adjust_mm && r.velocity;
-    log.refocus.push_back(r);
-  }
+  ThesisRunLog log = run_named(prefix);
+  const fs::path calibration_csv = sibling(prefix, "_calibration.csv");
+  const fs::path refocus_csv = sibling(prefix, "_refocus.csv");
+  log.calibration = read_calibration_rows(calibration_csv);
+  log.refocus = read_refocus_rows(refocus_csv);
   log.testable_from = "clean rows (no audit_refocus.csv)";
-
   const fs::path dir = prefix.parent_path();
   std::error_code ec;
-  const fs::path audit = dir / "audit_refocus.csv";
-  if (fs::is_regular_file(audit, ec)) {
-    std::map<int, bool> testable;
-    for (const auto& row : read_csv(audit, {"run", "index", "testable"})) {
-      if (row.fields.at("run") != log.name) continue;
-      const std::string& t = row.fields.at("testable");
-      if (t != "True" && t != "False") {
-        throw InputError(where(audit, row, "testable") + ": expected True or False, got '" + t +
-                         "'");
-      }
-      testable[number<int>(audit, row, "index")] = t == "True";
-    }
-    if (!testable.empty()) {
-      for (auto& r : log.refocus) {
-        const auto it = testable.find(r.index);
-        r.testable = it != testable.end() && it->second && r.adjust_mm && r.velocity;
-      }
-      log.testable_from = "audit_refocus.csv";
-    }
+  if (const fs::path audit = dir / "audit_refocus.csv"; fs::is_regular_file(audit, ec)) {
+    apply_audit(audit, log);
   }
-  const fs::path summary = dir / "summary.csv";
-  if (fs::is_regular_file(summary, ec)) {
-    for (const auto& row : read_csv(summary, {"run", "printed_zsteps_per_mm"})) {
-      if (row.fields.at("run") == log.name) {
-        log.printed_z_steps_per_mm =
-            in_range(summary, row, "printed_zsteps_per_mm",
-                     number<int>(summary, row, "printed_zsteps_per_mm"), 1, 100000,
-                     "Z steps per mm, 1555 on the thesis's flat table");
-      }
-    }
+  if (const fs::path summary = dir / "summary.csv"; fs::is_regular_file(summary, ec)) {
+    read_printed_z_steps_per_mm(summary, log);
   }
-  // Steps per mm need two readings; a run without refocus rows has nothing to replay.
-  if (log.calibration.size() < 2) {
-    throw InputError(
-        cal.string() + ": " +
-        (log.calibration.empty() ? std::string("no rows") : std::string("a single row")) +
-        ": the pre-run's Z steps per mm need at least two");
-  }
-  if (log.refocus.empty()) throw InputError(ref.string() + ": no rows (no refocus events)");
+  check_replayable(log, calibration_csv, refocus_csv);
   return log;
 }
 
