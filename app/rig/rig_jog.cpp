@@ -49,38 +49,67 @@ JogValue jog_value(const std::string& option, const std::string& v) {
   return {option, v, d};
 }
 
-/// Refuses a target outside lo..hi, or a value that is not finite, naming the value as the user
-/// gave it and the range in the jog's units. start: where the stage is, for --by (nullopt before
-/// it is read).
-void check_jog_target(const JogValue& v, double target_counts, const char* axis, std::int64_t lo,
-                      std::int64_t hi, const char* range_name, bool in_mm, double counts_per_mm,
+/// The axis a jog moves: its stage, the range a target must stay in and the names messages give.
+struct JogAxis {
+  AxisId id = AxisId::kZ;
+  const RigStage* stage = nullptr;
+  std::int64_t lo_counts = 0;
+  std::int64_t hi_counts = 0;
+  const char* name = "";
+  const char* range_name = "";
+  bool in_mm = false;
+  double counts_per_value = 1.0;  ///< counts per unit of --by/--to (counts_per_mm with --mm)
+};
+
+/// X: its limits; Z: the rig file's safe range, narrower than the stage's.
+JogAxis jog_axis(const RigFile& rig, AxisId id, bool in_mm) {
+  const bool x = id == AxisId::kX;
+  JogAxis a;
+  a.id = id;
+  a.stage = x ? &rig.x : &rig.z;
+  a.lo_counts = x ? rig.x.limit_min_counts : rig.z_safe_min_counts;
+  a.hi_counts = x ? rig.x.limit_max_counts : rig.z_safe_max_counts;
+  a.name = x ? "x" : "z";
+  a.range_name = x ? "x limits" : "z_safe_range";
+  a.in_mm = in_mm;
+  a.counts_per_value = in_mm ? a.stage->counts_per_mm : 1.0;
+  return a;
+}
+
+/// Refuses a target outside the axis's range, or a value that is not finite, naming the value as
+/// the user gave it and the range in the jog's units. start: where the stage is, for --by
+/// (nullopt before it is read).
+void check_jog_target(const JogAxis& a, const JogValue& v, double target_counts,
                       std::optional<std::int64_t> start) {
+  const std::int64_t lo = a.lo_counts;
+  const std::int64_t hi = a.hi_counts;
+  const double counts_per_mm = a.stage->counts_per_mm;
   const bool finite = std::isfinite(v.value) && std::isfinite(target_counts);
   if (finite && std::round(target_counts) >= static_cast<double>(lo) &&
       std::round(target_counts) <= static_cast<double>(hi)) {
     return;
   }
-  const std::string unit = in_mm ? " mm" : "";
+  const std::string unit = a.in_mm ? " mm" : "";
   const std::string counts = std::to_string(lo) + ".." + std::to_string(hi) + " counts";
   const std::string range =
-      std::string("the ") + range_name + " " +
-      (in_mm ? fmt("%.3f", static_cast<double>(lo) / counts_per_mm) + ".." +
-                   fmt("%.3f", static_cast<double>(hi) / counts_per_mm) + " mm (" + counts + ")"
-             : counts);
+      std::string("the ") + a.range_name + " " +
+      (a.in_mm ? fmt("%.3f", static_cast<double>(lo) / counts_per_mm) + ".." +
+                     fmt("%.3f", static_cast<double>(hi) / counts_per_mm) + " mm (" + counts + ")"
+               : counts);
   std::string problem;
   if (!std::isfinite(v.value)) {
     problem =
-        " is not a finite number: give one that keeps " + std::string(axis) + " within " + range;
+        " is not a finite number: give one that keeps " + std::string(a.name) + " within " + range;
   } else if (!start) {
     problem = " is outside " + range;
   } else {
-    const double scale = in_mm ? counts_per_mm : 1.0;
-    const char* f = in_mm ? "%+.3f" : "%+.0f";
+    const double scale = a.in_mm ? counts_per_mm : 1.0;
+    const char* f = a.in_mm ? "%+.3f" : "%+.0f";
     problem = " from " + std::to_string(*start) + " counts would leave " + range + ": " + v.option +
               " " + fmt(f, static_cast<double>(lo - *start) / scale) + ".." +
               fmt(f, static_cast<double>(hi - *start) / scale) + unit + " from here";
   }
-  throw InputError("rig jog: " + std::string(axis) + " " + v.option + " " + v.text + unit +
+  throw InputError("rig jog: " + std::string(a.name) + " " + v.option + " " + v.text + unit +
                    problem);
 }
 
@@ -120,98 +149,123 @@ void add_jog_options(CLI::App& app, JogOptions& o) {
   add_flag(app, "--mm", o.in_mm, "N in mm");
 }
 
-int run_rig_jog(const RigGlobalOptions& global, const JogOptions& o) {
-  require_rig_mode(global);
-  const std::optional<AxisId> axis = o.axis;
-  const std::optional<JogValue>& by = o.by;
-  const std::optional<JogValue>& to = o.to;
-  const bool in_mm = o.in_mm;
-  if (!axis) throw InputError("rig jog: name the axis, x or z");
-  if (by.has_value() == to.has_value()) throw InputError("rig jog: give exactly one of --by, --to");
-
-  const RigFile rig = global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
-  const RigStage& st = *axis == AxisId::kX ? rig.x : rig.z;
-  const std::int64_t lo = *axis == AxisId::kX ? rig.x.limit_min_counts : rig.z_safe_min_counts;
-  const std::int64_t hi = *axis == AxisId::kX ? rig.x.limit_max_counts : rig.z_safe_max_counts;
-  const char* name = *axis == AxisId::kX ? "x" : "z";
-  const char* range_name = *axis == AxisId::kZ ? "z_safe_range" : "x limits";
-  const double scale = in_mm ? st.counts_per_mm : 1.0;
-  // In double until it is known to lie in the range: no conversion to counts can overflow. An
-  // absolute target is refused before any device is opened.
-  if (to) {
-    check_jog_target(*to, to->value * scale, name, lo, hi, range_name, in_mm, st.counts_per_mm,
-                     std::nullopt);
-  }
-  if (by && !std::isfinite(by->value)) {
-    check_jog_target(*by, by->value, name, lo, hi, range_name, in_mm, st.counts_per_mm,
-                     std::nullopt);
-  }
-
-  const hw::RealtimeClock clock;
+/// --emulate: the twin behind XIMC emulators on pseudo-terminals. It must outlive the devices
+/// opened on them; the members are in the order they are built.
+struct JogTwin {
   std::optional<sim::Scene> scene;
   std::optional<EmulatedRig> emulated;
   RunConfig cfg;
-  RigPorts ports{rig.laser_port, rig.x.port, rig.z.port};
-  if (global.emulate) {
-    if (rig.x.type != "ximc" || rig.z.type != "ximc") {
-      throw InputError("rig --emulate emulates XIMC stages only (the rig file names a zaber stage)");
-    }
-    scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
-    cfg.sim.render_cube = false;
-    emulated.emplace(*scene, cfg.rig, cfg.sim, nullptr, clock);
-    ports = emulated->ports();
+};
+
+/// The rig file's ports, or with --emulate those of the twin it starts.
+RigPorts stage_ports(const RigFile& rig, bool emulate, const hw::RealtimeClock& clock,
+                     JogTwin& twin) {
+  const RigPorts ports{rig.laser_port, rig.x.port, rig.z.port};
+  if (!emulate) return ports;
+  if (rig.x.type != "ximc" || rig.z.type != "ximc") {
+    throw InputError("rig --emulate emulates XIMC stages only (the rig file names a zaber stage)");
   }
-  RigDevices devices(rig, ports, clock, /*with_laser=*/false);
-  hw::StageLink& link = devices.stage(*axis);
-  auto read = [&]() -> AxisState {
-    StateInbox got;
-    link.axis->report(clock.now(), got);
-    if (const auto problem = link.link_problem(); problem || !got.state) {
-      throw std::runtime_error(link.name + ": " + problem.value_or("no state"));
-    }
-    return *got.state;
-  };
-  const AxisState start = read();
+  twin.scene = sim::load_scene_from_string(kEmbeddedLegoYaml, "(embedded) scenes/lego.yaml");
+  twin.cfg.sim.render_cube = false;
+  twin.emulated.emplace(*twin.scene, twin.cfg.rig, twin.cfg.sim, nullptr, clock);
+  return twin.emulated->ports();
+}
+
+AxisState read_axis_state(hw::StageLink& link, const hw::RealtimeClock& clock) {
+  StateInbox got;
+  link.axis->report(clock.now(), got);
+  if (const auto problem = link.link_problem(); problem || !got.state) {
+    throw std::runtime_error(link.name + ": " + problem.value_or("no state"));
+  }
+  return *got.state;
+}
+
+/// The target in counts, refused if --by would take the axis out of its range from `start`.
+std::int64_t jog_target_counts(const JogAxis& axis, const JogOptions& o, const AxisState& start) {
   const double target_counts =
-      by ? static_cast<double>(start.position_counts) + by->value * scale : to->value * scale;
-  if (by) {
-    check_jog_target(*by, target_counts, name, lo, hi, range_name, in_mm, st.counts_per_mm,
-                     start.position_counts);
+      o.by ? static_cast<double>(start.position_counts) + o.by->value * axis.counts_per_value
+           : o.to->value * axis.counts_per_value;
+  if (o.by) check_jog_target(axis, *o.by, target_counts, start.position_counts);
+  return static_cast<std::int64_t>(std::round(target_counts));
+}
+
+void send_jog_move(hw::StageLink& link, const JogAxis& axis, const hw::RealtimeClock& clock,
+                   std::int64_t target_counts) {
+  link.axis->command(set_speed(axis.id, axis.stage->jog_speed), clock.now());
+  link.axis->command(move_absolute(axis.id, target_counts), clock.now());
+  if (const auto problem = link.link_problem()) {
+    throw std::runtime_error(link.name + ": " + *problem);
   }
-  const auto target = static_cast<std::int64_t>(std::round(target_counts));
-  const std::atomic<bool>& interrupted = install_interrupt_flag();
-  link.axis->command(set_speed(*axis, st.jog_speed), clock.now());
-  link.axis->command(move_absolute(*axis, target), clock.now());
-  if (const auto problem = link.link_problem()) throw std::runtime_error(link.name + ": " + *problem);
+}
+
+/// The state once the axis has stopped; nullopt when interrupted (the axis is then stopped).
+std::optional<AxisState> wait_until_stopped(hw::StageLink& link, const JogAxis& axis,
+                                            const hw::RealtimeClock& clock, const AxisState& start,
+                                            std::int64_t target_counts,
+                                            const std::atomic<bool>& interrupted) {
   // Generous: the distance at the jog speed (steps/s on XIMC), twice, plus ramps.
-  const double expected_s =
-      std::abs(static_cast<double>(target - start.position_counts)) / static_cast<double>(st.jog_speed);
+  const double expected_s = std::abs(static_cast<double>(target_counts - start.position_counts)) /
+                            static_cast<double>(axis.stage->jog_speed);
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::milliseconds(static_cast<long>(2000 * expected_s + 10000));
-  AxisState now_state = read();
+  AxisState now_state = read_axis_state(link, clock);
   // The first status can predate the move's start: wait until it moved or the target is reached.
   while (std::chrono::steady_clock::now() < deadline) {
     if (interrupted) {
-      link.axis->command(stop_axis(*axis), clock.now());
-      std::cerr << "linefocus: rig jog interrupted: " << name << " stopped at "
-                << read().position_counts << " counts\n";
-      return 130;
+      link.axis->command(stop_axis(axis.id), clock.now());
+      std::cerr << "linefocus: rig jog interrupted: " << axis.name << " stopped at "
+                << read_axis_state(link, clock).position_counts << " counts\n";
+      return std::nullopt;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    now_state = read();
+    now_state = read_axis_state(link, clock);
     if (!now_state.moving && (now_state.position_counts != start.position_counts ||
-                              target == start.position_counts)) {
+                              target_counts == start.position_counts)) {
       break;
     }
   }
   if (now_state.moving) {
-    link.axis->command(stop_axis(*axis), clock.now());
+    link.axis->command(stop_axis(axis.id), clock.now());
     throw std::runtime_error(link.name + ": still moving after the expected time; stopped");
   }
-  const double moved = static_cast<double>(now_state.position_counts - start.position_counts);
-  std::cout << name << ": " << now_state.position_counts << " counts (moved " << fmt("%+.0f", moved)
-            << " counts, " << fmt("%+.3f", moved / st.counts_per_mm) << " mm)\n";
-  if (emulated) emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
+  return now_state;
+}
+
+void print_moved(const JogAxis& axis, const AxisState& start, const AxisState& end) {
+  const double moved = static_cast<double>(end.position_counts - start.position_counts);
+  std::cout << axis.name << ": " << end.position_counts << " counts (moved " << fmt("%+.0f", moved)
+            << " counts, " << fmt("%+.3f", moved / axis.stage->counts_per_mm) << " mm)\n";
+}
+
+int run_rig_jog(const RigGlobalOptions& global, const JogOptions& o) {
+  require_rig_mode(global);
+  if (!o.axis) throw InputError("rig jog: name the axis, x or z");
+  if (o.by.has_value() == o.to.has_value()) {
+    throw InputError("rig jog: give exactly one of --by, --to");
+  }
+  const RigFile rig =
+      global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
+  const JogAxis axis = jog_axis(rig, *o.axis, o.in_mm);
+  // In double until it is known to lie in the range: no conversion to counts can overflow. An
+  // absolute target is refused before any device is opened.
+  if (o.to) check_jog_target(axis, *o.to, o.to->value * axis.counts_per_value, std::nullopt);
+  if (o.by && !std::isfinite(o.by->value)) {
+    check_jog_target(axis, *o.by, o.by->value, std::nullopt);
+  }
+
+  const hw::RealtimeClock clock;
+  JogTwin twin;
+  const RigPorts ports = stage_ports(rig, global.emulate, clock, twin);
+  RigDevices devices(rig, ports, clock, /*with_laser=*/false);
+  hw::StageLink& link = devices.stage(axis.id);
+  const AxisState start = read_axis_state(link, clock);
+  const std::int64_t target_counts = jog_target_counts(axis, o, start);
+  const std::atomic<bool>& interrupted = install_interrupt_flag();
+  send_jog_move(link, axis, clock, target_counts);
+  const auto end = wait_until_stopped(link, axis, clock, start, target_counts, interrupted);
+  if (!end) return 130;
+  print_moved(axis, start, *end);
+  if (twin.emulated) twin.emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
   return 0;
 }
 
