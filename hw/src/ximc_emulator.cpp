@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
+#include <string_view>
 
 #include "lf/hw/byte_order.h"
 
@@ -16,6 +18,112 @@ std::optional<std::size_t> request_payload_size(std::string_view name) {
     if (s == name) return 0;
   }
   return std::nullopt;
+}
+
+/// Requests without a payload carry no CRC either.
+bool payload_crc_ok(std::span<const std::uint8_t> request) {
+  if (request.size() <= 4) return true;
+  const auto payload = request.subspan(4, request.size() - 6);
+  return read_le<std::uint16_t>(request, request.size() - 2) == ximc_crc16(payload);
+}
+
+/// smov's speed, acceleration and deceleration; the other settings stay as they were.
+void read_move_settings(std::span<const std::uint8_t> request, XimcMoveSettings& settings) {
+  settings.speed_steps_s = read_le<std::uint32_t>(request, 4);
+  settings.accel_steps_s2 = read_le<std::uint16_t>(request, 9);
+  settings.decel_steps_s2 = read_le<std::uint16_t>(request, 11);
+}
+
+/// What the status and position replies report, taken under the lock.
+struct StageStatus {
+  std::int32_t position_steps = 0;
+  bool moving = false;
+  std::int32_t speed_steps_s = 0;
+  bool limit_low = false;
+  bool limit_high = false;
+};
+
+/// The world moves the stage; the emulator only translates (native counts and the host's speed
+/// value pass through unchanged).
+StageStatus command_world(StageWorld& world, std::string_view name,
+                          std::span<const std::uint8_t> request, std::int32_t& target_steps,
+                          XimcMoveSettings& settings) {
+  if (name == "move") {
+    target_steps = read_le<std::int32_t>(request, 4);
+    world.command(move_absolute(AxisId::kZ, target_steps));
+  } else if (name == "movr") {
+    world.command(
+        {AxisId::kZ, AxisCommand::Kind::kMoveRelative, read_le<std::int32_t>(request, 4)});
+  } else if (name == "stop" || name == "sstp") {
+    world.command(stop_axis(AxisId::kZ));
+  } else if (name == "smov") {
+    read_move_settings(request, settings);
+    world.command(set_speed(AxisId::kZ, settings.speed_steps_s));
+  }
+  const StageReading reading = world.read();
+  return {static_cast<std::int32_t>(reading.position_counts), reading.moving,
+          static_cast<std::int32_t>(reading.speed_counts_per_s), reading.limit_low,
+          reading.limit_high};
+}
+
+/// The built-in stepper, already advanced to now. A stop is immediate: the model has no ramps.
+StageStatus command_model(std::string_view name, std::span<const std::uint8_t> request,
+                          double& position_steps, std::int32_t& target_steps,
+                          XimcMoveSettings& settings) {
+  if (name == "move" || name == "movr") {
+    const auto value = read_le<std::int32_t>(request, 4);
+    target_steps =
+        name == "move" ? value : static_cast<std::int32_t>(std::lround(position_steps)) + value;
+  } else if (name == "stop" || name == "sstp") {
+    target_steps = static_cast<std::int32_t>(std::lround(position_steps));
+    position_steps = target_steps;
+  } else if (name == "smov") {
+    read_move_settings(request, settings);
+  }
+  StageStatus status;
+  status.position_steps = static_cast<std::int32_t>(std::lround(position_steps));
+  status.moving = status.position_steps != target_steps;
+  status.speed_steps_s = status.moving ? static_cast<std::int32_t>(settings.speed_steps_s) : 0;
+  return status;
+}
+
+/// get_position: position, microsteps, encoder.
+Bytes position_payload(std::int32_t position_steps) {
+  Bytes p;
+  append_le(p, position_steps);
+  append_le<std::int16_t>(p, 0);
+  append_le<std::int64_t>(p, 0);
+  p.resize(20, 0);
+  return p;
+}
+
+/// get_status, with only what the host reads filled in.
+Bytes status_payload(const StageStatus& status, std::uint32_t gpio_flags) {
+  Bytes p;
+  p.push_back(status.moving ? 0x01 : 0x00);                                      // MoveSts: moving
+  p.push_back(static_cast<std::uint8_t>(0x01 | (status.moving ? 0x80 : 0x00)));  // move, running
+  p.push_back(3);                                                                // PWRSts normal
+  p.push_back(0);
+  p.push_back(0);
+  append_le(p, status.position_steps);
+  append_le<std::int16_t>(p, 0);
+  append_le<std::int64_t>(p, 0);
+  append_le<std::int32_t>(p, status.speed_steps_s);
+  p.resize(48, 0);
+  // GPIOFlags: uint32 at payload offset 39, after Flags at 35 (protocol.xi get_status).
+  for (int i = 0; i < 4; ++i) p[39 + i] = static_cast<std::uint8_t>(gpio_flags >> (8 * i));
+  return p;
+}
+
+/// Empty for the commands that are only acknowledged.
+Bytes reply_payload(std::string_view name, const StageStatus& status, std::uint32_t gpio_flags,
+                    const XimcMoveSettings& settings, std::uint32_t serial) {
+  if (name == "gpos") return position_payload(status.position_steps);
+  if (name == "gets") return status_payload(status, gpio_flags);
+  if (name == "gmov") return ximc_move_settings_payload(settings);
+  Bytes p;
+  if (name == "gser") append_le(p, serial);
+  return p;
 }
 
 }  // namespace
@@ -118,87 +226,24 @@ void XimcEmulator::serve() {
 void XimcEmulator::handle(const Bytes& request) {
   const std::string name(request.begin(), request.begin() + 4);
   const std::span<const std::uint8_t> all(request);
-  if (request.size() > 4) {
-    const auto payload = all.subspan(4, request.size() - 6);
-    if (read_le<std::uint16_t>(all, request.size() - 2) != ximc_crc16(payload)) {
-      reply("errd", {});
-      return;
-    }
+  if (!payload_crc_ok(all)) {
+    reply("errd", {});
+    return;
   }
   std::unique_lock lock(mutex_);
-  std::int32_t position = 0;
-  bool moving = false;
-  std::int32_t speed_steps_s = 0;
-  StageReading reading;
+  StageStatus status;
   if (world_) {
-    // The world moves the stage; the emulator only translates (native counts and the host's
-    // speed value pass through unchanged).
-    if (name == "move") {
-      target_steps_ = read_le<std::int32_t>(all, 4);
-      world_->command(move_absolute(AxisId::kZ, target_steps_));
-    } else if (name == "movr") {
-      world_->command({AxisId::kZ, AxisCommand::Kind::kMoveRelative, read_le<std::int32_t>(all, 4)});
-    } else if (name == "stop" || name == "sstp") {
-      world_->command(stop_axis(AxisId::kZ));
-    } else if (name == "smov") {
-      settings_.speed_steps_s = read_le<std::uint32_t>(all, 4);
-      settings_.accel_steps_s2 = read_le<std::uint16_t>(all, 9);
-      settings_.decel_steps_s2 = read_le<std::uint16_t>(all, 11);
-      world_->command(set_speed(AxisId::kZ, settings_.speed_steps_s));
-    }
-    reading = world_->read();
-    position = static_cast<std::int32_t>(reading.position_counts);
-    moving = reading.moving;
-    speed_steps_s = static_cast<std::int32_t>(reading.speed_counts_per_s);
+    status = command_world(*world_, name, all, target_steps_, settings_);
   } else {
     advance();
-    if (name == "move" || name == "movr") {
-      const auto value = read_le<std::int32_t>(all, 4);
-      target_steps_ =
-          name == "move" ? value : static_cast<std::int32_t>(std::lround(position_steps_)) + value;
-    } else if (name == "stop" || name == "sstp") {
-      target_steps_ = static_cast<std::int32_t>(std::lround(position_steps_));
-      position_steps_ = target_steps_;
-    } else if (name == "smov") {
-      settings_.speed_steps_s = read_le<std::uint32_t>(all, 4);
-      settings_.accel_steps_s2 = read_le<std::uint16_t>(all, 9);
-      settings_.decel_steps_s2 = read_le<std::uint16_t>(all, 11);
-    }
-    position = static_cast<std::int32_t>(std::lround(position_steps_));
-    moving = position != target_steps_;
-    speed_steps_s = moving ? static_cast<std::int32_t>(settings_.speed_steps_s) : 0;
+    status = command_model(name, all, position_steps_, target_steps_, settings_);
   }
   const XimcMoveSettings settings = settings_;
   lock.unlock();
   // protocol.xi GPIOFlags: 0x1 right limit (high counts), 0x2 left limit (low counts).
-  const std::uint32_t gpio = ((reading.limit_high || forced_limit_high_) ? 0x1u : 0u) |
-                             ((reading.limit_low || forced_limit_low_) ? 0x2u : 0u);
-
-  Bytes p;
-  if (name == "gpos") {
-    append_le(p, position);
-    append_le<std::int16_t>(p, 0);
-    append_le<std::int64_t>(p, 0);
-    p.resize(20, 0);
-  } else if (name == "gets") {
-    p.push_back(moving ? 0x01 : 0x00);                                      // MoveSts: moving
-    p.push_back(static_cast<std::uint8_t>(0x01 | (moving ? 0x80 : 0x00)));  // move, running
-    p.push_back(3);                                                         // PWRSts normal
-    p.push_back(0);
-    p.push_back(0);
-    append_le(p, position);
-    append_le<std::int16_t>(p, 0);
-    append_le<std::int64_t>(p, 0);
-    append_le<std::int32_t>(p, speed_steps_s);
-    p.resize(48, 0);
-    // GPIOFlags: uint32 at payload offset 39, after Flags at 35 (protocol.xi get_status).
-    for (int i = 0; i < 4; ++i) p[39 + i] = static_cast<std::uint8_t>(gpio >> (8 * i));
-  } else if (name == "gmov") {
-    p = ximc_move_settings_payload(settings);
-  } else if (name == "gser") {
-    append_le(p, serial_);
-  }
-  reply(name, p);
+  const std::uint32_t gpio = ((status.limit_high || forced_limit_high_) ? 0x1u : 0u) |
+                             ((status.limit_low || forced_limit_low_) ? 0x2u : 0u);
+  reply(name, reply_payload(name, status, gpio, settings, serial_));
 }
 
 }  // namespace lf::hw
