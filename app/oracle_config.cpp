@@ -1,5 +1,7 @@
 #include "oracle_config.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 
 #include "lf/core/input_error.h"
@@ -22,7 +24,7 @@ const std::vector<std::string>& simulated_controllers() {
 }
 
 FocusPolicy simulated_controller_policy(const std::string& controller) {
-  if (is_oracle(controller)) return FocusPolicy::kNone;
+  if (is_oracle(controller)) return FocusPolicy::kOracleDriven;
   const auto& names = simulated_controllers();
   if (std::find(names.begin(), names.end(), controller) == names.end()) {
     std::string known;
@@ -45,15 +47,19 @@ sim::OracleOptions oracle_options(const RunConfig& cfg, const std::string& contr
 }
 
 std::string oracle_config_yaml(const std::string& controller, const sim::OracleOptions& options) {
-  std::string y = "oracle:\n  driver: " + controller + "\n  no_vibration_artifacts: " +
-                  std::string(options.no_vibration_artifacts ? "true" : "false") +
-                  "\n  knot_period_s: " + format_number(options.knot_period_s) +
-                  "\n  z_step_mm: " + format_number(options.z_step_mm) + "\n";
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "oracle" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "driver" << YAML::Value << controller;
+  y << YAML::Key << "no_vibration_artifacts" << YAML::Value << options.no_vibration_artifacts;
+  y << YAML::Key << "knot_period_s" << YAML::Value << format_number(options.knot_period_s);
+  y << YAML::Key << "z_step_mm" << YAML::Value << format_number(options.z_step_mm);
   if (options.lookahead_mm) {
-    y += "  lookahead_mm: " + format_number(*options.lookahead_mm) +
-         "\n  lookahead_tilt_deg: " + format_number(options.lookahead_tilt_deg) + "\n";
+    y << YAML::Key << "lookahead_mm" << YAML::Value << format_number(*options.lookahead_mm);
+    y << YAML::Key << "lookahead_tilt_deg" << YAML::Value
+      << format_number(options.lookahead_tilt_deg);
   }
-  return y;
+  y << YAML::EndMap << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
 }
 
 }  // namespace lf::app

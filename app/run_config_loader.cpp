@@ -43,7 +43,9 @@ RunConfig load_run_config(const std::string& path) {
     }
   }
   for (const Leaf& leaf : leaves) {
-    if (leaf.key == "speed") continue;
+    // The oracle's section says what drove Z (oracle_config.h); the controller that carried out
+    // its requests needs none of it.
+    if (leaf.key == "speed" || leaf.key.starts_with("oracle.")) continue;
     if (leaf.key == "scene") {
       cfg.scene_path = leaf.value;
     } else if (leaf.key == "calibration_file") {
@@ -52,7 +54,7 @@ RunConfig load_run_config(const std::string& path) {
       cfg.calibration_status = leaf.value;
     } else if (leaf.key == "controller_policy") {
       try {
-        cfg.controller.policy = parse_focus_policy(leaf.value);
+        cfg.controller.policy = parse_recorded_focus_policy(leaf.value);
       } catch (const InputError& e) {
         fail(path, leaf.line, leaf.key, e.what());
       }

@@ -37,9 +37,9 @@ int adjustments(const std::vector<Output>& outputs) {
 }
 
 /// The pre-run's Z counts per mm as the recorded run reported it (0 when it never got there).
-double recorded_z_steps_per_mm(const std::vector<EventRecord>& records) {
+double recorded_z_counts_per_laser_mm(const std::vector<EventRecord>& records) {
   for (const auto& r : records) {
-    if (r.output.prerun) return r.output.prerun->z_steps_per_mm;
+    if (r.output.prerun) return r.output.prerun->z_counts_per_laser_mm;
   }
   return 0.0;
 }
@@ -194,7 +194,7 @@ int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream&
       result,
       adjustments(recorded),
       adjustments(result.outputs),
-      compare_targets(recorded, result.outputs, recorded_z_steps_per_mm(log.records))};
+      compare_targets(recorded, result.outputs, recorded_z_counts_per_laser_mm(log.records))};
   if (what_if) {
     print_what_if(report, out);
   } else {

@@ -40,9 +40,9 @@ std::string prerun_yaml(const std::optional<PreRunSummary>& prerun) {
   YAML::Emitter y;
   y << YAML::BeginMap;
   if (prerun) {
-    y << YAML::Key << "z_steps_per_mm" << YAML::Value << YamlNumber{prerun->z_steps_per_mm};
+    y << YAML::Key << "z_steps_per_mm" << YAML::Value << YamlNumber{prerun->z_counts_per_laser_mm};
     y << YAML::Key << "z_steps_per_mm_stderr" << YAML::Value
-      << YamlNumber{prerun->z_steps_per_mm_stderr};
+      << YamlNumber{prerun->z_counts_per_laser_mm_stderr};
     y << YAML::Key << "x_counts_per_s" << YAML::Value << YamlNumber{prerun->x_counts_per_s};
     y << YAML::Key << "reference_distance_mm" << YAML::Value
       << YamlNumber{prerun->reference_distance_mm};

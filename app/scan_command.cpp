@@ -190,7 +190,7 @@ PreparedScan prepare_scan(const ScanOptions& opt) {
 void print_summary(const PreparedScan& p, const sim::RunResult& result, const sim::RunMetrics& m,
                    double wall_s) {
   const PreRunSummary prerun = result.prerun.value_or(PreRunSummary{});
-  const double spm = prerun.z_steps_per_mm, spm_err = prerun.z_steps_per_mm_stderr;
+  const double spm = prerun.z_counts_per_laser_mm, spm_err = prerun.z_counts_per_laser_mm_stderr;
   const double xsps = prerun.x_counts_per_s, dref = prerun.reference_distance_mm;
   std::cout << "linefocus scan: " << p.scene.name << " (" << p.controller_name
             << ", " << p.cfg.speed << " speed, seed " << p.cfg.sim.seed << ")\n";

@@ -64,6 +64,10 @@ bless flat-thesis-normal scenes/flat.yaml --controller thesis
 bless lego-thesis-compat-normal scenes/lego.yaml --controller thesis-compat
 bless lego-thesis-high scenes/lego.yaml --controller thesis --speed high \
   --set controller.scan_length_mm=50
+# An oracle run: the lookahead oracle decides Z from the true surface in view and the controller
+# (policy oracle-driven) sends its requests as its own, so its replay checks them.
+bless lego-oracle-lookahead-high scenes/lego.yaml --controller oracle-lookahead --speed high \
+  --set controller.scan_length_mm=50
 # The two most stateful policies, calibrated: pause-and-adjust stopping X before lego's steps at
 # high speed, and planned at high speed over a fractal relief (terrain tuning set, seed 16) where
 # it gives up climbs by stopping Z softly. The relief's scene file is kept in its folder.

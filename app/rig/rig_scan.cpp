@@ -250,7 +250,7 @@ void print_rig_summary(const RigGlobalOptions& global, const PreparedRigScan& p,
                        const RigRunOutcome& o, std::optional<std::int64_t> paused_cube_lines,
                        const RunFolder& folder) {
   const PreRunSummary prerun = o.result.prerun.value_or(PreRunSummary{});
-  const double spm = prerun.z_steps_per_mm, xsps = prerun.x_counts_per_s;
+  const double spm = prerun.z_counts_per_laser_mm, xsps = prerun.x_counts_per_s;
   const double dref = prerun.reference_distance_mm;
   const sim::RunMetrics& m = o.metrics;
   std::cout << "linefocus rig scan: " << p.scene_name << " (" << p.controller_name << ", "

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 #include "lf/io/events.h"
@@ -14,6 +15,22 @@ constexpr const char* kRefocusName = "refocus";
 constexpr const char* kPauseName = "pause";
 constexpr const char* kWarningName = "warning";
 constexpr const char* kZClampedName = "z_clamped";
+
+/// The typed event a record's name stands for in the log.
+enum class LoggedEvent { kRefocus, kPause, kWarning, kZClamped, kOther };
+
+LoggedEvent logged_event(std::string_view record_name) {
+  static constexpr std::pair<std::string_view, LoggedEvent> kNames[] = {
+      {kRefocusName, LoggedEvent::kRefocus},
+      {kPauseName, LoggedEvent::kPause},
+      {kWarningName, LoggedEvent::kWarning},
+      {kZClampedName, LoggedEvent::kZClamped},
+  };
+  for (const auto& [name, event] : kNames) {
+    if (name == record_name) return event;
+  }
+  return LoggedEvent::kOther;
+}
 
 bool same_record(const Diagnostic& a, const Diagnostic& b) {
   if (a.name != b.name || a.text != b.text || a.values.size() != b.values.size()) return false;
@@ -96,17 +113,25 @@ void attach_scan_event(Diagnostic& logged) {
   logged.event = {};
   // Each candidate is written again and kept only if that gives the record back bit for bit.
   Diagnostic written;
-  if (logged.name == kRefocusName) {
-    if (const auto e = as_refocus(logged)) written = make_refocus(*e, logged.text);
-  } else if (logged.name == kPauseName) {
-    if (const auto e = as_pause(logged)) written = make_pause(*e, logged.text);
-  } else if (logged.name == kWarningName || logged.name == kZClampedName) {
-    const bool timed = !logged.values.empty() && logged.values.front().first == "t_s";
-    if (timed) {
-      written = logged;
-      const double t_s = logged.values.front().second;
-      written.event = logged.name == kWarningName ? ScanEvent{WarningEvent{t_s}} : ZClampEvent{t_s};
-    }
+  const LoggedEvent kind = logged_event(logged.name);
+  switch (kind) {
+    case LoggedEvent::kRefocus:
+      if (const auto e = as_refocus(logged)) written = make_refocus(*e, logged.text);
+      break;
+    case LoggedEvent::kPause:
+      if (const auto e = as_pause(logged)) written = make_pause(*e, logged.text);
+      break;
+    case LoggedEvent::kWarning:
+    case LoggedEvent::kZClamped:
+      if (!logged.values.empty() && logged.values.front().first == "t_s") {
+        written = logged;
+        const double t_s = logged.values.front().second;
+        written.event =
+            kind == LoggedEvent::kWarning ? ScanEvent{WarningEvent{t_s}} : ZClampEvent{t_s};
+      }
+      break;
+    case LoggedEvent::kOther:
+      break;
   }
   if (same_record(written, logged)) logged.event = written.event;
 }

@@ -35,7 +35,7 @@ Time time_of(const Input& input) {
         using T = std::decay_t<decltype(in)>;
         if constexpr (std::is_same_v<T, DisplacementSample>) {
           return in.t_arrival;
-        } else if constexpr (std::is_same_v<T, AxisState> || std::is_same_v<T, LineStats>) {
+        } else if constexpr (std::is_same_v<T, AxisState>) {
           return in.t_sample;
         } else {
           return in.t;

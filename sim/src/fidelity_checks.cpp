@@ -97,7 +97,7 @@ FidelityRow check_f1_prerun_steps_per_mm(const std::string& dir) {
     double sum = 0;
     for (int seed = 1; seed <= kSeeds; ++seed) {
       sum += prerun_value(run(s, FocusPolicy::kThesisCompat, false, seed, 1.0),
-                          &PreRunSummary::z_steps_per_mm);
+                          &PreRunSummary::z_counts_per_laser_mm);
     }
     return sum / kSeeds;
   };

@@ -79,8 +79,9 @@ std::vector<Material> parse_materials(const Context& ctx, const YAML::Node& n) {
     } catch (const lf::InputError& e) {
       fail(ctx, n[i].Mark(), p, e.what());
     }
-    for (const Material& listed : out) {
-      if (listed.name == name) fail(ctx, n[i].Mark(), p, "material '" + name + "' is listed twice");
+    const auto same_name = [&](const Material& earlier) { return earlier.name == name; };
+    if (std::any_of(out.begin(), out.end(), same_name)) {
+      fail(ctx, n[i].Mark(), p, "material '" + name + "' is listed twice");
     }
     out.push_back(*m);
   }

@@ -48,22 +48,24 @@ void apply_due_commands(std::deque<PendingCommand>& pending, Time now, TwinWorld
   }
 }
 
-/// One step of the Z driver: its commands join the controller's after the same latency.
-void drive_z(ZDriver& z_driver, Time now, Session& session, Duration latency,
-             std::deque<PendingCommand>& pending, RunResult& result) {
+/// The Z driver's commands of one step as the requests the controller carries out (and logs);
+/// its diagnostics join the run's.
+std::vector<ZRequest> z_requests(ZDriver& z_driver, Time now, RunResult& result) {
   Output driven;
   z_driver.step(to_seconds(now), driven);
-  // The oracles move Z past the controller: they are held to the controller's range as the
-  // Session holds the controller.
-  const auto range = session.controller().z_command_range();
-  if (const auto outside = z_move_outside(driven, range)) {
-    throw std::logic_error("the Z driver commanded Z move_absolute " + std::to_string(*outside) +
-                           " counts, outside the controller's Z range " +
-                           std::to_string(range->first) + ".." + std::to_string(range->second) +
-                           " (t = " + std::to_string(to_seconds(now)) + " s)");
+  std::vector<ZRequest> requests;
+  for (const Command& c : driven.commands) {
+    const auto* a = std::get_if<AxisCommand>(&c);
+    if (!a || a->axis != AxisId::kZ ||
+        (a->kind != AxisCommand::Kind::kMoveAbsolute && a->kind != AxisCommand::Kind::kSetSpeed)) {
+      throw std::logic_error("a Z driver may only set Z's speed and move it to a position");
+    }
+    requests.push_back({a->kind == AxisCommand::Kind::kMoveAbsolute ? ZRequest::Kind::kMoveAbsolute
+                                                                    : ZRequest::Kind::kSetSpeed,
+                        a->value, now});
   }
-  for (const auto& c : driven.commands) pending.push_back({now + latency, c});
   for (auto& d : driven.diagnostics) result.diagnostics.push_back(std::move(d));
+  return requests;
 }
 
 }  // namespace
@@ -85,11 +87,9 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
       pending.push_back({now + duration_from_seconds(rig_.timing.command_latency_s), c});
     }
     for (const auto& d : out.diagnostics) result.diagnostics.push_back(d);
-    if (out.wake_at) {
-      wake_at = *out.wake_at + duration_from_seconds(jitter(timing_rng));
-    } else {
-      wake_at.reset();
-    }
+    // An output without a wake-up leaves the one asked for before (the tick that fires it
+    // clears it), as in the real-time harness.
+    if (out.wake_at) wake_at = *out.wake_at + duration_from_seconds(jitter(timing_rng));
     result.final_state = out.state;
     if (out.prerun) result.prerun = out.prerun;
     if (out.end) result.end_reason = out.end->reason;
@@ -116,12 +116,12 @@ RunResult SimHarness::run(Session& session, LineSink* lines, const ProgressFn& p
     now = time_from_seconds(static_cast<double>(step) * sim_.dt_s);
     apply_due_commands(pending, now, world, z_driver_);
     if (world.capturing() && z_driver_) {
-      drive_z(*z_driver_, now, session, duration_from_seconds(rig_.timing.command_latency_s),
-              pending, result);
+      for (const ZRequest& r : z_requests(*z_driver_, now, result)) dispatch(r, now);
     }
     world.step();
 
     if (wake_at && *wake_at <= now) {
+      wake_at.reset();
       poll_devices(now);
       dispatch(TimerTick{now}, now);
     }

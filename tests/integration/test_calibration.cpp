@@ -146,7 +146,7 @@ double prerun_z(const std::string& scene_file, const ControllerConfig& controlle
                 const sim::RigConfig& rig) {
   const sim::ScanRun run =
       sim::run_scan(scene(scene_file), controller, rig, sim::SimParams{}, false);
-  return run.result.prerun ? run.result.prerun->z_steps_per_mm : 0.0;
+  return run.result.prerun ? run.result.prerun->z_counts_per_laser_mm : 0.0;
 }
 
 void expect_tilt_corrected_prerun(const Chain& c) {
@@ -184,7 +184,7 @@ PrerunCheck prerun_check(const sim::ScanRun& run) {
   for (const auto& d : run.result.diagnostics) {
     if (d.name == "warning" && d.value("z_steps_per_mm_measured")) c.warning = &d;
   }
-  if (run.result.prerun) c.used = run.result.prerun->z_steps_per_mm;
+  if (run.result.prerun) c.used = run.result.prerun->z_counts_per_laser_mm;
   return c;
 }
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <variant>
 
 #include "lf/core/move_profile.h"
 #include "lf/core/scan_controller.h"
@@ -32,7 +34,7 @@ struct OracleRun {
 OracleRun run_oracle(const sim::Scene& scene, const sim::OracleOptions& options = {},
                      std::int64_t scan_speed_setting = 150, double ripple_phase_deg = 0.0) {
   ControllerConfig controller;
-  controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
+  controller.policy = FocusPolicy::kOracleDriven;  // the oracle decides Z, the controller the rest
   controller.scan_length_mm = scene.scan_length_mm;
   controller.scan_speed_setting = scan_speed_setting;
   sim::RigConfig rig;
@@ -100,26 +102,69 @@ class FixedTargetDriver final : public sim::ZDriver {
   bool sent_ = false;
 };
 
-TEST(Oracle, AZDriverIsHeldToTheControllersZRange) {
+struct DrivenRun {
+  sim::RunResult result;
+  std::int64_t z_clamps = 0;
+  std::int64_t ignored = 0;                   ///< warnings that a Z request was ignored
+  std::optional<std::int64_t> last_z_target;  ///< of the controller's own commands
+};
+
+DrivenRun run_driven(FocusPolicy policy, std::int64_t target_counts) {
   const sim::Scene scene =
       sim::load_scene(std::string(LF_SOURCE_DIR) + "/scenes/tilted_wood.yaml");
   ControllerConfig controller;
-  controller.policy = FocusPolicy::kNone;
+  controller.policy = policy;
   controller.scan_length_mm = 5.0;
   sim::RigConfig rig;
   sim::SimParams params;
   params.render_cube = false;
-  for (const std::int64_t target : {controller.z_high_counts, controller.z_high_counts + 1}) {
-    ScanController c(controller);
-    Session session(c, nullptr);
-    FixedTargetDriver driver(target);
-    sim::SimHarness harness(scene, rig, params);
-    harness.set_z_driver(&driver);
-    if (target <= controller.z_high_counts) {
-      EXPECT_NO_THROW(harness.run(session, nullptr)) << target;
-    } else {
-      EXPECT_THROW(harness.run(session, nullptr), std::logic_error) << target;
+  ScanController c(controller);
+  struct Recorder final : EventSink {
+    DrivenRun* run;
+    void record(const Input& in, const Output& out) override {
+      if (!std::holds_alternative<ZRequest>(in)) return;
+      for (const Command& cmd : out.commands) {
+        const auto& a = std::get<AxisCommand>(cmd);
+        if (a.kind == AxisCommand::Kind::kMoveAbsolute) run->last_z_target = a.value;
+      }
     }
+  };
+  DrivenRun run;
+  Recorder recorder;
+  recorder.run = &run;
+  Session session(c, &recorder);
+  FixedTargetDriver driver(target_counts);
+  sim::SimHarness harness(scene, rig, params);
+  harness.set_z_driver(&driver);
+  run.result = harness.run(session, nullptr);
+  for (const Diagnostic& d : run.result.diagnostics) {
+    if (d.z_clamp()) ++run.z_clamps;
+    if (d.warning() && d.text.starts_with("Z request ignored")) ++run.ignored;
+  }
+  return run;
+}
+
+TEST(Oracle, AZDriverIsHeldToTheControllersZRangeAndLogged) {
+  // The driver's request goes through the controller, which keeps every Z target inside its
+  // travel: one count past the top is sent as the top, with a z_clamped record.
+  const ControllerConfig defaults;
+  const DrivenRun inside = run_driven(FocusPolicy::kOracleDriven, defaults.z_high_counts);
+  ASSERT_EQ(inside.result.final_state, ControllerState::kDone) << inside.result.end_reason;
+  EXPECT_EQ(inside.z_clamps, 0);
+  EXPECT_EQ(inside.last_z_target, defaults.z_high_counts);
+  const DrivenRun outside = run_driven(FocusPolicy::kOracleDriven, defaults.z_high_counts + 1);
+  ASSERT_EQ(outside.result.final_state, ControllerState::kDone) << outside.result.end_reason;
+  EXPECT_EQ(outside.z_clamps, 1);
+  EXPECT_EQ(outside.last_z_target, defaults.z_high_counts);
+}
+
+TEST(Oracle, AControllerThatRefocusesItselfIgnoresZRequests) {
+  const ControllerConfig defaults;
+  for (const FocusPolicy policy : {FocusPolicy::kNone, FocusPolicy::kThesis}) {
+    const DrivenRun run = run_driven(policy, defaults.z_high_counts - 1000);
+    ASSERT_EQ(run.result.final_state, ControllerState::kDone) << run.result.end_reason;
+    EXPECT_EQ(run.ignored, 1) << to_string(policy);
+    EXPECT_FALSE(run.last_z_target.has_value()) << to_string(policy);
   }
 }
 

@@ -92,7 +92,7 @@ sim::Scene scene_of(std::uint64_t seed) {
 sim::RunMetrics oracle_run(const sim::Scene& scene, ControllerConfig controller,
                            const sim::RigConfig& rig, const sim::SimParams& params,
                            sim::OracleOptions options = {}) {
-  controller.policy = FocusPolicy::kNone;  // the oracle drives Z, the controller does the rest
+  controller.policy = FocusPolicy::kOracleDriven;  // the oracle decides Z, the controller the rest
   ScanController c(controller);
   Session session(c, nullptr);
   struct Sink final : sim::LineSink {

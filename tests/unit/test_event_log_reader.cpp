@@ -52,7 +52,9 @@ std::vector<Input> every_input() {
   in.emplace_back(DisplacementSample{0.0, DistanceStatus::kNoTarget, ns(1), ns(2)});
   in.emplace_back(DisplacementSample{0.0, DistanceStatus::kSaturated, ns(3), ns(4)});
   in.emplace_back(DisplacementSample{0.0, DistanceStatus::kError, ns(5), ns(6)});
-  in.emplace_back(LineStats{1277, 0.1, 1e-7, ns(std::numeric_limits<std::int64_t>::max())});
+  in.emplace_back(
+      ZRequest{ZRequest::Kind::kSetSpeed, 1000, ns(std::numeric_limits<std::int64_t>::max())});
+  in.emplace_back(ZRequest{ZRequest::Kind::kMoveAbsolute, -1277, ns(8)});
   in.emplace_back(TimerTick{ns(std::numeric_limits<std::int64_t>::min())});
   in.emplace_back(OperatorRequest{OperatorRequest::Kind::kStartScan, ns(0)});
   in.emplace_back(OperatorRequest{OperatorRequest::Kind::kStop, ns(7)});
@@ -353,8 +355,8 @@ std::string axis_with_moving(const std::string& moving) {
          ",\"limit_low\":0,\"limit_high\":0,\"fault\":0,\"t\":1}";
 }
 
-std::string line_with(const std::string& line, const std::string& t) {
-  return "{\"type\":\"line\",\"line\":" + line + ",\"sharpness\":1,\"mean\":2,\"t\":" + t + "}";
+std::string z_request_with(const std::string& v, const std::string& t) {
+  return "{\"type\":\"z_request\",\"cmd\":\"move_abs\",\"v\":" + v + ",\"t\":" + t + "}";
 }
 
 // The input of a record whose input is `in` (JSON text).
@@ -370,22 +372,22 @@ TEST(EventLogReader, NumbersComeBackExactly) {
   EXPECT_EQ(std::get<DisplacementSample>(input_of(laser_with_mm("1e-300"))).distance_mm, 1e-300);
   EXPECT_EQ(std::get<DisplacementSample>(input_of(laser_with_mm("170"))).distance_mm, 170.0);
   EXPECT_EQ(std::get<DisplacementSample>(input_of(laser_with_mm("-5"))).distance_mm, -5.0);
-  const auto line =
-      std::get<LineStats>(input_of(line_with("9223372036854775807", "-9223372036854775808")));
-  EXPECT_EQ(line.line, std::numeric_limits<std::int64_t>::max());
-  EXPECT_EQ(line.t_sample.time_since_epoch().count(), std::numeric_limits<std::int64_t>::min());
+  const auto request =
+      std::get<ZRequest>(input_of(z_request_with("9223372036854775807", "-9223372036854775808")));
+  EXPECT_EQ(request.value, std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(request.t.time_since_epoch().count(), std::numeric_limits<std::int64_t>::min());
 
-  expect_error(with_second_input(line_with("1e-300", "1")),
-               "events.jsonl:2: in.line: expected a whole number, got 1e-300");
-  expect_error(with_second_input(line_with("12.0", "1")),
-               "events.jsonl:2: in.line: expected a whole number, got 12.0");
-  expect_error(with_second_input(line_with("9223372036854775808", "1")),
-               "events.jsonl:2: in.line: whole number 9223372036854775808 is out of range");
-  expect_error(with_second_input(line_with("99999999999999999999", "1")),
-               "events.jsonl:2: in.line: whole number 99999999999999999999 is out of range");
-  expect_error(with_second_input(line_with("[1,2]", "1")),
-               "events.jsonl:2: in.line: expected a whole number, got a list");
-  expect_error(with_second_input(line_with("1", "null")),
+  expect_error(with_second_input(z_request_with("1e-300", "1")),
+               "events.jsonl:2: in.v: expected a whole number, got 1e-300");
+  expect_error(with_second_input(z_request_with("12.0", "1")),
+               "events.jsonl:2: in.v: expected a whole number, got 12.0");
+  expect_error(with_second_input(z_request_with("9223372036854775808", "1")),
+               "events.jsonl:2: in.v: whole number 9223372036854775808 is out of range");
+  expect_error(with_second_input(z_request_with("99999999999999999999", "1")),
+               "events.jsonl:2: in.v: whole number 99999999999999999999 is out of range");
+  expect_error(with_second_input(z_request_with("[1,2]", "1")),
+               "events.jsonl:2: in.v: expected a whole number, got a list");
+  expect_error(with_second_input(z_request_with("1", "null")),
                "events.jsonl:2: in.t: expected a whole number, got null");
   expect_error(with_second_line("{\"n\":-1,\"in\":{\"type\":\"tick\",\"t\":1},\"out\":{"
                                 "\"state\":\"idle\"}}"),

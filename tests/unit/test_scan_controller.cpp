@@ -82,7 +82,7 @@ TEST(ScanController, PreRunMeasuresWhatTheScriptedRigIs) {
   // timestamps is the rig's llround(132.3) = 132 counts per 0.1 s tick = 1320 counts/s; the
   // reference is read with the spot llround(13.65 * 631) = 8613 counts back, i.e. at
   // s = 13.65 - 8613/631 on the 0.3 slope: 170 - 0.3 * (13.65 - 8613/631) mm.
-  EXPECT_NEAR(prerun->z_steps_per_mm, 1555.0, 1.0);
+  EXPECT_NEAR(prerun->z_counts_per_laser_mm, 1555.0, 1.0);
   EXPECT_NEAR(prerun->x_counts_per_s, 1320.0, 1e-6);
   EXPECT_NEAR(prerun->reference_distance_mm, 170.0 - 0.3 * (13.65 - 8613.0 / 631),
               1e-9);

@@ -141,7 +141,7 @@ TEST(ScanControllerSafety, ThePreRunMoveStopsAtTheTravelEnd) {
   EXPECT_EQ(clamped[0].value("requested_counts"), static_cast<double>(defaults.z0 + 8000));
   // 5000 counts of exact readings still give the rig's counts per mm.
   ASSERT_TRUE(rig.prerun());
-  EXPECT_NEAR(rig.prerun()->z_steps_per_mm, 1555.0, 1.0);
+  EXPECT_NEAR(rig.prerun()->z_counts_per_laser_mm, 1555.0, 1.0);
 }
 
 TEST(ScanControllerSafety, AScanDoesNotStartWithZOutsideTheTravel) {

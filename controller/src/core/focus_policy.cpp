@@ -11,6 +11,7 @@ std::string_view to_string(FocusPolicy policy) {
     case FocusPolicy::kThesisCompat: return "thesis-compat";
     case FocusPolicy::kPlanned: return "planned";
     case FocusPolicy::kPauseAndAdjust: return "pause-and-adjust";
+    case FocusPolicy::kOracleDriven: return "oracle-driven";
   }
   return "none";
 }
@@ -29,6 +30,11 @@ FocusPolicy parse_focus_policy(std::string_view name) {
     known += (known.empty() ? "" : ", ") + std::string(to_string(p));
   }
   throw InputError("unknown controller '" + std::string(name) + "' (known: " + known + ")");
+}
+
+FocusPolicy parse_recorded_focus_policy(std::string_view name) {
+  if (name == to_string(FocusPolicy::kOracleDriven)) return FocusPolicy::kOracleDriven;
+  return parse_focus_policy(name);
 }
 
 }  // namespace lf

@@ -18,8 +18,8 @@ using namespace planned;
 
 PlannedRefocus::PlannedRefocus(const ControllerConfig& config, const PreRunResult& prerun,
                                bool pause_and_adjust)
-    : config_(config),
-      prerun_(prerun),
+    : RefocusPolicy(prerun),
+      config_(config),
       pause_and_adjust_(pause_and_adjust),
       sin_tilt_(std::sin(config.calibration.laser_tilt_deg * std::numbers::pi / 180.0)),
       map_(TrackMapParams{}),
@@ -54,7 +54,7 @@ double PlannedRefocus::counts_per_mm() const {
   // The pre-run measures Z counts per mm of laser reading; the beam is tilted, so one mm of
   // height is 1 / cos(tilt) mm of reading.
   const double cos_tilt = std::sqrt(1.0 - sin_tilt_ * sin_tilt_);
-  return prerun_.z_steps_per_mm / cos_tilt;
+  return prerun_.z_counts_per_laser_mm / cos_tilt;
 }
 
 double PlannedRefocus::focal_mm(double z_counts) const {
@@ -306,7 +306,7 @@ void PlannedRefocus::send_move(const ScanObservation& obs, std::int64_t setting,
   out.diagnostics.push_back(make_refocus(RefocusEvent{
       to_seconds(obs.t),
       scan_position_mm(static_cast<double>(obs.x_counts), prerun_, config_.calibration),
-      -move_counts / prerun_.z_steps_per_mm, setting, target, std::nullopt}));
+      -move_counts / prerun_.z_counts_per_laser_mm, setting, target, std::nullopt}));
 }
 
 bool PlannedRefocus::move_done(const ScanObservation& obs) {

@@ -78,6 +78,8 @@ Output ScanController::handle(const Input& input) {
           on_axis(in);
         } else if constexpr (std::is_same_v<T, DisplacementSample>) {
           laser_ = screened(in, out);
+        } else if constexpr (std::is_same_v<T, ZRequest>) {
+          on_z_request(in, out);
         } else if constexpr (std::is_same_v<T, TimerTick>) {
           on_tick(in.t, out);
         } else if constexpr (std::is_same_v<T, OperatorRequest>) {
@@ -99,6 +101,22 @@ Output ScanController::handle(const Input& input) {
     out.wake_at = out.wake_at ? std::min(*out.wake_at, next) : next;
   }
   return out;
+}
+
+void ScanController::on_z_request(const ZRequest& r, Output& out) {
+  if (config_.policy != FocusPolicy::kOracleDriven || phase_ != Phase::kScanning) {
+    // Two drivers of one stage would fight; the request is dropped and the log says why.
+    out.diagnostics.push_back(make_warning(
+        r.t, {{"value", static_cast<double>(r.value)}},
+        "Z request ignored: only a scanning controller with policy oracle-driven follows them "
+        "(policy " +
+            std::string(to_string(config_.policy)) + ", state " + std::string(to_string(state())) +
+            ")"));
+    return;
+  }
+  out.commands.push_back(r.kind == ZRequest::Kind::kMoveAbsolute
+                             ? move_absolute(AxisId::kZ, r.value)
+                             : set_speed(AxisId::kZ, r.value));
 }
 
 void ScanController::on_axis(const AxisState& s) {
@@ -287,7 +305,9 @@ void ScanController::on_scanning(const ScanObservation& obs, Output& out) {
     stop(out, Phase::kDone, "scan length reached");
     return;
   }
-  if (config_.policy != FocusPolicy::kNone) refocus_->refocus(obs, out);
+  if (config_.policy != FocusPolicy::kNone && config_.policy != FocusPolicy::kOracleDriven) {
+    refocus_->refocus(obs, out);
+  }
   refocus_->add_sample(obs);
 }
 
@@ -321,23 +341,23 @@ void ScanController::take_reference(const ScanObservation& obs, Output& out) {
 
 void ScanController::finish_z_calibration(Time t, Output& out) {
   if (compat()) {
-    prerun_.z_steps_per_mm = compat_pairs_.steps_per_mm();
-    prerun_.z_steps_per_mm_stderr = 0.0;
+    prerun_.z_counts_per_laser_mm = compat_pairs_.steps_per_mm();
+    prerun_.z_counts_per_laser_mm_stderr = 0.0;
   } else {
     const auto fit = fit_counts_per_mm(pairs_);
     if (fit) {
-      prerun_.z_steps_per_mm = std::abs(fit->slope);
-      prerun_.z_steps_per_mm_stderr = fit->slope_stderr;
+      prerun_.z_counts_per_laser_mm = std::abs(fit->slope);
+      prerun_.z_counts_per_laser_mm_stderr = fit->slope_stderr;
     }
   }
-  if (!(prerun_.z_steps_per_mm > 0)) {
+  if (!(prerun_.z_counts_per_laser_mm > 0)) {
     stop(out, Phase::kFault, "pre-run Z calibration got too few valid laser readings");
     return;
   }
   out.diagnostics.push_back(make_diagnostic(
       "z_calibration", t,
-      {{"z_steps_per_mm", prerun_.z_steps_per_mm},
-       {"z_steps_per_mm_stderr", prerun_.z_steps_per_mm_stderr},
+      {{"z_steps_per_mm", prerun_.z_counts_per_laser_mm},
+       {"z_steps_per_mm_stderr", prerun_.z_counts_per_laser_mm_stderr},
        {"pairs", static_cast<double>(compat() ? compat_pairs_.pairs().size() : pairs_.size())}}));
   phase_ = Phase::kXBack;
 }
@@ -352,24 +372,24 @@ void ScanController::correct_for_tilt(Time t, Output& out) {
         t, {}, "too few laser readings on the move back to correct Z counts/mm for the tilt"));
     return;
   }
-  const double raw = prerun_.z_steps_per_mm;
-  prerun_.z_steps_per_mm = c->counts_per_mm.value;
-  prerun_.z_steps_per_mm_stderr = c->counts_per_mm.uncertainty;
-  out.diagnostics.push_back(make_diagnostic(
-      "tilt_correction", t,
-      {{"surface_slope", c->surface_slope.value},
-       {"surface_slope_stderr", c->surface_slope.uncertainty},
-       {"spot_mm", c->spot_mm},
-       {"z_steps_per_mm_uncorrected", raw},
-       {"z_steps_per_mm", prerun_.z_steps_per_mm},
-       {"readings", static_cast<double>(c->surface_readings)}}));
+  const double raw = prerun_.z_counts_per_laser_mm;
+  prerun_.z_counts_per_laser_mm = c->counts_per_mm.value;
+  prerun_.z_counts_per_laser_mm_stderr = c->counts_per_mm.uncertainty;
+  out.diagnostics.push_back(
+      make_diagnostic("tilt_correction", t,
+                      {{"surface_slope", c->surface_slope.value},
+                       {"surface_slope_stderr", c->surface_slope.uncertainty},
+                       {"spot_mm", c->spot_mm},
+                       {"z_steps_per_mm_uncorrected", raw},
+                       {"z_steps_per_mm", prerun_.z_counts_per_laser_mm},
+                       {"readings", static_cast<double>(c->surface_readings)}}));
 }
 
 void ScanController::check_z_counts_per_mm(Time t, Output& out) {
   if (compat()) return;
   const CalibrationBelief& cal = config_.calibration;
   const double flat = flat_counts_per_laser_mm(cal.z_counts_per_mm, cal.laser_tilt_deg);
-  const double measured = prerun_.z_steps_per_mm;
+  const double measured = prerun_.z_counts_per_laser_mm;
   const double off = measured / flat - 1.0;
   if (std::abs(off) <= kPrerunCountsTolerance) return;
   // The laser's spot on a step's edge or wall while Z moved (an object too near the start): the
@@ -398,8 +418,8 @@ void ScanController::check_z_counts_per_mm(Time t, Output& out) {
       t, {{"z_steps_per_mm_measured", measured}, {"z_steps_per_mm", calibrated ? flat : measured}},
       text));
   if (!calibrated) return;
-  prerun_.z_steps_per_mm = flat;
-  prerun_.z_steps_per_mm_stderr = 0.0;  // the calibration's, in the calibration file
+  prerun_.z_counts_per_laser_mm = flat;
+  prerun_.z_counts_per_laser_mm_stderr = 0.0;  // the calibration's, in the calibration file
 }
 
 void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
@@ -422,8 +442,8 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
   }
   out.prerun =
       PreRunSummary{obs.t,
-                    prerun_.z_steps_per_mm,
-                    prerun_.z_steps_per_mm_stderr,
+                    prerun_.z_counts_per_laser_mm,
+                    prerun_.z_counts_per_laser_mm_stderr,
                     prerun_.x_counts_per_s,
                     prerun_.reference_distance_mm,
                     surveyed() ? std::optional(prerun_.reference_footprint_bias_mm) : std::nullopt};
@@ -434,6 +454,7 @@ void ScanController::finish_x_speed(const ScanObservation& obs, Output& out) {
                                                          config_.calibration.x_counts_per_mm);
   out.commands.push_back(move_absolute(AxisId::kX, prerun_.x_scan_target_counts));
   out.commands.push_back(CameraCommand{CameraCommand::Kind::kStart});
+  refocus_->scan_started(prerun_.x_counts_per_s, prerun_.x_scan_target_counts);
   phase_ = Phase::kScanning;
 }
 

@@ -13,7 +13,7 @@ SpotTarget spot_target(const ScanObservation& obs, const PreRunResult& prerun,
   SpotTarget t;
   t.s_mm = spot_scan_mm(scan_position_mm(obs.laser_x_counts, prerun, calibration), beyond_mm,
                         calibration.laser_offset_mm, sin_tilt);
-  t.z_counts = obs.laser_z_counts + beyond_mm * prerun.z_steps_per_mm;
+  t.z_counts = obs.laser_z_counts + beyond_mm * prerun.z_counts_per_laser_mm;
   return t;
 }
 

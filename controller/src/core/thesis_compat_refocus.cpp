@@ -5,18 +5,17 @@
 
 namespace lf {
 
-ThesisCompatRefocus::ThesisCompatRefocus(const ControllerConfig& config,
-                                         const PreRunResult& prerun,
+ThesisCompatRefocus::ThesisCompatRefocus(const ControllerConfig& config, const PreRunResult& prerun,
                                          std::int64_t x_last_refocus_counts)
     // The thesis keeps these in ints (FOCUS_REFOCUS_DIST, FOCUS_XSTEPS_PER_MM,
     // FOCUS_MEASUREMENT_DISPLACEMENT, getCalibratedStepsPerMm): 13.65 mm becomes 13 mm.
-    : refocus_dist_mm_(static_cast<int>(config.refocus_period_mm)),
+    : RefocusPolicy(prerun),
+      refocus_dist_mm_(static_cast<int>(config.refocus_period_mm)),
       x_steps_per_mm_(static_cast<int>(config.calibration.x_counts_per_mm)),
       laser_offset_mm_(static_cast<int>(config.calibration.laser_offset_mm)),
-      z_steps_per_mm_(static_cast<int>(prerun.z_steps_per_mm)),
+      z_steps_per_mm_(static_cast<int>(prerun.z_counts_per_laser_mm)),
       law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b},
       travel_(config),
-      prerun_(prerun),
       x_last_refocus_counts_(x_last_refocus_counts) {}
 
 void ThesisCompatRefocus::add_sample(const ScanObservation& obs) {

@@ -8,8 +8,8 @@
 namespace lf {
 
 ThesisRefocus::ThesisRefocus(const ControllerConfig& config, const PreRunResult& prerun)
-    : config_(config),
-      prerun_(prerun),
+    : RefocusPolicy(prerun),
+      config_(config),
       law_{config.calibration.z_velocity_a, config.calibration.z_velocity_b},
       z_motion_(config.calibration.z_motion()),
       travel_(config),
@@ -47,9 +47,10 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
   if (!target) return;
   const std::int64_t target_counts = target->counts;
   const double move_counts = static_cast<double>(target_counts - obs.z_counts);
-  if (std::abs(move_counts) / prerun_.z_steps_per_mm <= config_.deadband_mm) return;
+  if (std::abs(move_counts) / prerun_.z_counts_per_laser_mm <= config_.deadband_mm) return;
   if (obs.z_moving && last_sent_counts_ &&
-      std::abs(static_cast<double>(*last_sent_counts_ - target_counts)) / prerun_.z_steps_per_mm <
+      std::abs(static_cast<double>(*last_sent_counts_ - target_counts)) /
+              prerun_.z_counts_per_laser_mm <
           config_.recommand_threshold_mm) {
     return;
   }
@@ -64,9 +65,9 @@ void ThesisRefocus::refocus(const ScanObservation& obs, Output& out) {
   out.commands.push_back(set_speed(AxisId::kZ, setting));
   push_z_move(*target, travel_, obs.t, "thesis refocus", out);
   last_sent_counts_ = target_counts;
-  out.diagnostics.push_back(
-      make_refocus(RefocusEvent{to_seconds(obs.t), s_mm, -move_counts / prerun_.z_steps_per_mm,
-                                setting, target_counts, std::nullopt}));
+  out.diagnostics.push_back(make_refocus(RefocusEvent{to_seconds(obs.t), s_mm,
+                                                      -move_counts / prerun_.z_counts_per_laser_mm,
+                                                      setting, target_counts, std::nullopt}));
 }
 
 }  // namespace lf

@@ -127,12 +127,11 @@ void append_input(std::string& out, const Input& input) {
               .text("status", to_string(in.status))
               .time("t", in.t_sample)
               .time("t_arrival", in.t_arrival);
-        } else if constexpr (std::is_same_v<T, LineStats>) {
-          o.text("type", "line")
-              .whole("line", in.line)
-              .number("sharpness", in.sharpness)
-              .number("mean", in.mean)
-              .time("t", in.t_sample);
+        } else if constexpr (std::is_same_v<T, ZRequest>) {
+          o.text("type", "z_request")
+              .text("cmd", in.kind == ZRequest::Kind::kMoveAbsolute ? "move_abs" : "set_speed")
+              .whole("v", in.value)
+              .time("t", in.t);
         } else if constexpr (std::is_same_v<T, TimerTick>) {
           o.text("type", "tick").time("t", in.t);
         } else {

@@ -164,13 +164,13 @@ Input parse_input(const Value& v) {
     s.t_sample = f.time("t");
     s.t_arrival = f.time("t_arrival");
     input = s;
-  } else if (type == "line") {
-    LineStats s;
-    s.line = f.int64("line");
-    s.sharpness = f.number("sharpness");
-    s.mean = f.number("mean");
-    s.t_sample = f.time("t");
-    input = s;
+  } else if (type == "z_request") {
+    ZRequest r;
+    r.kind =
+        f.choice<ZRequest::Kind>("cmd", std::array<std::string_view, 2>{"move_abs", "set_speed"});
+    r.value = f.int64("v");
+    r.t = f.time("t");
+    input = r;
   } else if (type == "tick") {
     input = TimerTick{f.time("t")};
   } else if (type == "operator") {
@@ -180,8 +180,8 @@ Input parse_input(const Value& v) {
     r.t = f.time("t");
     input = r;
   } else {
-    fail("in.type",
-         "unknown input type '" + shown(type) + "' (known: axis, laser, line, tick, operator)");
+    fail("in.type", "unknown input type '" + shown(type) +
+                        "' (known: axis, laser, z_request, tick, operator)");
   }
   f.done();
   return input;
@@ -261,17 +261,17 @@ Output parse_output(const Value& v) {
 // after 30 min). A time beyond it is corrupt, such as INT64_MAX.
 constexpr Duration kMaxRunTime = std::chrono::hours(24 * 12);
 
-/// The inputs that arrive in time order: each stage's and the laser's own thread, the camera,
+/// The inputs that arrive in time order: each stage's and the laser's own thread, the oracle,
 /// and the harness's clock (timer ticks and operator requests).
 std::size_t time_source(const Input& input) {
   if (const auto* a = std::get_if<AxisState>(&input)) return a->axis == AxisId::kX ? 0 : 1;
   if (std::holds_alternative<DisplacementSample>(input)) return 2;
-  if (std::holds_alternative<LineStats>(input)) return 3;
+  if (std::holds_alternative<ZRequest>(input)) return 3;
   return 4;
 }
 
 constexpr std::array<std::string_view, 5> kTimeSourceNames = {
-    "X stage state", "Z stage state", "laser sample", "camera line", "tick or operator request"};
+    "X stage state", "Z stage state", "laser sample", "Z request", "tick or operator request"};
 
 std::string seconds(Time t) {
   std::ostringstream os;

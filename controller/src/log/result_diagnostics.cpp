@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstdint>
 #include <string_view>
+#include <utility>
 
 namespace lf {
 namespace {
@@ -13,8 +14,8 @@ constexpr std::string_view kFaultName = "fault";
 
 Diagnostic prerun_diagnostic(const PreRunSummary& p) {
   Diagnostic d = make_diagnostic(std::string(kPreRunName), p.t,
-                                 {{"z_steps_per_mm", p.z_steps_per_mm},
-                                  {"z_steps_per_mm_stderr", p.z_steps_per_mm_stderr},
+                                 {{"z_steps_per_mm", p.z_counts_per_laser_mm},
+                                  {"z_steps_per_mm_stderr", p.z_counts_per_laser_mm_stderr},
                                   {"x_counts_per_s", p.x_counts_per_s},
                                   {"reference_distance_mm", p.reference_distance_mm}});
   if (p.reference_footprint_bias_mm) {
@@ -36,8 +37,11 @@ bool same_bits(double a, double b) {
 
 std::optional<RunEnd> as_end(const Diagnostic& logged) {
   if (!logged.values.empty()) return std::nullopt;
-  if (logged.name == kDoneName) return RunEnd{RunEnd::Kind::kDone, logged.text};
-  if (logged.name == kFaultName) return RunEnd{RunEnd::Kind::kFault, logged.text};
+  static constexpr std::pair<std::string_view, RunEnd::Kind> kEnds[] = {
+      {kDoneName, RunEnd::Kind::kDone}, {kFaultName, RunEnd::Kind::kFault}};
+  for (const auto& [name, kind] : kEnds) {
+    if (name == logged.name) return RunEnd{kind, logged.text};
+  }
   return std::nullopt;
 }
 

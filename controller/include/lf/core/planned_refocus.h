@@ -107,7 +107,6 @@ class PlannedRefocus final : public RefocusPolicy {
   void warn_travel(const ScanObservation& obs, Output& out);
 
   ControllerConfig config_;
-  const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   bool pause_and_adjust_;
   double sin_tilt_;
   TrackHeightMap map_;

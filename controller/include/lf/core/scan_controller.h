@@ -57,6 +57,7 @@ class ScanController final : public Controller {
   };
 
   void on_axis(const AxisState& s);
+  void on_z_request(const ZRequest& r, Output& out);
   /// The reading as the controller takes it: a dropout where it is no distance.
   DisplacementSample screened(const DisplacementSample& in, Output& out);
   /// At the end: how many readings screened() rejected, if any.

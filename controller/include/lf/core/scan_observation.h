@@ -24,8 +24,9 @@ struct ScanObservation {
 struct PreRunResult {
   std::int64_t x_initial_counts = 0;  ///< X position at the start (the camera line at s = 0)
   std::int64_t z_initial_counts = 0;
-  double z_steps_per_mm = 0.0;        ///< Z counts per laser mm
-  double z_steps_per_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
+  /// Z counts per mm of laser reading (see PreRunSummary::z_counts_per_laser_mm).
+  double z_counts_per_laser_mm = 0.0;
+  double z_counts_per_laser_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
   double x_counts_per_s = 0.0;
   double reference_distance_mm = 0.0;  ///< laser distance at the camera line: the one to follow
   /// The spot's footprint bias there on a curved surface, taken off reference_distance_mm

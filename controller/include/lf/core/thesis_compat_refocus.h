@@ -33,7 +33,6 @@ class ThesisCompatRefocus final : public RefocusPolicy {
   int z_steps_per_mm_;
   VelocityLaw law_;
   ZTravel travel_;
-  const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   std::int64_t x_last_refocus_counts_;
   std::int64_t z_last_sent_counts_ = 0;
   std::deque<FocusPoint> points_;

@@ -31,7 +31,6 @@ class ThesisRefocus final : public RefocusPolicy {
     double z_counts = 0.0;    ///< Z position that puts that point in focus
   };
   ControllerConfig config_;
-  const PreRunResult& prerun_;  ///< owned by ScanController; X speed arrives after construction
   VelocityLaw law_;
   ZMotionModel z_motion_;  ///< empty: the law above
   ZTravel travel_;

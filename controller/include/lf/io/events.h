@@ -14,7 +14,7 @@
 
 namespace lf {
 
-using Input = std::variant<AxisState, DisplacementSample, LineStats, TimerTick, OperatorRequest>;
+using Input = std::variant<AxisState, DisplacementSample, ZRequest, TimerTick, OperatorRequest>;
 
 /// Time an input carries (t_arrival for laser samples: that is when the controller can know it).
 Time time_of(const Input& input);

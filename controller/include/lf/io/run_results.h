@@ -14,8 +14,12 @@ namespace lf {
 /// What the scan works with once the pre-run is over.
 struct PreRunSummary {
   Time t{};                            ///< when the pre-run ended
-  double z_steps_per_mm = 0.0;         ///< Z counts per laser mm
-  double z_steps_per_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
+  /// Z counts per mm of laser reading (the thesis's FOCUS_ZSTEPS_PER_MM, logged under that name
+  /// as z_steps_per_mm); not the stage's counts per mm of height (calibration.z_counts_per_mm),
+  /// which is 1/cos(tilt) times as many on a flat table: the tilted beam reads a height change
+  /// 1/cos(tilt) times as long.
+  double z_counts_per_laser_mm = 0.0;
+  double z_counts_per_laser_mm_stderr = 0.0;  ///< 0 where the method gives none (thesis-compat)
   double x_counts_per_s = 0.0;
   double reference_distance_mm = 0.0;  ///< laser distance at the camera line: the one to follow
   /// The spot's footprint bias on a curved surface, already taken off reference_distance_mm;

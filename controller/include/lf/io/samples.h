@@ -44,19 +44,22 @@ struct DisplacementSample {
   friend bool operator==(const DisplacementSample&, const DisplacementSample&) = default;
 };
 
-/// Per-line reductions from the camera (passive focus measures use these).
-struct LineStats {
-  std::int64_t line = 0;
-  double sharpness = 0.0;
-  double mean = 0.0;
-  Time t_sample{};
-  friend bool operator==(const LineStats&, const LineStats&) = default;
-};
-
 /// The wake-up the controller asked for with Output::wake_at.
 struct TimerTick {
   Time t{};
   friend bool operator==(const TimerTick&, const TimerTick&) = default;
+};
+
+/// A Z stage command asked of the controller from outside it. A controller running
+/// FocusPolicy::kOracleDriven sends it as its own while it scans; any other refuses it. The
+/// oracles (sim only: they read the true surface) drive Z this way, so that a run's log holds
+/// every command that moved Z and the run replays like any other.
+struct ZRequest {
+  enum class Kind : std::uint8_t { kMoveAbsolute = 0, kSetSpeed = 1 };
+  Kind kind = Kind::kMoveAbsolute;
+  std::int64_t value = 0;  ///< target counts, or speed setting
+  Time t{};
+  friend bool operator==(const ZRequest&, const ZRequest&) = default;
 };
 
 /// What an operator (or a batch script standing in for one) asks for.

@@ -1,8 +1,9 @@
 #pragma once
 // The oracle ("--controller oracle"): the physical limit of refocusing, which defines 100 % in a
 // comparison. Sim only, because it reads ground truth, and not a controller policy for the same
-// reason: the harness runs the `none` controller (same pre-run, X motion and camera lines as every
-// other run) and lets this driver command the Z stage during the scan. With a lookahead
+// reason: the harness runs the controller with FocusPolicy::kOracleDriven (the same pre-run, X
+// motion and camera lines as every other run, no refocusing of its own) and this driver asks it
+// for the Z moves during the scan (z_driver.h), so the run's log holds them. With a lookahead
 // ("--controller oracle-lookahead", OracleOptions::lookahead_mm) it is the limit of a controller
 // that senses the surface perfectly, but only where its laser's beam has met it.
 //
@@ -10,7 +11,7 @@
 // stage with the harness's step, reads the exact surface height under each line's track pixel,
 // plans the Z trajectory (lf/core/z_trajectory_planner.h) and turns it into SetSpeed +
 // MoveAbsolute commands in counts with the twin's true counts/mm and speed mapping (fair for a
-// physical limit). The commands then go through the harness like a controller's: command
+// physical limit). The commands then go through the controller to the stages: command
 // latency, the stage's acceleration, deceleration and speed-setting limits all apply.
 #include <cstdint>
 #include <optional>

@@ -33,8 +33,8 @@ class SimHarness {
  public:
   SimHarness(const Scene& scene, const RigConfig& rig, const SimParams& sim);
   RunResult run(Session& session, LineSink* lines, const ProgressFn& progress = {});
-  /// Lets driver command the Z stage while the camera captures (the oracle); null for none. The
-  /// driver must outlive run().
+  /// Lets driver ask for the Z stage's moves while the camera captures (the oracle), as ZRequest
+  /// inputs to the controller; null for none. The driver must outlive run().
   void set_z_driver(ZDriver* driver) { z_driver_ = driver; }
 
  private:

@@ -1,8 +1,9 @@
 #pragma once
-// A hook of the sim harness: something other than the controller that commands the Z stage while
-// the camera captures. Only the oracle uses it (oracle_driver.h): it needs ground truth, so it
-// cannot be a controller policy, but its commands must meet the same stage, latency and timing as
-// a controller's.
+// A hook of the sim harness: something other than the controller that decides the Z stage's
+// moves while the camera captures. Only the oracle uses it (oracle_driver.h): it reads ground
+// truth, so it cannot be a controller. The harness hands its commands to the controller as
+// ZRequest inputs, which a controller with FocusPolicy::kOracleDriven sends as its own: they
+// meet the same stage, latency, timing and Z range, and the run's log has every one.
 #include "lf/io/events.h"
 #include "lf/sim/stage_model.h"
 
@@ -16,8 +17,9 @@ class ZDriver {
   /// z_focal_mm is the focal plane height.
   virtual void start(double t_s, const StageModel& x, const StageModel& z, double z_focal_mm) = 0;
   /// Every step while the camera captures, from the start step on, before the stages advance:
-  /// append Z commands to send now (they reach the stage after the command latency) and
-  /// diagnostics for the run's log. Only out.commands and out.diagnostics are read.
+  /// append the Z commands to request now (Z set_speed and move_absolute only; they reach the
+  /// stage after the command latency) and diagnostics for the run's result. Only out.commands
+  /// and out.diagnostics are read.
   virtual void step(double t_s, Output& out) = 0;
 };
 
