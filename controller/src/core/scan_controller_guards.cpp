@@ -23,7 +23,8 @@ std::optional<std::string> ScanController::x_limit_reached() const {
                 "X reached its limit switch at the %s-count end of its travel, %.1f mm from where "
                 "the run started: the scan is longer than the X travel from there",
                 x_state_->limit_low ? "low" : "high",
-                std::abs(static_cast<double>(x_state_->position_counts - prerun_.x_initial_counts)) /
+                std::abs(static_cast<double>(x_state_->position_counts -
+                                             prerun_->result().x_initial_counts)) /
                     config_.calibration.x_counts_per_mm);
   return std::string(text);
 }
