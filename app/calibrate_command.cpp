@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "calibration_file.h"
+#include "calibration_procedure_log.h"
 #include "cli_args.h"
 #include "cli_options.h"
 #include "lf/core/input_error.h"
@@ -17,10 +18,13 @@
 #include "lf/core/tilt_calibration.h"
 #include "lf/core/x_counts_calibration.h"
 #include "lf/core/z_velocity_calibration.h"
+#include "lf/log/atomic_file.h"
+#include "lf/log/event_log_writer.h"
 #include "lf/sim/calibration_truth.h"
 #include "lf/sim/scene.h"
 #include "run_calibration.h"
 #include "run_config.h"
+#include "run_folder.h"
 
 namespace lf::app {
 namespace {
@@ -39,6 +43,7 @@ struct CalibrateOptions {
   std::vector<std::string> settings;
   std::optional<std::uint64_t> seed;
   bool no_save = false;
+  std::optional<std::string> logs;
 };
 
 std::string default_scene(const std::string& what) {
@@ -56,6 +61,7 @@ struct CalibrationRun {
   CalibrationFile file;
   std::optional<std::string> scene_override;
   double length_mm = 50.0;
+  std::filesystem::path logs_dir;  ///< each procedure's event log in a folder of its own here
 
   CalibrationProvenance provenance(const std::string& method) const {
     return {method, utc_date(std::chrono::system_clock::now()), rig};
@@ -70,14 +76,27 @@ struct CalibrationRun {
   double laser_delay_s() const {
     return file.laser_delay_s ? file.laser_delay_s->estimate.value : 0.0;
   }
-  /// Runs the procedure on its scene; throws std::runtime_error with the procedure's reason.
-  void run(const std::string& what, Controller& procedure, const std::string& label) const {
+  /// Runs the procedure on its scene into its log folder (logs_dir/<what>, a .partial one if it
+  /// fails); throws std::runtime_error with the procedure's reason.
+  void run(const ProcedureConfig& config, Controller& procedure, const std::string& label) const {
+    const std::string what(procedure_name(config));
     const std::string path = scene_override ? *scene_override : default_scene(what);
     const sim::Scene scene = sim::load_scene(path);
-    const sim::RunResult r = sim::run_procedure(scene, procedure, cfg.rig, cfg.sim);
-    if (r.final_state != ControllerState::kDone) throw std::runtime_error(r.end_reason);
+    RunFolder folder(logs_dir / what, false);
+    RunConfig recorded = cfg;
+    recorded.scene_path = path;
+    write_file_atomically(folder.file("config.yaml"),
+                          resolved_config_yaml(recorded) + procedure_config_yaml(config));
+    EventLogWriter events(folder.file("events.jsonl").string());
+    const sim::RunResult r = sim::run_procedure(scene, procedure, cfg.rig, cfg.sim, &events);
+    events.flush();
+    if (r.final_state != ControllerState::kDone) {
+      throw std::runtime_error(r.end_reason + " (log in " + folder.work_path().string() + ")");
+    }
+    folder.commit();
     std::cout << "  " << label << " on " << std::filesystem::path(path).filename().string() << ", "
-              << fmt("%.1f", r.sim_time_s) << " s simulated\n";
+              << fmt("%.1f", r.sim_time_s) << " s simulated, log in "
+              << folder.final_path().string() << "\n";
   }
 };
 
@@ -98,7 +117,7 @@ void calibrate_x(CalibrationRun& s) {
   c.block_length_mm = s.length_mm;
   c.planning_counts_per_mm = s.x_counts_per_mm();
   XCountsCalibration p(c);
-  s.run("x-steps", p, "x-steps: sweeping a " + fmt("%g", s.length_mm) + " mm block both ways");
+  s.run(c, p, "x-steps: sweeping a " + fmt("%g", s.length_mm) + " mm block both ways");
   const XCountsEstimate& e = *p.result();
   s.file.x_counts_per_mm = CalibrationEntry{
       e.counts_per_mm,
@@ -123,7 +142,7 @@ void calibrate_laser_offset(CalibrationRun& s) {
   c.x_counts_per_mm = s.x_counts_per_mm();
   c.x_counts_per_mm_uncertainty = s.x_counts_per_mm_uncertainty();
   LaserOffsetCalibration p(c);
-  s.run("laser-offset", p, "laser-offset: moving the spot back to the edge on the camera line");
+  s.run(c, p, "laser-offset: moving the spot back to the edge on the camera line");
   const LaserOffsetEstimate& e = *p.result();
   s.file.laser_offset_mm = CalibrationEntry{
       e.offset_mm, s.provenance("block edge on the camera line crossed both ways at setting " +
@@ -141,7 +160,7 @@ void calibrate_tilt(CalibrationRun& s) {
   c.x_counts_per_mm_uncertainty = s.x_counts_per_mm_uncertainty();
   c.laser_delay_s = s.laser_delay_s();
   TiltCalibration p(c);
-  s.run("tilt", p, "tilt: sweeping the block's near edge at two camera heights");
+  s.run(c, p, "tilt: sweeping the block's near edge at two camera heights");
   const TiltEstimate& e = *p.result();
   s.file.laser_tilt_deg = CalibrationEntry{
       e.tilt_deg, s.provenance("block edge swept at two camera heights " +
@@ -159,7 +178,7 @@ void calibrate_z_velocity(CalibrationRun& s) {
   ZVelocityCalibrationConfig c;
   c.microstep_max_setting = s.cfg.controller.calibration.z_microstep_max_setting;
   ZVelocityCalibration p(c);
-  s.run("z-velocity", p, "z-velocity: timing moves at settings 100-1000");
+  s.run(c, p, "z-velocity: timing moves at settings 100-1000");
   const ZVelocityEstimate& e = *p.result();
   ZVelocityEntry z;
   z.provenance = s.provenance(
@@ -210,7 +229,8 @@ HelpText calibrate_help() {
   h.about =
       R"(Runs a calibration procedure on the digital twin through the same controller session a scan
 uses, prints each value with its uncertainty (1 sigma) and the twin's true value, and stores the
-results in the calibration file that 'linefocus scan' loads.
+results in the calibration file that 'linefocus scan' loads. Each procedure's inputs and outputs
+are logged in a folder of their own (--logs), which 'linefocus replay' replays.
 
 WHAT:
   x-steps        X counts/mm: the laser sweeps a flat block of known length both ways
@@ -259,6 +279,11 @@ void add_calibrate_options(CLI::App& app, CalibrateOptions& o) {
                "rig.x.counts_per_mm=700 --set rig.laser.tilt_deg=10");
   add_seed(app, o.seed, "random seed of the twin");
   add_flag(app, "--no-save", o.no_save, "print the results, do not write the file");
+  add_value(
+      app, "--logs", [&o](const std::string& v) { o.logs = v; }, "DIR",
+      "where each procedure's event log goes, in DIR/<what> (config.yaml, events.jsonl; "
+      "'linefocus replay DIR/<what>' replays it); default runs/calibrate, or runs/calibrate_2 "
+      "... when taken");
 }
 
 int run_calibrate(const CalibrateOptions& opt) {
@@ -284,6 +309,8 @@ int run_calibrate(const CalibrateOptions& opt) {
   s.length_mm = opt.length_mm;
   s.rig = sim_rig_identity(s.cfg);
   s.truth = sim::calibration_truth(s.cfg.rig);
+  s.logs_dir = opt.logs ? std::filesystem::path(*opt.logs) : first_free_name("runs/calibrate");
+  std::filesystem::create_directories(s.logs_dir);
   const std::string path = opt.calibration ? *opt.calibration : default_calibration_path();
   if (std::filesystem::exists(path)) s.file = read_calibration_file(path);
 

@@ -71,9 +71,10 @@ Replay is OPEN LOOP: the recorded inputs (stage positions, laser readings, ticks
 recorded order whatever the replayed controller commands; nothing is simulated. It needs only the
 run's events.jsonl and config.yaml, not its scene.
 
-RUN_DIR (a run folder written by 'linefocus scan'): dispatches every recorded input through a
-fresh controller built from config.yaml and compares each output (commands, wake-up, state,
-diagnostics) with the recorded one. Prints 'N/N outputs identical' and exits 0, or the first
+RUN_DIR (a run folder written by 'linefocus scan', 'linefocus rig scan', or a calibration
+procedure's log from 'linefocus calibrate'): dispatches every recorded input through a fresh
+controller (or procedure) built from config.yaml and compares each output (commands, wake-up,
+state, diagnostics) with the recorded one. Prints 'N/N outputs identical' and exits 0, or the first
 divergence (input index, time, expected and replayed output) and exits 1. A truncated final
 record (a run cut short) is reported and the rest is replayed. With --set: what-if (see below).
 

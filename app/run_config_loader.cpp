@@ -27,11 +27,15 @@ RunConfig load_run_config(const std::string& path) {
   if (!root.IsMap()) fail(path, 0, "", "expected a mapping of config keys");
 
   std::vector<Leaf> leaves;
-  for_each_leaf(path, root, [&](const std::string& key, const YAML::Node& key_node,
-                                const YAML::Node& value) {
-    if (!value.IsScalar()) fail(path, line_of(key_node), key, "expected a value or a mapping");
-    leaves.push_back({key, value.Scalar(), line_of(value), is_quoted(value)});
-  });
+  for_each_leaf(path, root,
+                [&](const std::string& key, const YAML::Node& key_node, const YAML::Node& value) {
+                  // A record of what drove the run, not a setting: the oracle (oracle_config.h) or
+                  // a calibration procedure (calibration_procedure_log.h).
+                  if (key.starts_with("oracle.") || key.starts_with("procedure.")) return;
+                  if (!value.IsScalar())
+                    fail(path, line_of(key_node), key, "expected a value or a mapping");
+                  leaves.push_back({key, value.Scalar(), line_of(value), is_quoted(value)});
+                });
   RunConfig cfg;
   // The speed preset first: the recorded keys after it hold the values actually used.
   for (const Leaf& leaf : leaves) {
@@ -43,9 +47,7 @@ RunConfig load_run_config(const std::string& path) {
     }
   }
   for (const Leaf& leaf : leaves) {
-    // The oracle's section says what drove Z (oracle_config.h); the controller that carried out
-    // its requests needs none of it.
-    if (leaf.key == "speed" || leaf.key.starts_with("oracle.")) continue;
+    if (leaf.key == "speed") continue;
     if (leaf.key == "scene") {
       cfg.scene_path = leaf.value;
     } else if (leaf.key == "calibration_file") {

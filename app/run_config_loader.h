@@ -8,7 +8,8 @@ namespace lf::app {
 /// Reads a run's config.yaml (the text resolved_config_yaml writes) back into a RunConfig. The
 /// top-level `scene`, `speed` (a preset, applied before the other keys), `controller_policy`,
 /// `calibration_file` and `calibration_status` (a record: the values are the calibration.* keys)
-/// are special, and an oracle run's `oracle` section (what drove Z) is skipped; every other leaf is
+/// are special, and the record of what drove the run (an oracle run's `oracle`, a calibration's
+/// `procedure`) is skipped; every other leaf is
 /// a dotted key set through apply_setting, so ranges and types are checked exactly as for --set.
 /// Strict: an unknown or duplicate key, a list, a quoted number, a bad value or a second YAML
 /// document throws lf::InputError "<file>:<line>: <key>: <problem>". Keys left out keep their

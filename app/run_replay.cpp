@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "calibration_procedure_log.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
@@ -166,6 +167,12 @@ void write_replay_yaml(const ReplayReport& r, const std::filesystem::path& path)
 int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream& err) {
   const std::filesystem::path config_path = options.run_dir / "config.yaml";
   const std::filesystem::path events_path = options.run_dir / "events.jsonl";
+  const std::optional<ProcedureConfig> procedure = recorded_procedure(config_path.string());
+  if (procedure && !options.settings.empty()) {
+    throw InputError("--set: " + config_path.string() + " records a calibration procedure (" +
+                     std::string(procedure_name(*procedure)) +
+                     "), which replays as recorded; --set changes a scan's controller");
+  }
   RunConfig cfg = load_run_config(config_path.string());
   for (const auto& s : options.settings) apply_setting(cfg, s, "--set");
   if (const auto conflict = config_conflict(cfg)) {
@@ -177,12 +184,15 @@ int replay_run(const RunReplayOptions& options, std::ostream& out, std::ostream&
     err << "linefocus: warning: " << *log.truncated_final_record << "\n";
   if (log.records.empty()) throw InputError(events_path.string() + ": no records to replay");
 
-  const ReplayResult result = replay_events(cfg.controller, log.records);
+  const ReplayResult result = procedure ? replay_events(*make_procedure(*procedure), log.records)
+                                        : replay_events(cfg.controller, log.records);
   const bool what_if = !options.settings.empty();
+  const std::string replayed_by =
+      procedure ? std::string(procedure_name(*procedure)) + " calibration procedure"
+                : std::string("controller");
   out << "linefocus replay " << options.run_dir.string()
-      << " (open loop: the recorded inputs, in order, through a fresh controller built from "
-         "config.yaml"
-      << (what_if ? " and --set" : "") << ")\n";
+      << " (open loop: the recorded inputs, in order, through a fresh " << replayed_by
+      << " built from config.yaml" << (what_if ? " and --set" : "") << ")\n";
   if (log.truncated_final_record) out << "  final record truncated: not replayed\n";
 
   std::vector<Output> recorded;

@@ -36,7 +36,8 @@ wanted() {
 calibration() {
   local file=data/golden/twin-calibration.yaml
   if [[ ! -e $file ]]; then
-    "$bin" calibrate all --calibration "$file" >"$work/calibration.log" 2>&1 ||
+    "$bin" calibrate all --calibration "$file" --logs "$work/calibration-logs" \
+      >"$work/calibration.log" 2>&1 ||
       { cat "$work/calibration.log" >&2; exit 1; }
   fi
   echo "$file"

@@ -38,9 +38,9 @@ double true_z_move_s(const RigConfig& rig, double distance_mm, std::int64_t sett
 }
 
 RunResult run_procedure(const Scene& scene, Controller& procedure, const RigConfig& rig,
-                        SimParams sim) {
+                        SimParams sim, EventSink* events) {
   sim.render_cube = false;
-  Session session(procedure, nullptr);
+  Session session(procedure, events);
   SimHarness harness(scene, rig, sim);
   return harness.run(session, nullptr);
 }

@@ -2,6 +2,7 @@
 // and recording it, replay of that scan, the warnings for a missing or stale file, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,63 @@ TEST(CalibrateCli, AllWritesTheFileAScanLoadsRecordsAndReplays) {
   const auto replay = test::run_linefocus("replay run", dir.string());
   ASSERT_EQ(replay.exit_code, 0) << replay.stdout_text << replay.stderr_text;
   EXPECT_TRUE(has(replay.stdout_text, "outputs identical")) << replay.stdout_text;
+
+  // Each procedure left its event log, and it replays record for record.
+  for (const char* what : {"x-steps", "laser-offset", "tilt", "z-velocity"}) {
+    const fs::path log = dir / "runs" / "calibrate" / what;
+    EXPECT_TRUE(has(cal.stdout_text, "log in runs/calibrate/" + std::string(what))) << what;
+    const std::string events = slurp(log / "events.jsonl");
+    const auto records = std::count(events.begin(), events.end(), '\n');
+    ASSERT_GT(records, 100) << what;
+    const auto r = test::run_linefocus("replay " + log.string(), dir.string());
+    ASSERT_EQ(r.exit_code, 0) << what << "\n" << r.stdout_text << r.stderr_text;
+    const std::string n = std::to_string(records);
+    EXPECT_TRUE(has(r.stdout_text, n + "/" + n + " outputs identical")) << r.stdout_text;
+    EXPECT_TRUE(has(r.stdout_text, "a fresh " + std::string(what) + " calibration procedure"));
+  }
+}
+
+// A calibration's log replays the procedure its config.yaml records: a changed value of the
+// procedure is what replays (and diverges), a bad one is refused naming it, --set is refused.
+TEST(CalibrateCli, AProcedureLogReplaysTheRecordedProcedure) {
+  const fs::path dir = work_dir("calibrate-log");
+  const auto cal = test::run_linefocus("calibrate x-steps --no-save --logs logs", dir.string());
+  ASSERT_EQ(cal.exit_code, 0) << cal.stderr_text;
+  const fs::path log = dir / "logs" / "x-steps";
+  const std::string config = slurp(log / "config.yaml");
+  ASSERT_TRUE(has(config, "procedure:\n  name: x-steps\n  block_length_mm: 50\n")) << config;
+
+  auto replay_with = [&](const std::string& from, const std::string& to) {
+    std::string edited = config;
+    edited.replace(edited.find(from), from.size(), to);
+    std::ofstream(log / "config.yaml", std::ios::binary) << edited;
+    return test::run_linefocus("replay logs/x-steps", dir.string());
+  };
+  // The sweep's speed is the procedure's: a different one commands X differently.
+  const auto faster = replay_with("  sweep_speed_setting: 300\n", "  sweep_speed_setting: 310\n");
+  EXPECT_EQ(faster.exit_code, 1) << faster.stdout_text << faster.stderr_text;
+  EXPECT_TRUE(has(faster.stdout_text, "first divergence")) << faster.stdout_text;
+
+  const auto unknown = replay_with("  tick_s: 0.02\n", "  tick_s: 0.02\n  tick_ms: 20\n");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(has(unknown.stderr_text, "config.yaml:")) << unknown.stderr_text;
+  EXPECT_TRUE(has(unknown.stderr_text, "procedure.tick_ms: unknown value")) << unknown.stderr_text;
+  const auto fractional =
+      replay_with("  sweep_speed_setting: 300\n", "  sweep_speed_setting: 300.5\n");
+  EXPECT_EQ(fractional.exit_code, 2);
+  EXPECT_TRUE(has(fractional.stderr_text, "procedure.sweep_speed_setting: expected a whole"))
+      << fractional.stderr_text;
+  const auto renamed = replay_with("  name: x-steps\n", "  name: y-steps\n");
+  EXPECT_EQ(renamed.exit_code, 2);
+  EXPECT_TRUE(has(renamed.stderr_text, "unknown procedure 'y-steps'")) << renamed.stderr_text;
+
+  std::ofstream(log / "config.yaml", std::ios::binary) << config;
+  const auto same = test::run_linefocus("replay logs/x-steps", dir.string());
+  EXPECT_EQ(same.exit_code, 0) << same.stdout_text << same.stderr_text;
+  const auto what_if =
+      test::run_linefocus("replay logs/x-steps --set controller.refocus_period_mm=4", dir.string());
+  EXPECT_EQ(what_if.exit_code, 2);
+  EXPECT_TRUE(has(what_if.stderr_text, "records a calibration procedure")) << what_if.stderr_text;
 }
 
 TEST(CalibrateCli, FollowsTheTruthAndFlagsAStaleFile) {

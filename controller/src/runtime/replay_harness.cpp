@@ -8,6 +8,10 @@ namespace lf {
 ReplayResult replay_events(const ControllerConfig& config,
                            const std::vector<EventRecord>& records) {
   ScanController controller(config);
+  return replay_events(controller, records);
+}
+
+ReplayResult replay_events(Controller& controller, const std::vector<EventRecord>& records) {
   Session session(controller, nullptr);
   ReplayResult result;
   result.outputs.reserve(records.size());

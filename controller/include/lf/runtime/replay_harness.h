@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "lf/core/controller.h"
 #include "lf/core/controller_config.h"
 #include "lf/log/event_log_reader.h"
 
@@ -28,5 +29,7 @@ struct ReplayResult {
 
 /// Replays `records` through a ScanController built from `config`.
 ReplayResult replay_events(const ControllerConfig& config, const std::vector<EventRecord>& records);
+/// Replays `records` through `controller`, fresh (a calibration procedure, say).
+ReplayResult replay_events(Controller& controller, const std::vector<EventRecord>& records);
 
 }  // namespace lf

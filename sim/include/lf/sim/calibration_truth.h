@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "lf/core/controller.h"
+#include "lf/runtime/session.h"
 #include "lf/sim/rig_config.h"
 #include "lf/sim/scene.h"
 #include "lf/sim/sim_harness.h"
@@ -32,8 +33,9 @@ CalibrationTruth calibration_truth(const RigConfig& rig);
 /// from the moment the command reaches it.
 double true_z_move_s(const RigConfig& rig, double distance_mm, std::int64_t setting);
 
-/// Runs a calibration procedure (or any controller) on the twin until it is done or faults.
+/// Runs a calibration procedure (or any controller) on the twin until it is done or faults;
+/// events (may be null) records every input and output, as a scan's event log does.
 RunResult run_procedure(const Scene& scene, Controller& procedure, const RigConfig& rig,
-                        SimParams sim);
+                        SimParams sim, EventSink* events = nullptr);
 
 }  // namespace lf::sim
