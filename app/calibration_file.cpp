@@ -12,7 +12,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
+#include "config_keys.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
 #include "lf/log/event_format.h"
@@ -30,23 +32,23 @@ namespace fs = std::filesystem;
 }
 
 /// Every value the file holds is a config key's (calibration.*) and goes through that key's range
-/// in config_keys; where each came from, for the errors that name it.
+/// in the key table (config_keys.h); where each came from, for the errors that name it.
 class Ranges {
  public:
-  explicit Ranges(const std::string& path) : path_(path), keys_(config_keys(scratch_)) {}
+  explicit Ranges(const std::string& path) : path_(path) {}
 
   /// Fails naming the file key unless v is a good value of config_key.
   void check(const YAML::Node& at, const std::string& file_key, const std::string& config_key,
              double v) {
-    for (const auto& k : keys_) {
-      if (k.key != config_key) continue;
-      if (const auto problem = value_problem(k, v)) {
+    // Only the key's range and type are wanted, not scratch_'s value.
+    const auto check_range = [&](const KeySpec& spec, const auto& field) {
+      if (const auto problem = value_problem(spec, field, v)) {
         fail(path_, at, file_key, format_number(v) + ": " + *problem + " (as " + config_key + ")");
       }
-      origins_[config_key] = {line_of(at), file_key};
-      return;
-    }
-    throw std::logic_error("calibration file: no config key " + config_key);
+    };
+    const bool known = visit_config_key(std::as_const(scratch_), config_key, check_range);
+    if (!known) throw std::logic_error("calibration file: no config key " + config_key);
+    origins_[config_key] = {line_of(at), file_key};
   }
 
   /// The file's values against each other, as check_config does a run's.
@@ -63,7 +65,6 @@ class Ranges {
  private:
   const std::string& path_;
   RunConfig scratch_;
-  std::vector<ConfigKey> keys_;
   std::map<std::string, std::pair<int, std::string>> origins_;
 };
 
@@ -250,13 +251,15 @@ CalibrationFile read_calibration_file(const std::string& path) {
 std::optional<std::string> calibration_problem(const CalibrationFile& file) {
   RunConfig scratch;
   apply_calibration(file, scratch.controller.calibration);
-  for (const auto& k : config_keys(scratch)) {
-    if (!k.key.starts_with("calibration.")) continue;
-    const double v = std::visit([](auto* p) { return static_cast<double>(*p); }, k.target);
-    if (const auto problem = value_problem(k, v)) {
-      return k.key + " = " + format_number(v) + ": " + *problem;
+  std::optional<std::string> out_of_range;  // the first calibration.* key's
+  visit_config_keys(std::as_const(scratch), [&](const KeySpec& spec, const auto& field) {
+    if (out_of_range || !spec.key.starts_with("calibration.")) return;
+    const auto v = static_cast<double>(field);
+    if (const auto problem = value_problem(spec, field, v)) {
+      out_of_range = std::string(spec.key) + " = " + format_number(v) + ": " + *problem;
     }
-  }
+  });
+  if (out_of_range) return out_of_range;
   std::vector<const Estimate*> estimates;
   for (const auto* e : {&file.x_counts_per_mm, &file.laser_offset_mm, &file.laser_delay_s,
                         &file.laser_tilt_deg, &file.z_counts_per_mm}) {

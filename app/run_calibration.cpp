@@ -5,32 +5,21 @@
 #include <filesystem>
 
 #include "calibration_file.h"
-#include "lf/log/event_format.h"
+#include "config_keys.h"
 
 namespace lf::app {
 
-std::string sim_rig_identity(RunConfig& cfg) {
+std::string sim_rig_identity(const RunConfig& cfg) {
   // FNV-1a over "key=value;" for every rig key, in table order.
   std::uint64_t h = 1469598103934665603ull;
-  for (auto& k : config_keys(cfg)) {
-    if (k.key.rfind("rig.", 0) != 0) continue;
-    std::string text = k.key + "=";
-    std::visit(
-        [&](auto* p) {
-          using T = std::remove_pointer_t<decltype(p)>;
-          if constexpr (std::is_same_v<T, double>) {
-            text += format_number(*p);
-          } else {
-            text += std::to_string(*p);
-          }
-        },
-        k.target);
-    text += ";";
+  visit_config_keys(cfg, [&](const KeySpec& spec, const auto& field) {
+    if (!spec.key.starts_with("rig.")) return;
+    const std::string text = std::string(spec.key) + "=" + value_text(field) + ";";
     for (unsigned char c : text) {
       h ^= c;
       h *= 1099511628211ull;
     }
-  }
+  });
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return std::string("sim twin ") + buf;

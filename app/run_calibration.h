@@ -12,7 +12,7 @@ namespace lf::app {
 
 /// The simulated rig's identity: "sim twin " and a hash of every rig.* value, so a calibration
 /// measured on a twin with other true parameters (--set rig....) reads as stale.
-std::string sim_rig_identity(RunConfig& cfg);
+std::string sim_rig_identity(const RunConfig& cfg);
 
 /// Reads the calibration file at path into cfg.controller.calibration and records the file in
 /// cfg; nullopt when there is none (the thesis's values stay, and warnings says so). Throws

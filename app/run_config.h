@@ -1,13 +1,11 @@
 #pragma once
 // Everything one run is configured by: the rig's truth, the controller's configuration and
-// beliefs, the camera, the simulation. Every value has a dotted key that --set can override and
-// that config.yaml records.
+// beliefs, the camera, the simulation. Every value has a dotted key (config_keys.h) that --set
+// can override and that config.yaml records.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <variant>
-#include <vector>
 
 #include "lf/core/controller_config.h"
 #include "lf/sim/rig_config.h"
@@ -25,27 +23,6 @@ struct RunConfig {
   std::string calibration_file;
   std::string calibration_status;
 };
-
-/// One configurable value: where it lives, its unit and the range it must lie in.
-struct ConfigKey {
-  std::string key;
-  std::variant<double*, std::int64_t*, int*, std::uint64_t*> target;
-  double min = 0.0;
-  double max = 0.0;
-  bool min_exclusive = false;  ///< value must be > min rather than >= min
-  std::string help;
-};
-
-/// The table of every key. Pointers point into cfg.
-std::vector<ConfigKey> config_keys(RunConfig& cfg);
-
-/// What is wrong with v as a value of k: not finite, out of k's range, or not whole for an integer
-/// key; nullopt when v may be stored. The one check every source of a key's value goes through
-/// (--set, a run's config.yaml, the calibration file, calibrate's results).
-std::optional<std::string> value_problem(const ConfigKey& k, double v);
-
-/// Stores v, which value_problem accepted, where k points.
-void store_value(const ConfigKey& k, double v);
 
 /// The key that names the controller's policy (by name, not a number).
 inline constexpr std::string_view kPolicyKey = "controller.policy";
@@ -73,6 +50,6 @@ void check_config(const RunConfig& cfg);
 void apply_speed_preset(RunConfig& cfg, const std::string& speed);
 
 /// The fully resolved config as YAML text (every key, plus the scene and the speed).
-std::string resolved_config_yaml(RunConfig& cfg);
+std::string resolved_config_yaml(const RunConfig& cfg);
 
 }  // namespace lf::app

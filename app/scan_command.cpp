@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_args.h"
+#include "config_keys.h"
 #include "embedded_scene.h"
 #include "focus_command.h"
 #include "lf/core/input_error.h"
@@ -130,11 +131,14 @@ void add_scan_options(CLI::App& app, ScanOptions& o) {
            "list every config key --set accepts, with its range, and exit");
 }
 
-void print_config_keys(RunConfig& cfg) {
-  for (const auto& k : config_keys(cfg)) {
+/// --help-keys: every key with its range (the table does not depend on the values, so a default
+/// config is walked), then the policy key and the checks across keys.
+void print_config_keys() {
+  const RunConfig defaults;
+  visit_config_keys(defaults, [](const KeySpec& k, const auto& /*field*/) {
     std::cout << k.key << "  (" << (k.min_exclusive ? ">" : ">=") << " " << k.min
               << ", <= " << k.max << ")  " << k.help << "\n";
-  }
+  });
   std::cout << "controller.policy  (none | thesis | thesis-compat | planned | pause-and-adjust)\n";
   std::cout << "checked together once all are set: camera.wavelength_min_nm < "
                "camera.wavelength_max_nm, camera.band_binning <= camera.bands, "
@@ -240,8 +244,7 @@ void print_oracle_summary(const OracleRunSummary& oracle) {
 
 int run_scan(const ScanOptions& opt) {
   if (opt.help_keys) {
-    RunConfig defaults;
-    print_config_keys(defaults);
+    print_config_keys();
     return 0;
   }
   PreparedScan p = prepare_scan(opt);

@@ -1,11 +1,12 @@
 #include "sweep_grid.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <sstream>
 
+#include "config_keys.h"
 #include "lf/core/input_error.h"
 #include "lf/log/event_format.h"
 
@@ -33,12 +34,14 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 }  // namespace
 
-double config_value(RunConfig& cfg, const std::string& key) {
-  for (const auto& k : config_keys(cfg)) {
-    if (k.key != key) continue;
-    return std::visit([](auto* p) { return static_cast<double>(*p); }, k.target);
+double config_value(const RunConfig& cfg, const std::string& key) {
+  double value = 0;
+  const bool known = visit_config_key(
+      cfg, key, [&](const KeySpec&, const auto& field) { value = static_cast<double>(field); });
+  if (!known) {
+    throw InputError("--vary " + key + ": unknown config key (see 'linefocus scan --help-keys')");
   }
-  throw InputError("--vary " + key + ": unknown config key (see 'linefocus scan --help-keys')");
+  return value;
 }
 
 VariedKey parse_vary(const std::string& text, const RunConfig& cfg) {

@@ -21,6 +21,6 @@ VariedKey parse_vary(const std::string& text, const RunConfig& cfg);
 std::vector<std::vector<double>> grid_points(const std::vector<VariedKey>& keys);
 
 /// The value of a config key in cfg, as a number.
-double config_value(RunConfig& cfg, const std::string& key);
+double config_value(const RunConfig& cfg, const std::string& key);
 
 }  // namespace lf::app
