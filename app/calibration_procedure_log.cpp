@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lf/core/input_error.h"
 #include "yaml_file.h"
 #include "yaml_number.h"
 
@@ -71,8 +72,24 @@ void visit_fields(Config& c, Visit&& v) {
   v("tick_s", c.tick_s);
 }
 
+template <class Config, class Visit>
+requires std::is_same_v<std::remove_const_t<Config>, FocusSweepProcedureConfig>
+void visit_fields(Config& c, Visit&& v) {
+  v("range_low_mm", c.sweep.range_low_mm);
+  v("range_high_mm", c.sweep.range_high_mm);
+  v("coarse_step_mm", c.sweep.coarse_step_mm);
+  v("fine_step_mm", c.sweep.fine_step_mm);
+  v("fine_half_span_mm", c.sweep.fine_half_span_mm);
+  v("measure", c.measure);
+  v("frames_per_step", c.frames_per_step);
+  v("z_speed_setting", c.z_speed_setting);
+  v("z_counts_per_mm", c.z_counts_per_mm);
+  v("pick_z_mm", c.pick_z_mm);
+  v("tick_s", c.tick_s);
+}
+
 /// The names, in the order ProcedureConfig's alternatives are.
-constexpr std::string_view kNames[] = {"x-steps", "laser-offset", "tilt", "z-velocity"};
+constexpr std::string_view kNames[] = {"x-steps", "laser-offset", "tilt", "z-velocity", "focus"};
 
 struct FieldWriter {
   YAML::Emitter& y;
@@ -80,8 +97,16 @@ struct FieldWriter {
     y << YAML::Key << key << YAML::Value << YamlNumber{v};
   }
   void operator()(const char* key, std::int64_t v) { y << YAML::Key << key << YAML::Value << v; }
+  void operator()(const char* key, int v) { y << YAML::Key << key << YAML::Value << v; }
   void operator()(const char* key, const std::vector<std::int64_t>& v) {
     y << YAML::Key << key << YAML::Value << YAML::Flow << v;
+  }
+  void operator()(const char* key, FocusMeasure m) {
+    y << YAML::Key << key << YAML::Value << std::string(to_string(m));
+  }
+  /// Left out when unset.
+  void operator()(const char* key, const std::optional<double>& v) {
+    if (v) (*this)(key, *v);
   }
 };
 
@@ -95,6 +120,28 @@ class FieldReader {
     if (std::string_view(key) == "tick_s" && !(v > 0)) problem(key, "must be > 0");
   }
   void operator()(const char* key, std::int64_t& v) { v = whole(need(key), key); }
+  void operator()(const char* key, int& v) {
+    const std::int64_t w = whole(need(key), key);
+    if (w < 1 || w > 1000000) problem(key, "out of range, must be 1 to 1000000");
+    v = static_cast<int>(w);
+  }
+  void operator()(const char* key, FocusMeasure& m) {
+    const YAML::Node n = need(key);
+    try {
+      m = parse_focus_measure(n.IsScalar() ? n.Scalar() : std::string());
+    } catch (const InputError& e) {
+      fail(path_, line_of(n), "procedure." + std::string(key), e.what());
+    }
+  }
+  void operator()(const char* key, std::optional<double>& v) {
+    if (!map_[key]) {
+      v.reset();
+      return;
+    }
+    double d = 0;
+    (*this)(key, d);
+    v = d;
+  }
   void operator()(const char* key, std::vector<std::int64_t>& v) {
     const YAML::Node n = need(key);
     if (!n.IsSequence() || n.size() == 0) problem(key, "expected a list of speed settings");
@@ -170,8 +217,9 @@ std::optional<ProcedureConfig> recorded_procedure(const std::string& config_yaml
   if (n == kNames[1]) return read_fields<LaserOffsetCalibrationConfig>(config_yaml_path, map);
   if (n == kNames[2]) return read_fields<TiltCalibrationConfig>(config_yaml_path, map);
   if (n == kNames[3]) return read_fields<ZVelocityCalibrationConfig>(config_yaml_path, map);
+  if (n == kNames[4]) return read_fields<FocusSweepProcedureConfig>(config_yaml_path, map);
   fail(config_yaml_path, line_of(name), "procedure.name",
-       "unknown procedure '" + n + "' (known: x-steps, laser-offset, tilt, z-velocity)");
+       "unknown procedure '" + n + "' (known: x-steps, laser-offset, tilt, z-velocity, focus)");
 }
 
 std::unique_ptr<Controller> make_procedure(const ProcedureConfig& config) {
@@ -184,8 +232,10 @@ std::unique_ptr<Controller> make_procedure(const ProcedureConfig& config) {
           return std::make_unique<LaserOffsetCalibration>(c);
         } else if constexpr (std::is_same_v<C, TiltCalibrationConfig>) {
           return std::make_unique<TiltCalibration>(c);
-        } else {
+        } else if constexpr (std::is_same_v<C, ZVelocityCalibrationConfig>) {
           return std::make_unique<ZVelocityCalibration>(c);
+        } else {
+          return std::make_unique<FocusSweepProcedure>(c);
         }
       },
       config);

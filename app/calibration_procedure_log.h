@@ -1,8 +1,8 @@
 #pragma once
-// What a calibration's log folder records of the procedure that ran, so that `linefocus replay`
-// can build the same procedure again: its name and every value of its configuration, as the
-// `procedure` section of the folder's config.yaml (after the run config, which describes the
-// twin it ran on).
+// What the log folder of a calibration or of the initial focus sweep records of the procedure that
+// ran, so that `linefocus replay` can build the same procedure again: its name and every value of
+// its configuration, as the `procedure` section of the folder's config.yaml (after the run config,
+// which describes the twin it ran on).
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "lf/core/controller.h"
+#include "lf/core/focus_sweep_procedure.h"
 #include "lf/core/laser_offset_calibration.h"
 #include "lf/core/tilt_calibration.h"
 #include "lf/core/x_counts_calibration.h"
@@ -17,10 +18,12 @@
 
 namespace lf::app {
 
-using ProcedureConfig = std::variant<XCountsCalibrationConfig, LaserOffsetCalibrationConfig,
-                                     TiltCalibrationConfig, ZVelocityCalibrationConfig>;
+using ProcedureConfig =
+    std::variant<XCountsCalibrationConfig, LaserOffsetCalibrationConfig, TiltCalibrationConfig,
+                 ZVelocityCalibrationConfig, FocusSweepProcedureConfig>;
 
-/// x-steps, laser-offset, tilt or z-velocity: the name `linefocus calibrate` knows it by.
+/// x-steps, laser-offset, tilt or z-velocity (the names `linefocus calibrate` knows them by), or
+/// focus (the initial focus sweep of `linefocus focus`).
 std::string_view procedure_name(const ProcedureConfig& config);
 
 /// The `procedure` section appended to the log's config.yaml.

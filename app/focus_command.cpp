@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -9,13 +10,16 @@
 #include <sstream>
 #include <tuple>
 
+#include "calibration_procedure_log.h"
 #include "cli_args.h"
 #include "cli_options.h"
 #include "embedded_scene.h"
 #include "focus_options.h"
 #include "lf/core/input_error.h"
 #include "lf/log/atomic_file.h"
+#include "lf/log/event_log_writer.h"
 #include "lf/sim/scene.h"
+#include "run_folder.h"
 
 namespace lf::app {
 namespace {
@@ -26,6 +30,7 @@ struct FocusOptions {
   std::optional<std::uint64_t> seed;
   std::vector<std::string> settings;
   std::string out = "focus_curve.csv";
+  std::optional<std::string> log;
 };
 
 const char* phase_name(SweepPhase p) {
@@ -95,6 +100,21 @@ sim::FocusSweepRunConfig default_focus_sweep() {
   // starting 5 mm above and below focus).
   c.image.window = {400, 1200};
   c.lines_per_step = 40;
+  return c;
+}
+
+sim::FocusSweepRunConfig focus_sweep_for(const sim::CameraParams& camera) {
+  sim::FocusSweepRunConfig c = default_focus_sweep();
+  // The default bands are indices of the thesis camera's 160; a camera with other bands (a scan
+  // keeps 40 by default) takes the bands nearest the same wavelengths.
+  sim::CameraParams thesis = camera;
+  thesis.bands = 160;
+  const std::vector<double> from = sim::band_wavelengths_nm(thesis);
+  const std::vector<double> to = sim::band_wavelengths_nm(camera);
+  BandSelection& b = c.image.bands;
+  for (int* band : {&b.red_band, &b.green_band, &b.blue_band, &b.band}) {
+    *band = sim::nearest_band(to, from[static_cast<std::size_t>(*band)]);
+  }
   return c;
 }
 
@@ -168,6 +188,10 @@ void add_focus_options(CLI::App& app, FocusOptions& o) {
                "any scan config key, e.g. --set rig.focus_offset_mm=5 starts the focal plane 5 mm "
                "above the surface ('linefocus scan --help-keys')");
   add_text(app, "--out", o.out, "FILE", "the curve CSV");
+  add_value(
+      app, "--log", [&o](const std::string& v) { o.log = v; }, "DIR",
+      "the sweep's run folder (config.yaml, events.jsonl: 'linefocus replay DIR' replays it); "
+      "default runs/focus, or runs/focus_2 ... when taken");
 }
 
 int run_focus(const FocusOptions& opt) {
@@ -189,12 +213,24 @@ int run_focus(const FocusOptions& opt) {
   std::cout << "linefocus focus: " << scene.name << " (" << to_string(opt.run.measure) << ", "
             << describe(opt.run.image) << ", " << opt.run.lines_per_step
             << " lines per height, seed " << cfg.sim.seed << ")\n";
+  RunFolder folder(opt.log ? std::filesystem::path(*opt.log) : first_free_name("runs/focus"),
+                   false);
+  RunConfig recorded = cfg;
+  recorded.scene_path = opt.scene_path ? *opt.scene_path : "(embedded) scenes/lego.yaml";
+  write_file_atomically(
+      folder.file("config.yaml"),
+      resolved_config_yaml(recorded) + procedure_config_yaml(sim::focus_procedure_config(opt.run)));
+  EventLogWriter events(folder.file("events.jsonl").string());
   const auto wall_start = std::chrono::steady_clock::now();
-  const sim::FocusSweepRunResult r = sim::run_focus_sweep(scene, cfg.rig, cfg.sim, opt.run);
+  const sim::FocusSweepRunResult r =
+      sim::run_focus_sweep(scene, cfg.rig, cfg.sim, opt.run, &events);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  events.flush();
+  folder.commit();
   write_curve(opt.out, r);
   print_summary(r, opt, wall_s);
+  std::cout << "  run folder   " << folder.final_path().string() << "\n";
   return 0;
 }
 
@@ -206,18 +242,6 @@ Command add_focus_command(CLI::App& root) {
       add_command(root, "focus", "initial focusing: sweep Z, find the focus peak", focus_help());
   add_focus_options(app, *opt);
   return {&app, [opt] { return run_focus(*opt); }};
-}
-
-double initial_focus_offset_mm(const sim::Scene& scene, const RunConfig& cfg) {
-  const sim::FocusSweepRunResult r =
-      sim::run_focus_sweep(scene, cfg.rig, cfg.sim, default_focus_sweep());
-  const double offset_mm =
-      r.z_focal_final_mm - scene.height_mm(scene.scan_start_x_mm, scene.track_y_mm);
-  std::cout << "linefocus scan: initial focus (" << to_string(default_focus_sweep().measure)
-            << "): peak at " << fmt("%+.3f", r.chosen_z_mm) << " mm, focal plane "
-            << fmt("%+.3f", offset_mm) << " mm from the surface (was "
-            << fmt("%+.3f", cfg.rig.focus_offset_mm) << ")\n";
-  return offset_mm;
 }
 
 }  // namespace lf::app

@@ -9,12 +9,11 @@ namespace lf::app {
 /// returns the process exit code and throws lf::InputError on bad usage or input.
 Command add_focus_command(CLI::App& root);
 
-/// The sweep `linefocus focus` runs by default (and `scan --initial-focus` uses).
+/// The sweep `linefocus focus` runs by default.
 sim::FocusSweepRunConfig default_focus_sweep();
 
-/// For `scan --initial-focus`: runs the default sweep on the twin as cfg describes it (camera
-/// starting rig.focus_offset_mm off) and returns the focal plane's offset from the surface under
-/// the laser track when it ends: the scan's new rig.focus_offset_mm. Prints one summary line.
-double initial_focus_offset_mm(const sim::Scene& scene, const RunConfig& cfg);
+/// The default sweep for a camera of any number of bands (`scan --initial-focus`): the same
+/// wavelengths.
+sim::FocusSweepRunConfig focus_sweep_for(const sim::CameraParams& camera);
 
 }  // namespace lf::app

@@ -47,6 +47,12 @@ std::string foreign_in_scan_run(const fs::path& dir) {
   if (!fs::is_directory(fs::symlink_status(dir, ec))) return dir.filename().string();
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
+    // A scan's initial focus sweep keeps its own log there (config.yaml, events.jsonl).
+    if (name == "focus" && entry.is_directory(ec) && !entry.is_symlink(ec)) {
+      const std::string inner = foreign_in_scan_run(entry.path());
+      if (!inner.empty()) return "focus/" + inner;
+      continue;
+    }
     if (entry.is_symlink(ec) || !entry.is_regular_file(ec) ||
         (!scan_run_files().count(name) && !is_atomic_temp_name(name))) {
       return name;

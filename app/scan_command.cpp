@@ -114,9 +114,9 @@ void add_scan_options(CLI::App& app, ScanOptions& o) {
   add_run_options(app, o.run, scan_option_help());
   add_flag(app, "--initial-focus", o.initial_focus,
            "before the pre-run, focus the camera on the start line as 'linefocus focus' does (Z "
-           "sweep, contrast peak) and start the scan from there instead of assuming it is in "
-           "focus: rig.focus_offset_mm then only says where the camera starts the sweep, and "
-           "config.yaml records the offset it ended at");
+           "sweep, contrast peak) on the same twin, and start the scan with Z where it ended "
+           "instead of assuming it is in focus: rig.focus_offset_mm then says where the camera "
+           "starts the sweep; the sweep's log is in the run folder's focus/");
   add_flag(app, "--no-vibration-artifacts", o.no_vibration_artifacts,
            "the oracles only: no line of sight off by more than 0.5 px (the visible jitter "
            "threshold) at any phase of the step ripple: the loosest limit on full-step moves "
@@ -183,12 +183,20 @@ PreparedScan prepare_scan(const ScanOptions& opt) {
   // The calibration's values replace the thesis's beliefs; --set still wins.
   p.calibration_warnings = apply_run_options(opt.run, cfg);
   cfg.sim.render_cube = !opt.run.no_cube;
-  if (opt.initial_focus) cfg.rig.focus_offset_mm = initial_focus_offset_mm(p.scene, cfg);
   if (oracle) p.oracle_opts = oracle_options(cfg, opt.run.controller, opt.no_vibration_artifacts);
   p.controller_name = oracle ? opt.run.controller : std::string(to_string(cfg.controller.policy));
   p.run_name = p.scene.name + "-" + p.controller_name + "-" + cfg.speed + "-" +
                std::to_string(cfg.sim.seed);
   return p;
+}
+
+void print_initial_focus(const InitialFocusOutcome& f) {
+  if (!f.done) return;  // the scan's failure says why
+  std::cout << "linefocus scan: initial focus (" << to_string(default_focus_sweep().measure)
+            << "): peak at " << fmt("%+.3f", f.chosen_z_mm) << " mm after "
+            << fmt("%.1f", f.sim_time_s) << " s; focal plane "
+            << fmt("%+.3f", f.focal_offset_end_mm) << " mm from the surface, was "
+            << fmt("%+.3f", f.focal_offset_start_mm) << " (truth, sim only); its log in focus/\n";
 }
 
 void print_summary(const PreparedScan& p, const sim::RunResult& result, const sim::RunMetrics& m,
@@ -266,12 +274,14 @@ int run_scan(const ScanOptions& opt) {
   // metrics-only run (use `linefocus compare` for sharpness without a cube).
   spec.measure_sharpness = cfg.sim.render_cube;
   spec.write_focus_band = cfg.sim.render_cube;
+  if (opt.initial_focus) spec.initial_focus = focus_sweep_for(cfg.rig.camera);
   ProgressBar bar("scan " + p.run_name);
   const SimRunOutcome run = run_sim(p.scene, cfg, spec, folder, [&](ControllerState s, double f) {
     bar.update(std::string(to_string(s)), f);
   });
   bar.update(std::string(to_string(run.result.final_state)), 1.0);
   bar.finish();
+  if (run.focus) print_initial_focus(*run.focus);
   if (!run.done()) {
     std::cerr << "linefocus: scan failed: " << run.result.end_reason << " (partial run kept in "
               << folder.work_path().string() << ")\n";

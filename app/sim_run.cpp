@@ -1,16 +1,65 @@
 #include "sim_run.h"
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
+#include "calibration_procedure_log.h"
+#include "lf/core/focus_sweep_procedure.h"
 #include "lf/core/scan_controller.h"
+#include "lf/log/atomic_file.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/runtime/session.h"
 #include "lf/sim/line_quality_probe.h"
 #include "oracle_config.h"
 
 namespace lf::app {
+namespace {
+
+/// The initial focus sweep of a scan: the procedure, its log in the run folder's focus/, and
+/// its Session, to run before the scan's on the same twin.
+class InitialFocusRun {
+ public:
+  InitialFocusRun(RunFolder& folder, const RunConfig& cfg, const sim::FocusSweepRunConfig& sweep)
+      : procedure_(sim::focus_procedure_config(sweep)),
+        events_((create_dir(folder.file("focus")) / "events.jsonl").string()),
+        session_(procedure_, &events_) {
+    write_file_atomically(
+        folder.file("focus") / "config.yaml",
+        resolved_config_yaml(cfg) + procedure_config_yaml(sim::focus_procedure_config(sweep)));
+  }
+  Session& session() { return session_; }
+
+  InitialFocusOutcome outcome(const sim::RunResult& r, const sim::Scene& scene,
+                              const RunConfig& cfg) {
+    events_.flush();
+    InitialFocusOutcome o;
+    o.done = r.final_state == ControllerState::kDone;
+    o.end_reason = r.end_reason;
+    const double surface_mm = scene.height_mm(scene.scan_start_x_mm, scene.track_y_mm);
+    o.focal_offset_start_mm = cfg.rig.focus_offset_mm;
+    o.focal_offset_end_mm = r.z_focal_final_mm - surface_mm;
+    o.sim_time_s = r.sim_time_s;
+    if (o.done) {
+      o.peak = procedure_.sweep().peak();
+      o.chosen_z_mm = *procedure_.chosen_z_mm();
+    }
+    return o;
+  }
+
+ private:
+  static std::filesystem::path create_dir(const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    return dir;
+  }
+
+  FocusSweepProcedure procedure_;
+  EventLogWriter events_;
+  Session session_;
+};
+
+}  // namespace
 
 SimRunOutcome run_sim(const sim::Scene& scene, RunConfig& cfg, const SimRunSpec& spec,
                       RunFolder& folder, const sim::ProgressFn& progress) {
@@ -32,9 +81,25 @@ SimRunOutcome run_sim(const sim::Scene& scene, RunConfig& cfg, const SimRunSpec&
     oracle.emplace(scene, cfg.rig, cfg.sim, cfg.controller.scan_length_mm, *spec.oracle);
     harness.set_z_driver(&*oracle);
   }
+  std::optional<InitialFocusRun> focus;
+  if (spec.initial_focus) {
+    focus.emplace(folder, cfg, *spec.initial_focus);
+    harness.set_focus_window(spec.initial_focus->image);
+  }
   SimRunOutcome out;
   const auto wall_start = std::chrono::steady_clock::now();
-  out.result = harness.run(session, &probe, progress);
+  if (focus) {
+    Session* const in_turn[] = {&focus->session(), &session};
+    const std::vector<sim::RunResult> results = harness.run_in_turn(in_turn, &probe, progress);
+    out.focus = focus->outcome(results.front(), scene, cfg);
+    out.result = results.back();
+    if (!out.focus->done) {
+      out.result.final_state = ControllerState::kFault;
+      out.result.end_reason = "initial focus sweep: " + out.result.end_reason;
+    }
+  } else {
+    out.result = harness.run(session, &probe, progress);
+  }
   out.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   events.flush();

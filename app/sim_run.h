@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "lf/sim/focus_sweep_run.h"
 #include "lf/sim/oracle_driver.h"
 #include "lf/sim/run_metrics.h"
 #include "lf/sim/scene.h"
@@ -26,6 +27,21 @@ struct SimRunSpec {
   CubeRunInfo info;
   bool measure_sharpness = false;  ///< the probe renders the focus band twice per line for it
   bool write_focus_band = false;   ///< focus_band.png, when the probe saw lines
+  /// Set: the initial focus sweep runs first on the same twin and the scan starts where it left
+  /// Z; its own log (config.yaml, events.jsonl) goes in the run folder's focus/.
+  std::optional<sim::FocusSweepRunConfig> initial_focus;
+};
+
+/// How the initial focus sweep ended, and (truth) how far from the surface it left the focal
+/// plane.
+struct InitialFocusOutcome {
+  bool done = false;
+  std::string end_reason;
+  FocusPeak peak;
+  double chosen_z_mm = 0.0;
+  double focal_offset_start_mm = 0.0;  ///< focal plane minus surface under the track, truth
+  double focal_offset_end_mm = 0.0;
+  double sim_time_s = 0.0;
 };
 
 /// What the oracle planned and what its plan gave when replayed through the twin's models.
@@ -41,6 +57,7 @@ struct SimRunOutcome {
   sim::RunResult result;
   sim::RunMetrics metrics;
   std::optional<OracleRunSummary> oracle;
+  std::optional<InitialFocusOutcome> focus;
   double wall_s = 0.0;  ///< the harness's run, on the wall clock
   bool done() const { return result.final_state == ControllerState::kDone; }
 };

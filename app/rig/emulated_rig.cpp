@@ -91,7 +91,7 @@ void EmulatedRig::WorldCamera::command(const CameraCommand& command, Time /*now*
   std::lock_guard lock(rig_.mutex_);
   if (command.kind == CameraCommand::Kind::kStart) {
     rig_.world_.start_capture(rig_.world_.time_s());
-  } else {
+  } else if (command.kind == CameraCommand::Kind::kStop) {
     rig_.world_.stop_capture();
   }
 }

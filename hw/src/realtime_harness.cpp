@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 namespace lf::hw {
 namespace {
@@ -141,6 +142,10 @@ class RealtimeRun {
           if (w->axis() == ac->axis) w->enqueue(*ac);
         }
       } else if (const auto* cc = std::get_if<CameraCommand>(&c)) {
+        if (cc->kind == CameraCommand::Kind::kCaptureWindow) {
+          // Only the focus sweep asks for one, and the rig runs no focus sweep yet.
+          throw std::logic_error("the rig's cameras cannot capture a focus window");
+        }
         capturing_ = cc->kind == CameraCommand::Kind::kStart;
         if (devices_.camera) devices_.camera->command(*cc, now);
       }

@@ -6,23 +6,13 @@
 #include <opencv2/core.hpp>
 #include <stdexcept>
 
+#include "lf/sim/camera_params.h"
 #include "lf/sim/png_file.h"
 
 namespace lf::sim {
 namespace {
 
 constexpr double kWhitePercentile = 0.98;
-
-int nearest_band(const std::vector<double>& wavelengths_nm, double target_nm) {
-  int best = 0;
-  for (int b = 1; b < static_cast<int>(wavelengths_nm.size()); ++b) {
-    // Strictly closer only, so a tie keeps the lower band.
-    if (std::abs(wavelengths_nm[b] - target_nm) < std::abs(wavelengths_nm[best] - target_nm)) {
-      best = b;
-    }
-  }
-  return best;
-}
 
 std::uint16_t average_pair(std::uint16_t a, std::uint16_t b) {
   return static_cast<std::uint16_t>((static_cast<unsigned>(a) + b + 1u) / 2u);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <regex>
 #include <string>
@@ -67,6 +68,51 @@ TEST(InitialFocus, PickOverridesThePeak) {
   // 1 mm down from 3 mm above focus: 2 mm above (the stage's counts/mm belief is 0.4 % off).
   EXPECT_NEAR(final_error_mm(r.stdout_text), 2.0, 0.05) << r.stdout_text;
   EXPECT_TRUE(fs::exists(dir / "focus_curve.csv"));
+}
+
+TEST(InitialFocus, TheSweepLeavesARunFolderThatReplays) {
+  const fs::path dir = work_dir("log");
+  const auto r = test::run_linefocus(
+      "focus " + scene("flat.yaml") + " --set rig.focus_offset_mm=2 --log sweep", dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  std::ifstream in(dir / "sweep" / "events.jsonl");
+  std::string line;
+  int records = 0, windows = 0;
+  while (std::getline(in, line)) {
+    ++records;
+    windows += line.find("\"type\":\"camera_window\"") != std::string::npos;
+  }
+  // One camera window per height measured, as the curve has them.
+  const auto curve = test::read_csv((dir / "focus_curve.csv").string());
+  EXPECT_EQ(windows, static_cast<int>(curve.rows.size()));
+  const auto replay = test::run_linefocus("replay sweep", dir.string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.stdout_text << replay.stderr_text;
+  const std::string n = std::to_string(records);
+  EXPECT_NE(replay.stdout_text.find(n + "/" + n + " outputs identical"), std::string::npos)
+      << replay.stdout_text;
+  EXPECT_NE(replay.stdout_text.find("focus calibration procedure"), std::string::npos);
+}
+
+TEST(InitialFocus, AScanFocusesFirstOnTheSameTwinAndBothLogsReplay) {
+  const fs::path dir = work_dir("scan");
+  const auto r = test::run_linefocus("scan " + scene("flat.yaml") +
+                                         " --no-cube --initial-focus --set rig.focus_offset_mm=4 "
+                                         "--set controller.scan_length_mm=20 --out run",
+                                     dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stdout_text << r.stderr_text;
+  // "focal plane +0.050 mm from the surface, was +4.000 (truth, sim only)": the sweep moved Z,
+  // and the scan started there (its config still says where the camera started).
+  const std::regex re(R"(focal plane ([-+0-9.]+) mm from the surface, was \+4\.000)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.stdout_text, m, re)) << r.stdout_text;
+  EXPECT_LE(std::abs(std::stod(m[1])), 0.2) << r.stdout_text;
+  // Started 4 mm above the table, out of the 2.5 mm depth of field, the flat scan is in focus.
+  EXPECT_NE(r.stdout_text.find("in DOF       track 100.0 %"), std::string::npos) << r.stdout_text;
+  for (const char* log : {"run", "run/focus"}) {
+    const auto replay = test::run_linefocus(std::string("replay ") + log, dir.string());
+    ASSERT_EQ(replay.exit_code, 0) << log << "\n" << replay.stdout_text << replay.stderr_text;
+    EXPECT_NE(replay.stdout_text.find("outputs identical"), std::string::npos);
+  }
 }
 
 // Columns of passive.csv by name, NaN rows (window not yet full) dropped.

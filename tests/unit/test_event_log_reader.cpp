@@ -56,6 +56,9 @@ std::vector<Input> every_input() {
       ZRequest{ZRequest::Kind::kSetSpeed, 1000, ns(std::numeric_limits<std::int64_t>::max())});
   in.emplace_back(ZRequest{ZRequest::Kind::kMoveAbsolute, -1277, ns(8)});
   in.emplace_back(TimerTick{ns(std::numeric_limits<std::int64_t>::min())});
+  in.emplace_back(
+      CameraWindow{std::vector<double>(std::begin(kAwkward), std::end(kAwkward)), 7, ns(9)});
+  in.emplace_back(CameraWindow{{}, 1, ns(10)});
   in.emplace_back(OperatorRequest{OperatorRequest::Kind::kStartScan, ns(0)});
   in.emplace_back(OperatorRequest{OperatorRequest::Kind::kStop, ns(7)});
   return in;
@@ -76,7 +79,8 @@ std::vector<Output> every_output() {
                 AxisCommand{AxisId::kX, AxisCommand::Kind::kMoveRelative, 5},
                 stop_axis(AxisId::kX),
                 CameraCommand{CameraCommand::Kind::kStart},
-                CameraCommand{CameraCommand::Kind::kStop}};
+                CameraCommand{CameraCommand::Kind::kStop},
+                CameraCommand{CameraCommand::Kind::kCaptureWindow, 40}};
   Diagnostic refocus;
   refocus.name = "refocus";
   for (double d : kAwkward) {

@@ -37,6 +37,8 @@ Output CalibrationProcedure::handle(const Input& input) {
             return;
           }
           step(in.t, out);
+        } else if constexpr (std::is_same_v<T, CameraWindow>) {
+          if (phase_ == Phase::kRunning) on_camera_window(in, out);
         } else if constexpr (std::is_same_v<T, OperatorRequest>) {
           if (in.kind == OperatorRequest::Kind::kStartScan) {
             if (phase_ != Phase::kIdle) return;
@@ -116,9 +118,9 @@ Sweep CalibrationProcedure::take_recording() {
   return out;
 }
 
-void CalibrationProcedure::finish(Output& out, Diagnostic result) {
+void CalibrationProcedure::finish(Output& out, Diagnostic result, std::string why) {
   out.diagnostics.push_back(std::move(result));
-  out.end = RunEnd{RunEnd::Kind::kDone, "calibration finished"};
+  out.end = RunEnd{RunEnd::Kind::kDone, std::move(why)};
   phase_ = Phase::kDone;
 }
 

@@ -92,7 +92,9 @@ void append_command(std::string& out, const Command& command) {
               .text("cmd", kKinds[static_cast<int>(c.kind)])
               .whole("v", c.value);
         } else {
-          o.text("camera", c.kind == CameraCommand::Kind::kStart ? "start" : "stop");
+          static constexpr const char* kCameraKinds[] = {"start", "stop", "capture_window"};
+          o.text("camera", kCameraKinds[static_cast<int>(c.kind)]);
+          if (c.kind == CameraCommand::Kind::kCaptureWindow) o.whole("frames", c.frames);
         }
       },
       command);
@@ -134,6 +136,16 @@ void append_input(std::string& out, const Input& input) {
               .time("t", in.t);
         } else if constexpr (std::is_same_v<T, TimerTick>) {
           o.text("type", "tick").time("t", in.t);
+        } else if constexpr (std::is_same_v<T, CameraWindow>) {
+          o.text("type", "camera_window").whole("frames", in.frames);
+          std::string& list = o.member("samples");
+          list += '[';
+          for (std::size_t i = 0; i < in.samples.size(); ++i) {
+            if (i) list += ',';
+            list += format_number(in.samples[i]);
+          }
+          list += ']';
+          o.time("t", in.t);
         } else {
           o.text("type", "operator")
               .text("request", in.kind == OperatorRequest::Kind::kStartScan ? "start_scan" : "stop")

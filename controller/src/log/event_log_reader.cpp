@@ -116,6 +116,29 @@ class Fields {
     return v.text;
   }
   Time time(std::string_view key) { return Time(Duration(int64(key))); }
+  /// A count of camera frames: 1 or more, and within what a 32-bit count holds.
+  std::int32_t frame_count(std::string_view key) {
+    const std::int64_t n = int64(key);
+    if (n < 1 || n > std::numeric_limits<std::int32_t>::max()) {
+      fail(sub(key), std::to_string(n) + " frames: expected 1 or more");
+    }
+    return static_cast<std::int32_t>(n);
+  }
+  /// A list of finite or null numbers (null: not finite, as the writer writes them).
+  std::vector<double> numbers(std::string_view key) {
+    const Value& v = need(key);
+    if (!v.is(Kind::kArray)) fail(sub(key), "expected a list of numbers, got " + describe(v));
+    std::vector<double> out;
+    out.reserve(v.items.size());
+    for (std::size_t i = 0; i < v.items.size(); ++i) {
+      try {
+        out.push_back(to_double(v.items[i]));
+      } catch (const std::invalid_argument& e) {
+        fail(sub(key) + "[" + std::to_string(i) + "]", e.what());
+      }
+    }
+    return out;
+  }
 
   /// The index of `name` in `names`, or an error listing them.
   template <typename Enum, std::size_t N>
@@ -173,6 +196,12 @@ Input parse_input(const Value& v) {
     input = r;
   } else if (type == "tick") {
     input = TimerTick{f.time("t")};
+  } else if (type == "camera_window") {
+    CameraWindow w;
+    w.frames = f.frame_count("frames");
+    w.samples = f.numbers("samples");
+    w.t = f.time("t");
+    input = std::move(w);
   } else if (type == "operator") {
     OperatorRequest r;
     r.kind = f.choice<OperatorRequest::Kind>("request",
@@ -181,7 +210,7 @@ Input parse_input(const Value& v) {
     input = r;
   } else {
     fail("in.type", "unknown input type '" + shown(type) +
-                        "' (known: axis, laser, z_request, tick, operator)");
+                        "' (known: axis, laser, z_request, tick, operator, camera_window)");
   }
   f.done();
   return input;
@@ -191,8 +220,10 @@ Command parse_command(const Value& v, const std::string& path) {
   Fields f(v, path);
   Command command;
   if (f.maybe("camera")) {
-    command = CameraCommand{
-        f.choice<CameraCommand::Kind>("camera", std::array<std::string_view, 2>{"start", "stop"})};
+    CameraCommand c{f.choice<CameraCommand::Kind>(
+        "camera", std::array<std::string_view, 3>{"start", "stop", "capture_window"})};
+    if (c.kind == CameraCommand::Kind::kCaptureWindow) c.frames = f.frame_count("frames");
+    command = c;
   } else {
     AxisCommand c;
     c.axis = f.choice<AxisId>("axis", enum_names<AxisId, 2>());
@@ -262,16 +293,18 @@ Output parse_output(const Value& v) {
 constexpr Duration kMaxRunTime = std::chrono::hours(24 * 12);
 
 /// The inputs that arrive in time order: each stage's and the laser's own thread, the oracle,
-/// and the harness's clock (timer ticks and operator requests).
+/// the harness's clock (timer ticks and operator requests) and the camera.
 std::size_t time_source(const Input& input) {
   if (const auto* a = std::get_if<AxisState>(&input)) return a->axis == AxisId::kX ? 0 : 1;
   if (std::holds_alternative<DisplacementSample>(input)) return 2;
   if (std::holds_alternative<ZRequest>(input)) return 3;
+  if (std::holds_alternative<CameraWindow>(input)) return 5;
   return 4;
 }
 
-constexpr std::array<std::string_view, 5> kTimeSourceNames = {
-    "X stage state", "Z stage state", "laser sample", "Z request", "tick or operator request"};
+constexpr std::array<std::string_view, 6> kTimeSourceNames = {
+    "X stage state", "Z stage state", "laser sample", "Z request", "tick or operator request",
+    "camera window"};
 
 std::string seconds(Time t) {
   std::ostringstream os;

@@ -31,6 +31,8 @@ class CalibrationProcedure : public Controller {
   virtual void begin(Time t, Output& out) = 0;
   /// Called on every later tick while running.
   virtual void step(Time t, Output& out) = 0;
+  /// The camera's answer to a CameraCommand::kCaptureWindow, while running.
+  virtual void on_camera_window(const CameraWindow& /*window*/, Output& /*out*/) {}
 
   /// Sets the speed and sends a move; move_done() tells when it is over.
   void move_axis(AxisId axis, std::int64_t target_counts, std::int64_t speed_setting, Output& out);
@@ -43,7 +45,7 @@ class CalibrationProcedure : public Controller {
   Sweep take_recording();
   const Sweep& recording() const { return recording_; }
 
-  void finish(Output& out, Diagnostic result);
+  void finish(Output& out, Diagnostic result, std::string why = "calibration finished");
   void fail(Output& out, const std::string& why);
 
   const AxisState& axis_state(AxisId axis) const;

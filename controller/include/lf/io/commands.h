@@ -18,8 +18,12 @@ struct AxisCommand {
 };
 
 struct CameraCommand {
-  enum class Kind : std::uint8_t { kStart = 0, kStop = 1 };
+  /// kStart / kStop: the scan's line capture. kCaptureWindow: with the camera still, capture
+  /// `frames` frames and report the mean of each focus-window sample over them (a CameraWindow
+  /// input); the focus window and the channel are the camera's set-up, not the controller's.
+  enum class Kind : std::uint8_t { kStart = 0, kStop = 1, kCaptureWindow = 2 };
   Kind kind = Kind::kStart;
+  std::int32_t frames = 0;  ///< kCaptureWindow only
   friend bool operator==(const CameraCommand&, const CameraCommand&) = default;
 };
 

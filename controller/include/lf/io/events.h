@@ -14,7 +14,8 @@
 
 namespace lf {
 
-using Input = std::variant<AxisState, DisplacementSample, ZRequest, TimerTick, OperatorRequest>;
+using Input =
+    std::variant<AxisState, DisplacementSample, ZRequest, TimerTick, OperatorRequest, CameraWindow>;
 
 /// Time an input carries (t_arrival for laser samples: that is when the controller can know it).
 Time time_of(const Input& input);

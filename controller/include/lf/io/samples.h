@@ -2,6 +2,7 @@
 // Typed samples that devices push to the controller.
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "lf/io/time.h"
 
@@ -60,6 +61,15 @@ struct ZRequest {
   std::int64_t value = 0;  ///< target counts, or speed setting
   Time t{};
   friend bool operator==(const ZRequest&, const ZRequest&) = default;
+};
+
+/// The camera's answer to CameraCommand::kCaptureWindow: each focus-window sample averaged over
+/// the frames (a still camera sees one line in all of them, so averaging only cuts the noise).
+struct CameraWindow {
+  std::vector<double> samples;
+  std::int32_t frames = 0;
+  Time t{};  ///< when the last frame was read out
+  friend bool operator==(const CameraWindow&, const CameraWindow&) = default;
 };
 
 /// What an operator (or a batch script standing in for one) asks for.

@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the simulated push-broom camera (HySpex VNIR-1600 on the thesis rig). Numbers and
 // their basis: docs/physics.md sections 1 and 5; docs/rig.md "Hardware".
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,18 @@ inline std::vector<double> band_wavelengths_nm(const CameraParams& params) {
     out[b] = params.wavelength_min_nm + static_cast<double>(b) * step_nm;
   }
   return out;
+}
+
+/// The band whose centre is nearest target_nm (the lower of two as near).
+inline int nearest_band(const std::vector<double>& wavelengths_nm, double target_nm) {
+  int best = 0;
+  for (int b = 1; b < static_cast<int>(wavelengths_nm.size()); ++b) {
+    // Strictly closer only, so a tie keeps the lower band.
+    if (std::abs(wavelengths_nm[b] - target_nm) < std::abs(wavelengths_nm[best] - target_nm)) {
+      best = b;
+    }
+  }
+  return best;
 }
 
 /// Throws lf::InputError naming the first camera parameter that cannot work.

@@ -1,14 +1,17 @@
 #pragma once
-// Runs the initial focus sweep (lf/core/focus_sweep.h) on the twin: the Z stage model moves the
-// camera to each height the sweep asks for, the camera captures a window of lines there at the
-// scan's start position, the measure (lf/core) turns them into one focus value. Ground truth (the
-// surface under the focus window) is recorded, never given to the sweep.
+// Runs the initial focus sweep (lf/core/focus_sweep_procedure.h) on the twin through the sim
+// harness, like any procedure: the Z stage model moves the camera to each height the sweep asks
+// for, the twin's camera captures frames of the focus window there at the scan's start position,
+// and the procedure turns their mean into a focus value. Ground truth (the focal plane and the
+// surface under the focus window) is recorded, never given to the procedure.
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "lf/core/focus_measures.h"
 #include "lf/core/focus_sweep.h"
+#include "lf/core/focus_sweep_procedure.h"
+#include "lf/runtime/session.h"
 #include "lf/sim/focus_camera.h"
 #include "lf/sim/rig_config.h"
 #include "lf/sim/scene.h"
@@ -43,10 +46,14 @@ struct FocusSweepRunResult {
   double error_mm() const { return z_focal_final_mm - true_focus_mm; }
 };
 
+/// The procedure's configuration for a run configured so.
+FocusSweepProcedureConfig focus_procedure_config(const FocusSweepRunConfig& config);
+
 /// The camera starts with its focal plane rig.focus_offset_mm above the surface under the laser
-/// track at the scan start (as a scan would) and looks at the scan's start line. Throws
-/// std::runtime_error when the stage does not settle or hits a travel end.
-FocusSweepRunResult run_focus_sweep(const Scene& scene, const RigConfig& rig, const SimParams& sim,
-                                    const FocusSweepRunConfig& config);
+/// track at the scan start (as a scan would) and looks at the scan's start line; events (may be
+/// null) records the procedure's inputs and outputs. Throws std::runtime_error with the
+/// procedure's reason when it fails (Z at a travel end, say).
+FocusSweepRunResult run_focus_sweep(const Scene& scene, const RigConfig& rig, SimParams sim,
+                                    const FocusSweepRunConfig& config, EventSink* events = nullptr);
 
 }  // namespace lf::sim
