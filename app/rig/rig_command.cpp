@@ -25,8 +25,7 @@ harness. The run folder is the same as a simulated scan's and replays with 'line
 'linefocus rig COMMAND --help' shows one command.
 )";
   h.footer =
-      R"(calibrate and focus are not supported in rig mode yet (use them on the twin: 'linefocus
-calibrate', 'linefocus focus').
+      R"(focus is not supported in rig mode yet (use it on the twin: 'linefocus focus').
 
 safety: every Z target is clamped to the safe range before a byte is sent (a warning says so);
 a lost connection, a stage that stops answering, reports a fault or closes a limit switch, or a
@@ -62,7 +61,7 @@ void add_rig_modes(CLI::App& rig, RigGlobalOptions& g) {
       ->group("modes");
 }
 
-/// `rig calibrate` and `rig focus`: not listed, refused with what to do instead.
+/// `rig focus`: not listed, refused with what to do instead.
 Command unsupported(CLI::App& rig, const std::string& name) {
   CLI::App& app = add_command(rig, name, "", {}, "");
   return {&app, [name]() -> int {
@@ -87,7 +86,7 @@ Command add_rig_command(CLI::App& root) {
                               rig_help());
   add_rig_modes(rig, *global);
   const std::vector<Command> commands = {add_rig_scan(rig, global), add_rig_jog(rig, global),
-                                         add_rig_cube_lines(rig), unsupported(rig, "calibrate"),
+                                         add_rig_calibrate(rig, global), add_rig_cube_lines(rig),
                                          unsupported(rig, "focus")};
   return {&rig, [&rig, commands] { return run_selected(rig, commands); }};
 }

@@ -284,3 +284,42 @@ TEST(RigFile, CameraKeysAreCheckedAndReachTheCameraBackend) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RigEmulate, CalibrateRunsTheProcedureThroughTheDriversSavesItAndTheLogReplays) {
+  const fs::path dir = work("calibrate");
+  const Ran r = run("rig --emulate calibrate laser-offset --calibration cal.yaml --logs logs", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // The twin's 13.65 mm laser-to-FOV distance, found through the real-time loop as on the twin
+  // (within the 0.05 mm the twin's calibration test allows).
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("laser-to-FOV +([0-9.]+) \\+- ([0-9.]+) mm")))
+      << r.out;
+  EXPECT_NEAR(std::stod(m[1]), 13.65, 0.05) << r.out;
+  const std::string file = slurp(dir / "cal.yaml");
+  EXPECT_NE(file.find("laser_offset_mm:"), std::string::npos) << file;
+  EXPECT_NE(file.find("laser_delay_s:"), std::string::npos) << file;
+  // The log replays record for record.
+  const std::string events = slurp(dir / "logs" / "laser-offset" / "events.jsonl");
+  const auto records = std::count(events.begin(), events.end(), '\n');
+  ASSERT_GT(records, 100);
+  const Ran replay = run("replay logs/laser-offset", dir);
+  ASSERT_EQ(replay.code, 0) << replay.out << replay.err;
+  const std::string n = std::to_string(records);
+  EXPECT_NE(replay.out.find(n + "/" + n + " outputs identical"), std::string::npos) << replay.out;
+}
+
+TEST(RigFile, CalibrateOnRealPortsAsksTheOperatorFirst) {
+  const fs::path dir = work("calibrate-ask");
+  // No terminal to answer on: refused before any port is opened, and the file is not touched.
+  const Ran r = run("rig --config " + std::string(LF_SOURCE_DIR) +
+                        "/rig/thesis_rig.yaml calibrate x-steps --calibration cal.yaml < /dev/null",
+                    dir);
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("gauge block"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("no answer on the terminal (pass --yes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "cal.yaml"));
+}
+
+}  // namespace
