@@ -93,13 +93,53 @@ void EmulatedRig::WorldCamera::command(const CameraCommand& command, Time /*now*
     rig_.world_.start_capture(rig_.world_.time_s());
   } else if (command.kind == CameraCommand::Kind::kStop) {
     rig_.world_.stop_capture();
+  } else if (rig_.focus_camera_) {
+    rig_.window_ = WindowCapture{
+        command.frames, 0, rig_.world_.time_s() + rig_.camera_params_.frame_period_s, {}};
   }
+}
+
+void EmulatedRig::set_focus_window(const sim::FocusImageConfig& image) {
+  std::lock_guard lock(mutex_);
+  focus_camera_.emplace(scene_, camera_params_, image, seed_);
+}
+
+double EmulatedRig::z_focal_mm() const {
+  std::lock_guard lock(mutex_);
+  return world_.z_focal_mm();
+}
+
+double EmulatedRig::focus_window_surface_mm() const {
+  std::lock_guard lock(mutex_);
+  return focus_camera_ ? focus_camera_->window_centre_height_mm(world_.x_fov_mm()) : 0.0;
+}
+
+std::optional<CameraWindow> EmulatedRig::capture_window_frames() {
+  WindowCapture& w = window_;
+  while (w.frames > 0 && world_.time_s() >= w.next_frame_s) {
+    const std::span<const double> frame =
+        focus_camera_->capture(world_.x_fov_mm(), world_.z_focal_mm());
+    w.sum.resize(frame.size(), 0.0);
+    for (std::size_t i = 0; i < frame.size(); ++i) w.sum[i] += frame[i];
+    w.next_frame_s += camera_params_.frame_period_s;
+    if (++w.taken < w.frames) continue;
+    CameraWindow done{std::move(w.sum), w.frames, clock_.now()};
+    for (double& v : done.samples) v /= w.frames;
+    w = WindowCapture{};
+    return done;
+  }
+  return std::nullopt;
 }
 
 EmulatedRig::EmulatedRig(const sim::Scene& scene, const sim::RigConfig& rig,
                          const sim::SimParams& sim, sim::LineSink* lines, hw::RealtimeClock clock,
                          EmulatedFault fault)
-    : clock_(clock), fault_(fault), world_(scene, rig, sim, lines) {
+    : clock_(clock),
+      fault_(fault),
+      world_(scene, rig, sim, lines),
+      scene_(scene),
+      camera_params_(rig.camera),
+      seed_(sim.seed) {
   x_world_ = std::make_unique<WorldStage>(*this, AxisId::kX, rig.x.counts_per_mm);
   z_world_ = std::make_unique<WorldStage>(*this, AxisId::kZ, rig.z.counts_per_mm);
   // Serials as the thesis's USMC enumeration found them: 1750 horizontal, 4027 vertical (7.8.4).
@@ -159,15 +199,18 @@ void EmulatedRig::run() {
     const double t_s = to_seconds(clock_.now());
     DisplacementSample laser;
     bool fault_due = false;
+    std::optional<CameraWindow> window;
     {
       std::lock_guard lock(mutex_);
       world_.advance_to(t_s);
       laser = world_.laser_latest();
+      window = capture_window_frames();
       fault_due = !fault_done_ && fault_.kind != EmulatedFault::Kind::kNone &&
                   world_.capturing() &&
                   world_.time_s() - world_.capture_start_s() >= fault_.after_s;
     }
     laser_->set_raw(raw_for(laser));  // harmless once unplugged: nothing is sent any more
+    if (window && inbox_) inbox_->push(*window);
     if (fault_due) {
       fault_done_ = true;
       inject_fault();

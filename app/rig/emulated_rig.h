@@ -8,13 +8,16 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "lf/hw/ild1302_emulator.h"
 #include "lf/hw/pty_pair.h"
 #include "lf/hw/realtime_clock.h"
 #include "lf/hw/ximc_emulator.h"
+#include "lf/sim/focus_camera.h"
 #include "lf/sim/twin_world.h"
 #include "rig_devices.h"
 
@@ -59,6 +62,13 @@ class EmulatedRig {
   EmulatorReport finish(std::int64_t z_safe_min_counts, std::int64_t z_safe_max_counts);
   std::int64_t lines() const;
   double max_z_speed_mm_s() const;
+  /// The camera's focus window for CameraCommand::kCaptureWindow (the focus sweep); without it
+  /// the camera captures none.
+  void set_focus_window(const sim::FocusImageConfig& image);
+  /// Ground truth, for the summary of a focus sweep: the focal plane and the surface under the
+  /// focus window's centre (world heights).
+  double z_focal_mm() const;
+  double focus_window_surface_mm() const;
 
  private:
   class WorldStage;
@@ -66,17 +76,33 @@ class EmulatedRig {
    public:
     explicit WorldCamera(EmulatedRig& rig) : rig_(rig) {}
     void command(const CameraCommand& command, Time now) override;
+    void connect(Inbox& inbox) override { rig_.inbox_ = &inbox; }
+    bool captures_focus_windows() const override { return rig_.focus_camera_.has_value(); }
 
    private:
     EmulatedRig& rig_;
   };
+  /// A focus window being captured: frames summed, one per frame period of the world's clock.
+  struct WindowCapture {
+    std::int32_t frames = 0, taken = 0;
+    double next_frame_s = 0.0;
+    std::vector<double> sum;
+  };
   void run();
+  /// The world thread's part of a focus window: the frames due by now; the window once done.
+  std::optional<CameraWindow> capture_window_frames();
   void inject_fault();
 
   hw::RealtimeClock clock_;
   EmulatedFault fault_;
-  mutable std::mutex mutex_;  ///< guards world_
+  mutable std::mutex mutex_;  ///< guards world_, the focus camera and the window capture
   sim::TwinWorld world_;
+  const sim::Scene& scene_;
+  sim::CameraParams camera_params_;
+  std::uint64_t seed_;
+  std::optional<sim::FocusCamera> focus_camera_;
+  WindowCapture window_;
+  Inbox* inbox_ = nullptr;
   hw::PtyPair laser_pty_, x_pty_, z_pty_;
   std::unique_ptr<WorldStage> x_world_, z_world_;
   std::unique_ptr<hw::Ild1302Emulator> laser_;

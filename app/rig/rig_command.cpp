@@ -25,9 +25,7 @@ harness. The run folder is the same as a simulated scan's and replays with 'line
 'linefocus rig COMMAND --help' shows one command.
 )";
   h.footer =
-      R"(focus is not supported in rig mode yet (use it on the twin: 'linefocus focus').
-
-safety: every Z target is clamped to the safe range before a byte is sent (a warning says so);
+      R"(safety: every Z target is clamped to the safe range before a byte is sent (a warning says so);
 a lost connection, a stage that stops answering, reports a fault or closes a limit switch, or a
 laser silent or without a valid reading for longer than the rig file's limits stops X and Z,
 ends the scan with one message and exit code 1, and keeps everything written so far in
@@ -61,15 +59,6 @@ void add_rig_modes(CLI::App& rig, RigGlobalOptions& g) {
       ->group("modes");
 }
 
-/// `rig focus`: not listed, refused with what to do instead.
-Command unsupported(CLI::App& rig, const std::string& name) {
-  CLI::App& app = add_command(rig, name, "", {}, "");
-  return {&app, [name]() -> int {
-            throw InputError("rig " + name + " is not supported in rig mode yet (run 'linefocus " +
-                             name + "' on the twin)");
-          }};
-}
-
 }  // namespace
 
 void require_rig_mode(const RigGlobalOptions& global) {
@@ -86,8 +75,8 @@ Command add_rig_command(CLI::App& root) {
                               rig_help());
   add_rig_modes(rig, *global);
   const std::vector<Command> commands = {add_rig_scan(rig, global), add_rig_jog(rig, global),
-                                         add_rig_calibrate(rig, global), add_rig_cube_lines(rig),
-                                         unsupported(rig, "focus")};
+                                         add_rig_calibrate(rig, global), add_rig_focus(rig, global),
+                                         add_rig_cube_lines(rig)};
   return {&rig, [&rig, commands] { return run_selected(rig, commands); }};
 }
 

@@ -32,6 +32,7 @@ class RealtimeRun {
     if (devices_.laser) {
       laser_.emplace(*devices_.laser, devices_.laser_name, inbox_, alarm_, clock_, params_.laser);
     }
+    if (devices_.camera) devices_.camera->connect(inbox_);
   }
 
   RealtimeResult run(const std::atomic<bool>* interrupt) {
@@ -143,10 +144,12 @@ class RealtimeRun {
         }
       } else if (const auto* cc = std::get_if<CameraCommand>(&c)) {
         if (cc->kind == CameraCommand::Kind::kCaptureWindow) {
-          // Only the focus sweep asks for one, and the rig runs no focus sweep yet.
-          throw std::logic_error("the rig's cameras cannot capture a focus window");
+          if (!devices_.camera || !devices_.camera->captures_focus_windows()) {
+            throw std::logic_error("this rig's camera cannot capture a focus window");
+          }
+        } else {
+          capturing_ = cc->kind == CameraCommand::Kind::kStart;
         }
-        capturing_ = cc->kind == CameraCommand::Kind::kStart;
         if (devices_.camera) devices_.camera->command(*cc, now);
       }
     }

@@ -323,3 +323,34 @@ TEST(RigFile, CalibrateOnRealPortsAsksTheOperatorFirst) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RigEmulate, FocusSweepsThroughTheDriversWithTheCamerasWindowsAndReplays) {
+  const fs::path dir = work("focus");
+  // 1 mm above focus, a 4 mm sweep and 5 ms frames: seconds of wall clock.
+  const Ran r = run("rig --emulate focus " + scene("flat.yaml") +
+                        " --set rig.focus_offset_mm=1 --set camera.frame_period_s=0.005"
+                        " --range-mm -2:2 --log sweep",
+                    dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(r.out, m, std::regex("focal plane +([-+0-9.]+) mm from the surface")))
+      << r.out;
+  // As close as the twin's own sweep gets (InitialFocus: 0.2 mm).
+  EXPECT_LE(std::abs(std::stod(m[1])), 0.2) << r.out;
+  const std::string events = slurp(dir / "sweep" / "events.jsonl");
+  const auto records = std::count(events.begin(), events.end(), '\n');
+  const Ran replay = run("replay sweep", dir);
+  ASSERT_EQ(replay.code, 0) << replay.out << replay.err;
+  const std::string n = std::to_string(records);
+  EXPECT_NE(replay.out.find(n + "/" + n + " outputs identical"), std::string::npos) << replay.out;
+  // Real ports: refused, nothing opened.
+  const Ran real =
+      run("rig --config " + std::string(LF_SOURCE_DIR) + "/rig/thesis_rig.yaml focus", dir);
+  EXPECT_EQ(real.code, 2);
+  EXPECT_NE(real.err.find("use --emulate"), std::string::npos) << real.err;
+}
+
+}  // namespace

@@ -34,6 +34,10 @@ class LineCamera {
  public:
   virtual ~LineCamera() = default;
   virtual void command(const CameraCommand& command, Time now) = 0;
+  /// Where the camera delivers what it is asked for (CameraCommand::kCaptureWindow's
+  /// CameraWindow); a camera that cannot capture a focus window says so.
+  virtual void connect(Inbox& /*inbox*/) {}
+  virtual bool captures_focus_windows() const { return false; }
 };
 
 }  // namespace lf
