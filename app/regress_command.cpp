@@ -22,6 +22,7 @@
 #include "progress_bar.h"
 #include "run_config.h"
 #include "run_metric_table.h"
+#include "yaml_number.h"
 
 namespace lf::app {
 namespace {
@@ -139,21 +140,26 @@ std::optional<std::vector<sim::RunMetrics>> run_set(const std::vector<Key>& keys
 
 void write_baseline(const std::string& path, const std::vector<Key>& keys,
                     const std::vector<sim::RunMetrics>& results) {
-  std::ostringstream y;
-  y << "# Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
-       "# (seed 1, no cube). Tolerances are in app/run_metric_table.cpp. "
-       "Rewrite on purpose with\n"
-       "# `linefocus regress --update`.\n";
-  y << "runs:\n";
+  YAML::Emitter y;
+  y << YAML::Comment(
+      "Regression baseline of `linefocus regress`: scene x speed x controller -> metrics\n"
+      "(seed 1, no cube). Tolerances are in app/run_metric_table.cpp. Rewrite on purpose "
+      "with\n`linefocus regress --update`.");
+  y << YAML::BeginMap << YAML::Key << "runs" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    y << "  - scene: " << keys[i].scene << "\n    speed: " << keys[i].speed
-      << "\n    controller: " << keys[i].controller << "\n    metrics:\n";
+    y << YAML::BeginMap;
+    y << YAML::Key << "scene" << YAML::Value << keys[i].scene;
+    y << YAML::Key << "speed" << YAML::Value << keys[i].speed;
+    y << YAML::Key << "controller" << YAML::Value << keys[i].controller;
+    y << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
     for (const auto& m : tabulated_run_metrics()) {
-      y << "      " << m.name << ": " << format_number(m.value(results[i])) << "\n";
+      y << YAML::Key << std::string(m.name) << YAML::Value << YamlNumber{m.value(results[i])};
     }
+    y << YAML::EndMap << YAML::EndMap;
   }
+  y << YAML::EndSeq << YAML::EndMap;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  write_file_atomically(path, y.str());
+  write_file_atomically(path, yaml_document(y));
   std::cout << "regress: baseline rewritten: " << path << " (" << keys.size() << " runs)\n";
 }
 

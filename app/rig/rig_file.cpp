@@ -201,28 +201,43 @@ RigFile load_rig_file(const std::string& path) {
 }
 
 std::string rig_file_yaml(const RigFile& r) {
-  std::string y = "rig_file: \"" + r.path + "\"\n";
-  y += "laser: {type: " + r.laser_type + ", port: \"" + r.laser_port + "\", baud: " +
-       std::to_string(r.laser_baud) + ", resolution_bits: " +
-       std::to_string(r.laser_resolution_bits) + "}\n";
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "rig_file" << YAML::Value << YAML::DoubleQuoted << r.path;
+  y << YAML::Key << "laser" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  y << YAML::Key << "type" << YAML::Value << r.laser_type;
+  y << YAML::Key << "port" << YAML::Value << YAML::DoubleQuoted << r.laser_port;
+  y << YAML::Key << "baud" << YAML::Value << r.laser_baud;
+  y << YAML::Key << "resolution_bits" << YAML::Value << r.laser_resolution_bits << YAML::EndMap;
   for (const auto* st : {&r.x, &r.z}) {
-    y += std::string(st == &r.x ? "x" : "z") + ": {type: " + st->type + ", port: \"" + st->port +
-         "\", baud: " + std::to_string(st->baud) + ", limit_min_counts: " +
-         std::to_string(st->limit_min_counts) + ", limit_max_counts: " +
-         std::to_string(st->limit_max_counts) + ", counts_per_mm: " + n(st->counts_per_mm) + "}\n";
+    y << YAML::Key << (st == &r.x ? "x" : "z") << YAML::Value << YAML::Flow << YAML::BeginMap;
+    y << YAML::Key << "type" << YAML::Value << st->type;
+    y << YAML::Key << "port" << YAML::Value << YAML::DoubleQuoted << st->port;
+    y << YAML::Key << "baud" << YAML::Value << st->baud;
+    y << YAML::Key << "limit_min_counts" << YAML::Value << st->limit_min_counts;
+    y << YAML::Key << "limit_max_counts" << YAML::Value << st->limit_max_counts;
+    y << YAML::Key << "counts_per_mm" << YAML::Value << n(st->counts_per_mm) << YAML::EndMap;
   }
   const RigCamera& c = r.camera;
-  y += "camera: {type: " + c.type + ", device: \"" + c.device + "\", pixels: " +
-       std::to_string(c.pixels) + ", bands: " + std::to_string(c.bands) + ", pixel_format: " +
-       c.pixel_format + ", line_rate_hz: " + n(c.line_rate_hz) + ", exposure_us: " +
-       n(c.exposure_us) + ", wavelength_first_nm: " + n(c.wavelength_first_nm) +
-       ", wavelength_last_nm: " + n(c.wavelength_last_nm) + "}\n";
-  y += "z_safe_range: {min_counts: " + std::to_string(r.z_safe_min_counts) +
-       ", max_counts: " + std::to_string(r.z_safe_max_counts) + "}\n";
-  y += "watchdog: {stage_poll_s: " + n(r.stage_poll_s) + ", laser_publish_s: " +
-       n(r.laser_publish_s) + ", laser_silence_s: " + n(r.laser_silence_s) +
-       ", laser_invalid_s: " + n(r.laser_invalid_s) + "}\n";
-  return y;
+  y << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  y << YAML::Key << "type" << YAML::Value << c.type;
+  y << YAML::Key << "device" << YAML::Value << YAML::DoubleQuoted << c.device;
+  y << YAML::Key << "pixels" << YAML::Value << c.pixels;
+  y << YAML::Key << "bands" << YAML::Value << c.bands;
+  y << YAML::Key << "pixel_format" << YAML::Value << c.pixel_format;
+  y << YAML::Key << "line_rate_hz" << YAML::Value << n(c.line_rate_hz);
+  y << YAML::Key << "exposure_us" << YAML::Value << n(c.exposure_us);
+  y << YAML::Key << "wavelength_first_nm" << YAML::Value << n(c.wavelength_first_nm);
+  y << YAML::Key << "wavelength_last_nm" << YAML::Value << n(c.wavelength_last_nm) << YAML::EndMap;
+  y << YAML::Key << "z_safe_range" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  y << YAML::Key << "min_counts" << YAML::Value << r.z_safe_min_counts;
+  y << YAML::Key << "max_counts" << YAML::Value << r.z_safe_max_counts << YAML::EndMap;
+  y << YAML::Key << "watchdog" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  y << YAML::Key << "stage_poll_s" << YAML::Value << n(r.stage_poll_s);
+  y << YAML::Key << "laser_publish_s" << YAML::Value << n(r.laser_publish_s);
+  y << YAML::Key << "laser_silence_s" << YAML::Value << n(r.laser_silence_s);
+  y << YAML::Key << "laser_invalid_s" << YAML::Value << n(r.laser_invalid_s) << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
 }
 
 }  // namespace lf::app
