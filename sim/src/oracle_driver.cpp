@@ -58,29 +58,29 @@ double OracleDriver::scan_x_at(std::int64_t step) const {
   return line_x_mm_[static_cast<std::size_t>(it - line_steps_.begin()) - 1];
 }
 
-void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& z_now,
-                         double z_focal_mm) {
-  // The harness's clock: step n is at time_from_seconds(n * dt).
-  auto time_at = [&](std::int64_t n) {
-    return time_from_seconds(static_cast<double>(n) * sim_.dt_s);
-  };
-  const std::int64_t n0 = step_of(t_s);
-  start_step_ = n0;
-  const Duration latency = duration_from_seconds(rig_.timing.command_latency_s);
-  latency_steps_ = 1;
-  while (time_at(n0 + latency_steps_) < time_at(n0) + latency) ++latency_steps_;
+Time OracleDriver::step_time(std::int64_t step) const {
+  return time_from_seconds(static_cast<double>(step) * sim_.dt_s);
+}
 
-  // Every line the camera will take, as the harness takes it: X advances, then the lines due.
+std::int64_t OracleDriver::command_latency_steps(std::int64_t n0) const {
+  const Duration latency = duration_from_seconds(rig_.timing.command_latency_s);
+  std::int64_t steps = 1;
+  while (step_time(n0 + steps) < step_time(n0) + latency) ++steps;
+  return steps;
+}
+
+void OracleDriver::predict_lines(std::int64_t n0, const StageModel& x_now) {
+  // As the harness takes them: X advances, then the lines due.
   lines_.clear();
   line_steps_.clear();
   line_x_mm_.clear();
   StageModel x = x_now;
-  const double t0_s = to_seconds(time_at(n0));
+  const double t0_s = to_seconds(step_time(n0));
   double end_s = std::numeric_limits<double>::infinity();
   std::int64_t frame = 0;
   for (std::int64_t n = n0;; ++n) {
     x.advance(sim_.dt_s);
-    const double now_s = to_seconds(time_at(n));
+    const double now_s = to_seconds(step_time(n));
     const double scan_x_mm = -x.travel_mm();
     while (t0_s + static_cast<double>(frame) * rig_.camera.frame_period_s <= now_s) {
       const double x_world_mm = scene_.scan_start_x_mm + scan_x_mm;
@@ -92,7 +92,9 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
     if (scan_x_mm >= scan_length_mm_ && end_s > now_s) end_s = now_s;
     if (now_s >= end_s + kPlanPastEndS || now_s - t0_s > sim_.max_time_s) break;
   }
+}
 
+PlanStage OracleDriver::plan_stage(const StageModel& z_now, double z_focal_mm) const {
   const double cpm = rig_.z.counts_per_mm;
   PlanStage stage;
   stage.z0_mm = z_focal_mm;
@@ -108,13 +110,30 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
                    kTravelMarginMm;
   stage.z_max_mm =
       z_focal_mm - (static_cast<double>(rig_.z.limit_low_counts) - counts0) / cpm - kTravelMarginMm;
+  return stage;
+}
 
+PlanParams OracleDriver::plan_params() const {
   PlanParams params;
   params.dof_mm = rig_.camera.dof_mm;
   params.knot_period_s = options_.knot_period_s;
   params.z_step_mm = options_.z_step_mm;
   params.first_move_s = static_cast<double>(latency_steps_) * sim_.dt_s;
   params.no_vibration_artifacts = options_.no_vibration_artifacts;
+  return params;
+}
+
+bool OracleDriver::plan_and_replay(const PlanStage& stage, const PlanParams& params,
+                                   const StageModel& z_now, double z_focal_mm) {
+  plan_ = options_.lookahead_mm ? receding_plan(stage, params)
+                                : plan_z_trajectory(lines_, stage, params);
+  make_commands(start_step_, z_now.position_counts(), z_focal_mm);
+  replayed_ = replay(z_now, z_focal_mm);
+  return replayed_.jitter_lines == 0;
+}
+
+void OracleDriver::plan_under_loosest_rule(const PlanStage& stage, PlanParams params,
+                                           const StageModel& z_now, double z_focal_mm) {
   // Without vibration artifacts: the loosest rule whose plan, replayed through the twin's
   // vibration model at every step ripple phase (replay()), shows no line off by more than the
   // visible threshold, so that the limit costs no focus it need not. The rules, loosest first: no
@@ -132,12 +151,8 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
   auto attempt = [&](double full_step_limit_mm, double knot_period_s) {
     params.vibration_free_move_mm = full_step_limit_mm;
     params.knot_period_s = knot_period_s;
-    plan_ = options_.lookahead_mm ? receding_plan(stage, params)
-                                  : plan_z_trajectory(lines_, stage, params);
-    make_commands(n0, counts0, z_focal_mm);
-    replayed_ = replay(z_now, z_focal_mm);
+    const bool still = plan_and_replay(stage, params, z_now, z_focal_mm);
     ++plans;
-    const bool still = replayed_.jitter_lines == 0;
     if (still) {
       kept = true;
       kept_plan = plan_;
@@ -167,10 +182,12 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
     }
   }
   replans_ = plans - 1;
+}
 
-  plan_diagnostic_ = Diagnostic{};
-  plan_diagnostic_.name = "oracle_plan";
-  plan_diagnostic_.values = {
+Diagnostic OracleDriver::plan_diagnostic(double t_s) const {
+  Diagnostic d;
+  d.name = "oracle_plan";
+  d.values = {
       {"t_s", t_s},
       {"lines", static_cast<double>(lines_.size())},
       {"moves", static_cast<double>(plan_.moves.size())},
@@ -182,7 +199,17 @@ void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& 
       {"planned_rms_defocus_mm",
        lines_.empty() ? 0.0
                       : std::sqrt(plan_.sum_sq_defocus_mm2 / static_cast<double>(lines_.size()))}};
-  plan_diagnostic_.text = "oracle: Z trajectory planned from the exact surface";
+  d.text = "oracle: Z trajectory planned from the exact surface";
+  return d;
+}
+
+void OracleDriver::start(double t_s, const StageModel& x_now, const StageModel& z_now,
+                         double z_focal_mm) {
+  start_step_ = step_of(t_s);
+  latency_steps_ = command_latency_steps(start_step_);
+  predict_lines(start_step_, x_now);
+  plan_under_loosest_rule(plan_stage(z_now, z_focal_mm), plan_params(), z_now, z_focal_mm);
+  plan_diagnostic_ = plan_diagnostic(t_s);
   plan_reported_ = false;
 }
 

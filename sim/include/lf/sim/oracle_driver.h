@@ -88,7 +88,29 @@ class OracleDriver final : public ZDriver {
     double adjust_mm = 0.0;  ///< target focal height minus the previous one (up positive)
   };
   std::int64_t step_of(double t_s) const;
+  /// The harness's clock: step n is at time_from_seconds(n * dt).
+  Time step_time(std::int64_t step) const;
   double scan_x_at(std::int64_t step) const;
+  /// Steps after n0 until the command latency has passed, at least 1: a command issued at step n
+  /// reaches the stage at step n + that.
+  std::int64_t command_latency_steps(std::int64_t n0) const;
+  /// Every line the camera will take from step n0 on (lines_, line_steps_, line_x_mm_), with X
+  /// driven on from x_now.
+  void predict_lines(std::int64_t n0, const StageModel& x_now);
+  /// The Z stage as the planner sees it, in focal heights from z_focal_mm at z_now's position.
+  PlanStage plan_stage(const StageModel& z_now, double z_focal_mm) const;
+  /// The planner's parameters from the options, before any vibration rule.
+  PlanParams plan_params() const;
+  /// plan_, commands_ and replayed_ under params' rule; true if the replay shows no jitter line.
+  bool plan_and_replay(const PlanStage& stage, const PlanParams& params, const StageModel& z_now,
+                       double z_focal_mm);
+  /// plan_, commands_ and replayed_ under no limit, or with no_vibration_artifacts under the
+  /// loosest rule found whose replay is free of artifacts; replans_: the plans made after the
+  /// first.
+  void plan_under_loosest_rule(const PlanStage& stage, PlanParams params, const StageModel& z_now,
+                               double z_focal_mm);
+  /// The "oracle_plan" record of the plan made at t_s.
+  Diagnostic plan_diagnostic(double t_s) const;
   /// The lookahead oracle's plan: the moves it starts, each planned over the surface in view then.
   ZPlan receding_plan(const PlanStage& stage, const PlanParams& params) const;
   /// Scan position where the lookahead oracle's beam meets the surface with the camera line at
