@@ -91,6 +91,122 @@ std::vector<LoggedSpeed> testable_speeds(const ThesisRunReplay& r) {
   return rows;
 }
 
+// One list for the session, as in the thesis code: the normal run's rows, then this run's.
+ThesisRunReplay::CarriedOver carried_over(const std::vector<DistancePositionPair>& pairs,
+                                          const ThesisRunLog& normal_run) {
+  ThesisCompatCalibrationList session;
+  for (const auto& p : pairs_of(normal_run)) session.add(p.distance_mm, p.z_counts);
+  ThesisRunReplay::CarriedOver c;
+  c.from = normal_run.name;
+  c.last_stored_mm = session.pairs().empty() ? 0.0 : session.pairs().back().distance_mm;
+  for (const auto& p : pairs) c.stored += session.add(p.distance_mm, p.z_counts);
+  c.z = session.steps_per_mm();
+  return c;
+}
+
+// The pre-run rows: through a fresh thesis-compat list, through the list carried over from the
+// normal run (normal_run may be null), and through the least squares.
+void replay_z_calibration(const ThesisRunLog& log, const ThesisRunLog* normal_run,
+                          ThesisRunReplay& r) {
+  const auto pairs = pairs_of(log);
+  ThesisCompatCalibrationList own;
+  for (const auto& p : pairs) r.own_stored += own.add(p.distance_mm, p.z_counts);
+  r.own_z = own.steps_per_mm();
+  if (normal_run) r.carried = carried_over(pairs, *normal_run);
+  r.least_squares = fit_counts_per_mm(pairs);
+}
+
+// The Z steps/mm the adjustments are turned into steps with: the printed one, else the one that
+// makes every testable adjustment whole steps, else the run's own rows'. Throws without any.
+void choose_z_in_use(const ThesisRunLog& log, ThesisRunReplay& r) {
+  std::vector<double> testable_a;
+  for (const auto& row : log.refocus) {
+    if (row.testable) testable_a.push_back(*row.adjust_mm);
+  }
+  r.whole_step_z = whole_step_steps_per_mm(testable_a, 100, 10000);
+  r.z_in_use = r.printed_z ? *r.printed_z : r.whole_step_z.value_or(r.own_z);
+  r.z_explanation = explain_z(r);
+  if (r.z_in_use < 1) {
+    throw InputError(log.name +
+                     "_calibration.csv: no Z steps per mm to replay the adjustments "
+                     "with: " +
+                     r.z_explanation +
+                     ", and the adjustments are whole numbers of "
+                     "steps at no steps per mm from 100 to 10000");
+  }
+}
+
+// Why a row is not reproduced or not testable; empty for a testable row reproduced.
+std::string row_why(const ThesisRefocusRow& row, bool reproduced) {
+  if (row.testable) return reproduced ? "" : "testable row not reproduced";
+  if (!row.adjust_mm || !row.velocity) {
+    return "not testable: A or V unknown (" + first_clause(row.flag) + ")";
+  }
+  return "not testable: " + first_clause(row.flag) +
+         " (A or V was recovered, possibly with the law)";
+}
+
+// A refocus row's adjustment through the thesis-compat law and the `thesis` policy, at the run's
+// Z steps/mm and X speed; t_adj_s: the time the policy gives a move.
+ThesisRowReplay replay_row(const ThesisRefocusRow& row, const ThesisRunReplay& r,
+                           const ThesisReplayParams& params, double t_adj_s) {
+  ThesisRowReplay out;
+  out.row = row;
+  if (row.adjust_mm) {
+    out.steps = adjustment_steps(*row.adjust_mm, r.z_in_use);
+    out.predicted = thesis_compat_speed(*out.steps, params.law, params.arithmetic.refocus_dist_mm,
+                                        params.arithmetic.x_steps_per_mm, r.x_counts_per_s)
+                        .printed;
+    out.thesis_setting =
+        speed_setting_for_move(static_cast<double>(*out.steps), t_adj_s, params.law,
+                               params.speed_setting_min, params.speed_setting_max);
+  }
+  out.reproduced = out.predicted && row.velocity && *out.predicted == *row.velocity;
+  out.why = row_why(row, out.reproduced);
+  return out;
+}
+
+// Every refocus row replayed (r.rows), with the counts of rows reproduced, the `thesis` policy's
+// speed against the logged one, and the spacing of the refocus events.
+void replay_refocus_rows(const ThesisRunLog& log, const ThesisReplayParams& params,
+                         ThesisRunReplay& r) {
+  const double t_adj_s =
+      params.arithmetic.refocus_dist_mm * params.arithmetic.x_steps_per_mm / r.x_counts_per_s;
+  std::vector<double> ratios;
+  std::vector<std::optional<double>> x_positions;
+  for (const auto& row : log.refocus) {
+    // An unrecoverable row's X may be a spacing estimate itself: not evidence of the spacing.
+    x_positions.push_back(row.flag.starts_with("unrecoverable") ? std::nullopt : row.x_mm);
+    const ThesisRowReplay out = replay_row(row, r, params, t_adj_s);
+    if (row.adjust_mm) {
+      r.thesis_at_max += *out.thesis_setting == params.speed_setting_max;
+      if (row.velocity) {
+        const auto logged =
+            std::clamp(*row.velocity, params.speed_setting_min, params.speed_setting_max);
+        ratios.push_back(static_cast<double>(*out.thesis_setting) / static_cast<double>(logged));
+      }
+    }
+    if (row.testable) {
+      ++r.testable;
+      r.reproduced_testable += out.reproduced;
+    }
+    r.rows.push_back(out);
+  }
+  r.thesis_speed_ratio = median(ratios);
+  r.spacing = refocus_spacing(x_positions);
+}
+
+// --fit: the law found from this run's testable rows alone, and how many its centre reproduces.
+void fit_law_alone(const std::vector<LoggedSpeed>& speeds, const ThesisReplayParams& params,
+                   ThesisRunReplay& r) {
+  r.fit = fit_law_at_tick_quantised_speed(speeds, params.blind_area_counts, params.tick_period_s,
+                                          params.prior, params.arithmetic);
+  if (!r.fit) return;
+  auto at_fit = speeds;
+  for (auto& s : at_fit) s.x_counts_per_s = r.fit->x_counts_per_s;
+  r.fit_reproduced = rows_reproduced(at_fit, r.fit->region.centre, params.arithmetic);
+}
+
 }  // namespace
 
 ThesisReplayParams default_thesis_replay_params() {
@@ -120,93 +236,15 @@ ThesisRunReplay replay_thesis_run(const ThesisRunLog& log, const ThesisRunLog* n
   r.speed = log.speed;
   r.printed_z = log.printed_z_steps_per_mm;
   r.calibration_rows = log.calibration.size();
-
-  const auto pairs = pairs_of(log);
-  ThesisCompatCalibrationList own;
-  for (const auto& p : pairs) r.own_stored += own.add(p.distance_mm, p.z_counts);
-  r.own_z = own.steps_per_mm();
-  if (normal_run) {
-    // One list for the session, as in the thesis code: the normal run's rows, then this run's.
-    ThesisCompatCalibrationList session;
-    for (const auto& p : pairs_of(*normal_run)) session.add(p.distance_mm, p.z_counts);
-    ThesisRunReplay::CarriedOver c;
-    c.from = normal_run->name;
-    c.last_stored_mm = session.pairs().empty() ? 0.0 : session.pairs().back().distance_mm;
-    for (const auto& p : pairs) c.stored += session.add(p.distance_mm, p.z_counts);
-    c.z = session.steps_per_mm();
-    r.carried = c;
-  }
-  r.least_squares = fit_counts_per_mm(pairs);
-
-  std::vector<double> testable_a;
-  for (const auto& row : log.refocus) {
-    if (row.testable) testable_a.push_back(*row.adjust_mm);
-  }
-  r.whole_step_z = whole_step_steps_per_mm(testable_a, 100, 10000);
-  r.z_in_use = r.printed_z ? *r.printed_z : r.whole_step_z.value_or(r.own_z);
-  r.z_explanation = explain_z(r);
-  if (r.z_in_use < 1) {
-    throw InputError(log.name +
-                     "_calibration.csv: no Z steps per mm to replay the adjustments "
-                     "with: " +
-                     r.z_explanation +
-                     ", and the adjustments are whole numbers of "
-                     "steps at no steps per mm from 100 to 10000");
-  }
-
+  replay_z_calibration(log, normal_run, r);
+  choose_z_in_use(log, r);
   r.ticks = log.speed == "high" ? params.ticks_high : params.ticks_normal;
   r.x_counts_per_s =
       tick_quantised_counts_per_s(params.blind_area_counts, r.ticks, params.tick_period_s);
-  const double t_adj_s =
-      params.arithmetic.refocus_dist_mm * params.arithmetic.x_steps_per_mm / r.x_counts_per_s;
-  std::vector<double> ratios;
-  std::vector<std::optional<double>> x_positions;
-  for (const auto& row : log.refocus) {
-    ThesisRowReplay out;
-    out.row = row;
-    // An unrecoverable row's X may be a spacing estimate itself: not evidence of the spacing.
-    x_positions.push_back(row.flag.starts_with("unrecoverable") ? std::nullopt : row.x_mm);
-    if (row.adjust_mm) {
-      out.steps = adjustment_steps(*row.adjust_mm, r.z_in_use);
-      out.predicted = thesis_compat_speed(*out.steps, params.law, params.arithmetic.refocus_dist_mm,
-                                          params.arithmetic.x_steps_per_mm, r.x_counts_per_s)
-                          .printed;
-      out.thesis_setting =
-          speed_setting_for_move(static_cast<double>(*out.steps), t_adj_s, params.law,
-                                 params.speed_setting_min, params.speed_setting_max);
-      r.thesis_at_max += *out.thesis_setting == params.speed_setting_max;
-      if (row.velocity) {
-        const auto logged =
-            std::clamp(*row.velocity, params.speed_setting_min, params.speed_setting_max);
-        ratios.push_back(static_cast<double>(*out.thesis_setting) / static_cast<double>(logged));
-      }
-    }
-    out.reproduced = out.predicted && row.velocity && *out.predicted == *row.velocity;
-    if (row.testable) {
-      ++r.testable;
-      r.reproduced_testable += out.reproduced;
-      if (!out.reproduced) out.why = "testable row not reproduced";
-    } else if (!row.adjust_mm || !row.velocity) {
-      out.why = "not testable: A or V unknown (" + first_clause(row.flag) + ")";
-    } else {
-      out.why = "not testable: " + first_clause(row.flag) +
-                " (A or V was recovered, possibly with the law)";
-    }
-    r.rows.push_back(out);
-  }
-  r.thesis_speed_ratio = median(ratios);
-  r.spacing = refocus_spacing(x_positions);
+  replay_refocus_rows(log, params, r);
   const auto speeds = testable_speeds(r);
   r.implied_x_counts_per_s = implied_x_counts_per_s(speeds, params.law, params.arithmetic);
-  if (fit) {
-    r.fit = fit_law_at_tick_quantised_speed(speeds, params.blind_area_counts, params.tick_period_s,
-                                            params.prior, params.arithmetic);
-    if (r.fit) {
-      auto at_fit = speeds;
-      for (auto& s : at_fit) s.x_counts_per_s = r.fit->x_counts_per_s;
-      r.fit_reproduced = rows_reproduced(at_fit, r.fit->region.centre, params.arithmetic);
-    }
-  }
+  if (fit) fit_law_alone(speeds, params, r);
   return r;
 }
 

@@ -49,6 +49,112 @@ void emit_number(YAML::Emitter& y, const char* key, double v) {
   y << YAML::Key << key << YAML::Value << format_number(v);
 }
 
+// The region's bounds and its centre (a, b).
+void emit_region(YAML::Emitter& y, const LawRegion& g) {
+  emit_number(y, "a_min", g.a_min);
+  emit_number(y, "a_max", g.a_max);
+  emit_number(y, "b_min", g.b_min);
+  emit_number(y, "b_max", g.b_max);
+  emit_number(y, "a", g.centre.a);
+  emit_number(y, "b", g.centre.b);
+}
+
+void emit_z_steps_per_mm(YAML::Emitter& y, const ThesisRunReplay& r) {
+  y << YAML::Key << "z_steps_per_mm" << YAML::Value << YAML::BeginMap;
+  if (r.printed_z) y << YAML::Key << "printed" << YAML::Value << *r.printed_z;
+  y << YAML::Key << "own_rows" << YAML::Value << r.own_z;
+  y << YAML::Key << "own_rows_stored" << YAML::Value << r.own_stored;
+  y << YAML::Key << "calibration_rows" << YAML::Value << r.calibration_rows;
+  if (r.carried) {
+    y << YAML::Key << "carried_over" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "from" << YAML::Value << r.carried->from;
+    y << YAML::Key << "value" << YAML::Value << r.carried->z;
+    y << YAML::Key << "rows_stored" << YAML::Value << r.carried->stored;
+    emit_number(y, "last_stored_mm", r.carried->last_stored_mm);
+    y << YAML::EndMap;
+  }
+  if (r.whole_step_z) y << YAML::Key << "whole_steps_at" << YAML::Value << *r.whole_step_z;
+  if (r.least_squares) {
+    emit_number(y, "least_squares", std::abs(r.least_squares->slope));
+    emit_number(y, "least_squares_stderr", r.least_squares->slope_stderr);
+  }
+  y << YAML::Key << "explanation" << YAML::Value << r.z_explanation;
+  y << YAML::EndMap;
+}
+
+void emit_law_fit(YAML::Emitter& y, const LawFit& fit, int reproduced) {
+  y << YAML::Key << "fit" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "ticks" << YAML::Value << fit.ticks;
+  emit_number(y, "x_counts_per_s", fit.x_counts_per_s);
+  emit_region(y, fit.region);
+  y << YAML::Key << "reproduced" << YAML::Value << reproduced;
+  y << YAML::EndMap;
+}
+
+// Each row as a flow map: one line a row.
+void emit_rows(YAML::Emitter& y, const std::vector<ThesisRowReplay>& rows) {
+  y << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
+  for (const auto& row : rows) {
+    y << YAML::Flow << YAML::BeginMap;
+    y << YAML::Key << "index" << YAML::Value << row.row.index;
+    if (row.steps) y << YAML::Key << "steps" << YAML::Value << *row.steps;
+    if (row.row.velocity) y << YAML::Key << "logged" << YAML::Value << *row.row.velocity;
+    if (row.predicted) y << YAML::Key << "law" << YAML::Value << *row.predicted;
+    y << YAML::Key << "testable" << YAML::Value << row.row.testable;
+    y << YAML::Key << "reproduced" << YAML::Value << row.reproduced;
+    if (row.thesis_setting) y << YAML::Key << "thesis_policy" << YAML::Value << *row.thesis_setting;
+    if (!row.why.empty()) y << YAML::Key << "why" << YAML::Value << row.why;
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+}
+
+void emit_velocity(YAML::Emitter& y, const ThesisRunReplay& r) {
+  y << YAML::Key << "velocity" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "ticks" << YAML::Value << r.ticks;
+  emit_number(y, "x_counts_per_s", r.x_counts_per_s);
+  y << YAML::Key << "testable" << YAML::Value << r.testable;
+  y << YAML::Key << "reproduced" << YAML::Value << r.reproduced_testable;
+  if (r.implied_x_counts_per_s) {
+    emit_number(y, "implied_x_counts_per_s_min", r.implied_x_counts_per_s->lo_counts_per_s);
+    emit_number(y, "implied_x_counts_per_s_max", r.implied_x_counts_per_s->hi_counts_per_s);
+  }
+  if (r.fit) emit_law_fit(y, *r.fit, r.fit_reproduced);
+  emit_rows(y, r.rows);
+  y << YAML::EndMap;
+}
+
+void emit_refocus_spacing(YAML::Emitter& y, const RefocusSpacing& spacing) {
+  y << YAML::Key << "refocus_spacing_mm" << YAML::Value << YAML::BeginMap;
+  emit_number(y, "median", spacing.median_mm);
+  emit_number(y, "min", spacing.min_mm);
+  emit_number(y, "max", spacing.max_mm);
+  y << YAML::Key << "skipped" << YAML::Value << spacing.skipped;
+  y << YAML::EndMap;
+}
+
+void emit_run(YAML::Emitter& y, const ThesisRunReplay& r) {
+  y << YAML::BeginMap;
+  y << YAML::Key << "run" << YAML::Value << r.name;
+  emit_z_steps_per_mm(y, r);
+  emit_velocity(y, r);
+  if (r.spacing) emit_refocus_spacing(y, *r.spacing);
+  y << YAML::Key << "thesis_policy" << YAML::Value << YAML::BeginMap;
+  emit_number(y, "median_speed_ratio", r.thesis_speed_ratio);
+  y << YAML::Key << "at_max" << YAML::Value << r.thesis_at_max;
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+}
+
+void emit_joint_fit(YAML::Emitter& y, const JointFit& joint) {
+  y << YAML::Key << "joint_fit" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "rows" << YAML::Value << joint.rows;
+  if (!joint.region.empty()) emit_region(y, joint.region);
+  y << YAML::Key << "reproduced_by_centre" << YAML::Value << joint.reproduced_by_centre;
+  y << YAML::Key << "reproduced_by_velocity_law" << YAML::Value << joint.reproduced_by_params_law;
+  y << YAML::EndMap;
+}
+
 }  // namespace
 
 void print_thesis_replay(std::ostream& out, const std::string& source,
@@ -128,98 +234,9 @@ std::string thesis_replay_yaml(const std::string& source, const std::vector<Thes
   emit_number(y, "b", params.law.b);
   y << YAML::EndMap;
   y << YAML::Key << "runs" << YAML::Value << YAML::BeginSeq;
-  for (const auto& r : runs) {
-    y << YAML::BeginMap;
-    y << YAML::Key << "run" << YAML::Value << r.name;
-    y << YAML::Key << "z_steps_per_mm" << YAML::Value << YAML::BeginMap;
-    if (r.printed_z) y << YAML::Key << "printed" << YAML::Value << *r.printed_z;
-    y << YAML::Key << "own_rows" << YAML::Value << r.own_z;
-    y << YAML::Key << "own_rows_stored" << YAML::Value << r.own_stored;
-    y << YAML::Key << "calibration_rows" << YAML::Value << r.calibration_rows;
-    if (r.carried) {
-      y << YAML::Key << "carried_over" << YAML::Value << YAML::BeginMap;
-      y << YAML::Key << "from" << YAML::Value << r.carried->from;
-      y << YAML::Key << "value" << YAML::Value << r.carried->z;
-      y << YAML::Key << "rows_stored" << YAML::Value << r.carried->stored;
-      emit_number(y, "last_stored_mm", r.carried->last_stored_mm);
-      y << YAML::EndMap;
-    }
-    if (r.whole_step_z) y << YAML::Key << "whole_steps_at" << YAML::Value << *r.whole_step_z;
-    if (r.least_squares) {
-      emit_number(y, "least_squares", std::abs(r.least_squares->slope));
-      emit_number(y, "least_squares_stderr", r.least_squares->slope_stderr);
-    }
-    y << YAML::Key << "explanation" << YAML::Value << r.z_explanation;
-    y << YAML::EndMap;
-    y << YAML::Key << "velocity" << YAML::Value << YAML::BeginMap;
-    y << YAML::Key << "ticks" << YAML::Value << r.ticks;
-    emit_number(y, "x_counts_per_s", r.x_counts_per_s);
-    y << YAML::Key << "testable" << YAML::Value << r.testable;
-    y << YAML::Key << "reproduced" << YAML::Value << r.reproduced_testable;
-    if (r.implied_x_counts_per_s) {
-      emit_number(y, "implied_x_counts_per_s_min", r.implied_x_counts_per_s->lo_counts_per_s);
-      emit_number(y, "implied_x_counts_per_s_max", r.implied_x_counts_per_s->hi_counts_per_s);
-    }
-    if (r.fit) {
-      y << YAML::Key << "fit" << YAML::Value << YAML::BeginMap;
-      y << YAML::Key << "ticks" << YAML::Value << r.fit->ticks;
-      emit_number(y, "x_counts_per_s", r.fit->x_counts_per_s);
-      emit_number(y, "a_min", r.fit->region.a_min);
-      emit_number(y, "a_max", r.fit->region.a_max);
-      emit_number(y, "b_min", r.fit->region.b_min);
-      emit_number(y, "b_max", r.fit->region.b_max);
-      emit_number(y, "a", r.fit->region.centre.a);
-      emit_number(y, "b", r.fit->region.centre.b);
-      y << YAML::Key << "reproduced" << YAML::Value << r.fit_reproduced;
-      y << YAML::EndMap;
-    }
-    y << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
-    for (const auto& row : r.rows) {
-      y << YAML::Flow << YAML::BeginMap;
-      y << YAML::Key << "index" << YAML::Value << row.row.index;
-      if (row.steps) y << YAML::Key << "steps" << YAML::Value << *row.steps;
-      if (row.row.velocity) y << YAML::Key << "logged" << YAML::Value << *row.row.velocity;
-      if (row.predicted) y << YAML::Key << "law" << YAML::Value << *row.predicted;
-      y << YAML::Key << "testable" << YAML::Value << row.row.testable;
-      y << YAML::Key << "reproduced" << YAML::Value << row.reproduced;
-      if (row.thesis_setting)
-        y << YAML::Key << "thesis_policy" << YAML::Value << *row.thesis_setting;
-      if (!row.why.empty()) y << YAML::Key << "why" << YAML::Value << row.why;
-      y << YAML::EndMap;
-    }
-    y << YAML::EndSeq;
-    y << YAML::EndMap;
-    if (r.spacing) {
-      y << YAML::Key << "refocus_spacing_mm" << YAML::Value << YAML::BeginMap;
-      emit_number(y, "median", r.spacing->median_mm);
-      emit_number(y, "min", r.spacing->min_mm);
-      emit_number(y, "max", r.spacing->max_mm);
-      y << YAML::Key << "skipped" << YAML::Value << r.spacing->skipped;
-      y << YAML::EndMap;
-    }
-    y << YAML::Key << "thesis_policy" << YAML::Value << YAML::BeginMap;
-    emit_number(y, "median_speed_ratio", r.thesis_speed_ratio);
-    y << YAML::Key << "at_max" << YAML::Value << r.thesis_at_max;
-    y << YAML::EndMap;
-    y << YAML::EndMap;
-  }
+  for (const auto& r : runs) emit_run(y, r);
   y << YAML::EndSeq;
-  if (joint) {
-    y << YAML::Key << "joint_fit" << YAML::Value << YAML::BeginMap;
-    y << YAML::Key << "rows" << YAML::Value << joint->rows;
-    if (!joint->region.empty()) {
-      emit_number(y, "a_min", joint->region.a_min);
-      emit_number(y, "a_max", joint->region.a_max);
-      emit_number(y, "b_min", joint->region.b_min);
-      emit_number(y, "b_max", joint->region.b_max);
-      emit_number(y, "a", joint->region.centre.a);
-      emit_number(y, "b", joint->region.centre.b);
-    }
-    y << YAML::Key << "reproduced_by_centre" << YAML::Value << joint->reproduced_by_centre;
-    y << YAML::Key << "reproduced_by_velocity_law" << YAML::Value
-      << joint->reproduced_by_params_law;
-    y << YAML::EndMap;
-  }
+  if (joint) emit_joint_fit(y, *joint);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }
