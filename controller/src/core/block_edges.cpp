@@ -160,6 +160,138 @@ void place_by_reflectance(const std::vector<Point>& p, double slope_mm_per_count
   e.reflectance_ratio = fit->reflectance_ratio;
 }
 
+std::vector<Point> valid_points(const Sweep& sweep) {
+  std::vector<Point> p;
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    const TaggedReading& r = sweep[i];
+    if (r.valid) p.push_back({r.x_counts, r.distance_mm, r.t_s, i});
+  }
+  return p;
+}
+
+// Where a reading lies on the edge's step: 0 at the top's level, 1 at the table's.
+double step_fraction(const Point& q, const EdgeCrossing& e) {
+  return (q.d - e.near_mm) / (e.far_mm - e.near_mm);
+}
+
+struct Transition {
+  std::size_t first, last;  ///< [first, last] into the valid points
+};
+
+// The samples off both plateaus (at e's levels) around the boundary between runs a and b.
+Transition transition_between(const std::vector<Point>& p, const Run& a, const Run& b,
+                              const EdgeCrossing& e) {
+  auto in_transition = [&](std::size_t i) {
+    const double f = step_fraction(p[i], e);
+    return f > kPlateauFraction && f < 1 - kPlateauFraction;
+  };
+  Transition t{a.end - 1, b.begin};
+  while (t.first > a.begin && in_transition(t.first - 1)) --t.first;
+  while (t.last + 1 < b.end && in_transition(t.last + 1)) ++t.last;
+  return t;
+}
+
+// The levels beside the edge between runs a and b, its direction and time, into e; returns its
+// transition. The transition is found with the sweep's levels, then again with the levels beside
+// this edge.
+Transition measure_crossing(const std::vector<Point>& p, const Run& a, const Run& b,
+                            const SweepLevels& levels, EdgeCrossing& e) {
+  const Run& near_run = a.near ? a : b;
+  const Run& far_run = a.near ? b : a;
+  e.near_mm = levels.near_mm;
+  e.far_mm = levels.far_mm;
+  Transition t = transition_between(p, a, b, e);
+  const double width_counts =
+      std::max(std::abs(p[t.last].x - p[t.first].x), std::abs(p[b.begin].x - p[a.end - 1].x));
+  const double near_side_x = a.near ? p[t.first].x : p[t.last].x;
+  const double far_side_x = a.near ? p[t.last].x : p[t.first].x;
+  e.near_mm = local_level(p, near_run, near_side_x, width_counts, levels.near_mm);
+  e.far_mm = local_level(p, far_run, far_side_x, width_counts, levels.far_mm);
+  t = transition_between(p, a, b, e);
+  e.direction = p[b.begin].x >= p[a.end - 1].x ? 1.0 : -1.0;
+  e.t_s = p[b.begin].t;
+  return t;
+}
+
+// A line through the transition's samples between the fractions f_lo and f_hi of the step.
+std::optional<CentredLine> fit_between(const std::vector<Point>& p, const Transition& t,
+                                       const EdgeCrossing& e, double f_lo, double f_hi) {
+  std::vector<double> xs, ds;
+  for (std::size_t i = t.first; i <= t.last; ++i) {
+    const double f = step_fraction(p[i], e);
+    if (f >= f_lo && f <= f_hi) {
+      xs.push_back(p[i].x);
+      ds.push_back(p[i].d);
+    }
+  }
+  return fit_line(xs, ds);
+}
+
+// A shadowed edge's climb: its middle, else the two readings either side of the boundary.
+std::optional<CentredLine> shadowed_climb(const std::vector<Point>& p, const Run& a, const Run& b,
+                                          const Transition& t, const EdgeCrossing& e) {
+  auto line = fit_between(p, t, e, 0.2, 0.8);
+  if (!line || line->n < 2) {
+    line = fit_line({p[a.end - 1].x, p[b.begin].x}, {p[a.end - 1].d, p[b.begin].d});
+  }
+  return line;
+}
+
+// A lit edge's ramp: its straight middle, wider if that holds too few readings.
+std::optional<CentredLine> lit_ramp(const std::vector<Point>& p, const Transition& t,
+                                    const EdgeCrossing& e) {
+  auto line = fit_between(p, t, e, 0.3, 0.7);
+  if (!line || line->n < 3) line = fit_between(p, t, e, 0.1, 0.9);
+  return line;
+}
+
+// Whether a reading failed between the transition's first and last samples.
+bool readings_fail_within(const Sweep& sweep, const std::vector<Point>& p, const Transition& t) {
+  bool hidden = false;
+  for (std::size_t i = p[t.first].index; i <= p[t.last].index && !hidden; ++i) {
+    hidden = !sweep[i].valid;
+  }
+  return hidden;
+}
+
+// The edge between runs a and b; nullopt where it cannot be placed.
+std::optional<EdgeCrossing> locate_edge(const Sweep& sweep, const std::vector<Point>& p,
+                                        const Run& a, const Run& b, const SweepLevels& levels,
+                                        ShadowedEdge shadowed) {
+  EdgeCrossing e;
+  const Transition t = measure_crossing(p, a, b, levels, e);
+  // Counts from the edge towards the top: behind the sweep if the top came first.
+  const double top_side = a.near ? -e.direction : e.direction;
+  e.kind = top_side < 0 ? EdgeKind::kShadowed : EdgeKind::kLit;
+  if (e.kind == EdgeKind::kLit && readings_fail_within(sweep, p, t)) {
+    const auto x = hidden_wall_edge(sweep, p, a, b, e);
+    if (!x) return std::nullopt;
+    e.wall_hidden = true;
+    e.x_counts = *x;
+    return e;
+  }
+  std::optional<CentredLine> line;
+  double level_mm = 0.0;
+  if (e.kind == EdgeKind::kShadowed) {
+    line = shadowed_climb(p, a, b, t, e);
+    level_mm = 0.5 * (e.near_mm + e.far_mm);
+  } else {
+    line = lit_ramp(p, t, e);
+    level_mm = e.near_mm;
+    if (line) e.ramp_mm_per_count = line->slope;
+  }
+  if (!line || line->slope == 0.0) return std::nullopt;
+  e.x_counts.value = line->x_at(level_mm);
+  e.x_counts.uncertainty = line->x_at_stderr(level_mm, kReadingFloorMm);
+  if (e.kind == EdgeKind::kShadowed) {
+    e.half_way_counts = e.x_counts;
+    if (shadowed == ShadowedEdge::kReflectanceFitted) {
+      place_by_reflectance(p, line->slope, top_side, e);
+    }
+  }
+  return e;
+}
+
 }  // namespace
 
 std::optional<SweepLevels> sweep_levels(const Sweep& sweep, double min_step_mm) {
@@ -199,97 +331,13 @@ std::vector<EdgeCrossing> locate_edges(const Sweep& sweep, double min_step_mm,
     throw CalibrationError("the laser saw no step of at least " + std::to_string(min_step_mm) +
                            " mm: is the block in the laser's path and within range?");
   }
-  std::vector<Point> p;
-  for (std::size_t i = 0; i < sweep.size(); ++i) {
-    const TaggedReading& r = sweep[i];
-    if (r.valid) p.push_back({r.x_counts, r.distance_mm, r.t_s, i});
-  }
+  const std::vector<Point> p = valid_points(sweep);
   const std::vector<Run> runs = runs_of(p, 0.5 * (levels->near_mm + levels->far_mm));
-
   std::vector<EdgeCrossing> edges;
   for (std::size_t k = 0; k + 1 < runs.size(); ++k) {
-    const Run& a = runs[k];
-    const Run& b = runs[k + 1];
-    const Run& near_run = a.near ? a : b;
-    const Run& far_run = a.near ? b : a;
-    EdgeCrossing e;
-    e.near_mm = levels->near_mm;
-    e.far_mm = levels->far_mm;
-    auto fraction = [&](std::size_t i) { return (p[i].d - e.near_mm) / (e.far_mm - e.near_mm); };
-    auto in_transition = [&](std::size_t i) {
-      const double f = fraction(i);
-      return f > kPlateauFraction && f < 1 - kPlateauFraction;
-    };
-    // The transition: the samples off both plateaus around the boundary; found with the sweep's
-    // levels, then again with the levels beside this edge.
-    std::size_t first = 0, last = 0;
-    auto find_transition = [&] {
-      first = a.end - 1;
-      last = b.begin;
-      while (first > a.begin && in_transition(first - 1)) --first;
-      while (last + 1 < b.end && in_transition(last + 1)) ++last;
-    };
-    find_transition();
-    const double width_counts =
-        std::max(std::abs(p[last].x - p[first].x), std::abs(p[b.begin].x - p[a.end - 1].x));
-    const double near_side_x = a.near ? p[first].x : p[last].x;
-    const double far_side_x = a.near ? p[last].x : p[first].x;
-    e.near_mm = local_level(p, near_run, near_side_x, width_counts, levels->near_mm);
-    e.far_mm = local_level(p, far_run, far_side_x, width_counts, levels->far_mm);
-    find_transition();
-    e.direction = p[b.begin].x >= p[a.end - 1].x ? 1.0 : -1.0;
-    e.t_s = p[b.begin].t;
-    // Counts from the edge towards the top: behind the sweep if the top came first.
-    const double top_side = a.near ? -e.direction : e.direction;
-    e.kind = top_side < 0 ? EdgeKind::kShadowed : EdgeKind::kLit;
-
-    auto fit_between = [&](double f_lo, double f_hi) {
-      std::vector<double> xs, ds;
-      for (std::size_t i = first; i <= last; ++i) {
-        const double f = fraction(i);
-        if (f >= f_lo && f <= f_hi) {
-          xs.push_back(p[i].x);
-          ds.push_back(p[i].d);
-        }
-      }
-      return fit_line(xs, ds);
-    };
-    std::optional<CentredLine> line;
-    double level_mm = 0.0;
-    if (e.kind == EdgeKind::kShadowed) {
-      line = fit_between(0.2, 0.8);
-      if (!line || line->n < 2) {
-        line = fit_line({p[a.end - 1].x, p[b.begin].x}, {p[a.end - 1].d, p[b.begin].d});
-      }
-      level_mm = 0.5 * (e.near_mm + e.far_mm);
-    } else {
-      bool hidden = false;
-      for (std::size_t i = p[first].index; i <= p[last].index && !hidden; ++i) {
-        hidden = !sweep[i].valid;
-      }
-      if (hidden) {
-        if (const auto x = hidden_wall_edge(sweep, p, a, b, e)) {
-          e.wall_hidden = true;
-          e.x_counts = *x;
-          edges.push_back(e);
-        }
-        continue;
-      }
-      line = fit_between(0.3, 0.7);
-      if (!line || line->n < 3) line = fit_between(0.1, 0.9);
-      level_mm = e.near_mm;
-      if (line) e.ramp_mm_per_count = line->slope;
+    if (auto e = locate_edge(sweep, p, runs[k], runs[k + 1], *levels, shadowed)) {
+      edges.push_back(*e);
     }
-    if (!line || line->slope == 0.0) continue;
-    e.x_counts.value = line->x_at(level_mm);
-    e.x_counts.uncertainty = line->x_at_stderr(level_mm, kReadingFloorMm);
-    if (e.kind == EdgeKind::kShadowed) {
-      e.half_way_counts = e.x_counts;
-      if (shadowed == ShadowedEdge::kReflectanceFitted) {
-        place_by_reflectance(p, line->slope, top_side, e);
-      }
-    }
-    edges.push_back(e);
   }
   return edges;
 }
