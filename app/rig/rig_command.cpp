@@ -70,12 +70,12 @@ void require_rig_mode(const RigGlobalOptions& global) {
 Command add_rig_command(CLI::App& root) {
   auto global = std::make_shared<RigGlobalOptions>();
   CLI::App& rig = add_command(
-      root, "rig", "hardware mode: scan, jog, calibrate, focus; real ports (--config) or --emulate",
+      root, "rig", "hardware mode: scan, jog, where, calibrate, focus (real ports or --emulate)",
       rig_help());
   add_rig_modes(rig, *global);
-  const std::vector<Command> commands = {add_rig_scan(rig, global), add_rig_jog(rig, global),
-                                         add_rig_calibrate(rig, global), add_rig_focus(rig, global),
-                                         add_rig_cube_lines(rig)};
+  const std::vector<Command> commands = {add_rig_scan(rig, global),  add_rig_jog(rig, global),
+                                         add_rig_where(rig, global), add_rig_calibrate(rig, global),
+                                         add_rig_focus(rig, global), add_rig_cube_lines(rig)};
   return {&rig, [&rig, commands] { return run_selected(rig, commands); }};
 }
 

@@ -21,6 +21,7 @@ void require_rig_mode(const RigGlobalOptions& global);
 /// The commands, added under rig; global is filled by the same parse.
 Command add_rig_scan(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global);
 Command add_rig_jog(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global);
+Command add_rig_where(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global);
 Command add_rig_calibrate(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global);
 Command add_rig_focus(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global);
 /// Needs no rig: reads and writes a run folder only.

@@ -1,5 +1,6 @@
 // `linefocus rig jog`: one axis, by a relative amount or to an absolute position, inside the
 // rig file's limits (Z: the safe range); waits until the stage stops and prints where it is.
+// `linefocus rig where`: both axes' positions, moving nothing.
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -269,7 +270,48 @@ int run_rig_jog(const RigGlobalOptions& global, const JogOptions& o) {
   return 0;
 }
 
+/// One axis as `rig where` prints it: counts, mm, the range it may move in, its limit switches.
+void print_where(const JogAxis& axis, const AxisState& s) {
+  const double per_mm = axis.stage->counts_per_mm;
+  const char* switches = s.limit_low    ? "low-end switch closed"
+                         : s.limit_high ? "high-end switch closed"
+                                        : "limit switches open";
+  std::cout << axis.name << ": " << s.position_counts << " counts ("
+            << fmt("%.3f", static_cast<double>(s.position_counts) / per_mm) << " mm at "
+            << fmt("%g", per_mm) << " counts/mm), " << (s.moving ? "moving" : "at rest") << ", "
+            << switches << "; " << axis.range_name << " " << axis.lo_counts << ".."
+            << axis.hi_counts << " counts\n";
+}
+
+int run_rig_where(const RigGlobalOptions& global) {
+  require_rig_mode(global);
+  const RigFile rig =
+      global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
+  const hw::RealtimeClock clock;
+  JogTwin twin;
+  const RigPorts ports = stage_ports(rig, global.emulate, clock, twin);
+  RigDevices devices(rig, ports, clock, /*with_laser=*/false);
+  for (const AxisId id : {AxisId::kX, AxisId::kZ}) {
+    print_where(jog_axis(rig, id, true), read_axis_state(devices.stage(id), clock));
+  }
+  if (twin.emulated) twin.emulated->finish(rig.z_safe_min_counts, rig.z_safe_max_counts);
+  return 0;
+}
+
 }  // namespace
+
+Command add_rig_where(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global) {
+  HelpText h;
+  h.examples = {"linefocus rig --emulate where"};
+  h.usage = {"linefocus rig [--config RIG.yaml] [--emulate] where"};
+  h.synopsis = "where";
+  h.about =
+      "Reads both stages and prints where they are, in counts and in mm (the rig file's counts "
+      "per mm),\nwhether they move, their limit switches and the range each may be jogged in. "
+      "Moves nothing.\n";
+  CLI::App& app = add_command(rig, "where", "print both axes' positions in counts and mm", h);
+  return {&app, [global] { return run_rig_where(*global); }};
+}
 
 Command add_rig_jog(CLI::App& rig, std::shared_ptr<const RigGlobalOptions> global) {
   auto opt = std::make_shared<JogOptions>();

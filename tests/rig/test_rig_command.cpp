@@ -354,3 +354,21 @@ TEST(RigEmulate, FocusSweepsThroughTheDriversWithTheCamerasWindowsAndReplays) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RigEmulate, WhereReadsBothAxesInCountsAndMm) {
+  const fs::path dir = work("where");
+  const Ran r = run("rig --emulate where", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // The twin's stages start at 1000000 counts: 1000000 / 631 and 1000000 / 1561 counts per mm.
+  EXPECT_NE(r.out.find("x: 1000000 counts (1584.786 mm at 631 counts/mm), at rest, limit "
+                       "switches open"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("z: 1000000 counts (640.615 mm at 1561 counts/mm)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("z_safe_range 929755..1070245 counts"), std::string::npos) << r.out;
+}
+
+}  // namespace
