@@ -15,7 +15,6 @@
 #include "cli_args.h"
 #include "cli_options.h"
 #include "lf/core/input_error.h"
-#include "lf/log/atomic_file.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/sim/calibration_truth.h"
 #include "lf/sim/scene.h"
@@ -25,12 +24,6 @@
 
 namespace lf::app {
 namespace {
-
-// The block x-steps sweeps: the laser's 2.1 mm spot blurs the ends of a shorter one into one
-// climb; a longer one, with the 15 mm back-off and margin either side, leaves the X stage's
-// 490 mm travel.
-constexpr double kMinBlockLengthMm = 5.0;
-constexpr double kMaxBlockLengthMm = 400.0;
 
 struct CalibrateOptions {
   std::string what;
@@ -58,8 +51,7 @@ struct TwinProcedureRunner {
     RunFolder folder(logs_dir / what, false);
     RunConfig recorded = cfg;
     recorded.scene_path = path;
-    write_file_atomically(folder.file("config.yaml"),
-                          resolved_config_yaml(recorded) + procedure_config_yaml(config));
+    write_procedure_run_config(folder.file("config.yaml"), recorded, config);
     EventLogWriter events(folder.file("events.jsonl").string());
     const sim::RunResult r = sim::run_procedure(scene, procedure, cfg.rig, cfg.sim, &events);
     events.flush();
@@ -169,19 +161,7 @@ int run_calibrate(const CalibrateOptions& opt) {
     std::cerr << "linefocus: calibration failed: " << e.what() << "\n";
     return 1;
   }
-  // What would be saved must read back: a scan refuses the file otherwise.
-  if (const auto problem = calibration_problem(s.file)) {
-    std::cerr << "linefocus: calibration failed: " << *problem << " ("
-              << (opt.no_save ? "--no-save" : "not saved to " + path) << ")\n";
-    return 1;
-  }
-  if (opt.no_save) {
-    std::cout << "  not saved (--no-save)\n";
-  } else {
-    write_calibration_file(path, s.file);
-    std::cout << "  saved to " << path << "\n";
-  }
-  return 0;
+  return save_calibrations(s.file, path, opt.no_save);
 }
 
 }  // namespace

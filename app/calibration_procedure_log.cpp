@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lf/core/input_error.h"
+#include "lf/log/atomic_file.h"
 #include "yaml_file.h"
 #include "yaml_number.h"
 
@@ -203,6 +204,11 @@ std::string procedure_config_yaml(const ProcedureConfig& config) {
   std::visit([&](const auto& c) { visit_fields(c, FieldWriter{y}); }, config);
   y << YAML::EndMap << YAML::EndMap;
   return yaml_document(y);
+}
+
+void write_procedure_run_config(const std::filesystem::path& path, const RunConfig& run,
+                                const ProcedureConfig& config) {
+  write_file_atomically(path, resolved_config_yaml(run) + procedure_config_yaml(config));
 }
 
 std::optional<ProcedureConfig> recorded_procedure(const std::string& config_yaml_path) {

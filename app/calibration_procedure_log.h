@@ -3,6 +3,7 @@
 // ran, so that `linefocus replay` can build the same procedure again: its name and every value of
 // its configuration, as the `procedure` section of the folder's config.yaml (after the run config,
 // which describes the twin it ran on).
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "lf/core/tilt_calibration.h"
 #include "lf/core/x_counts_calibration.h"
 #include "lf/core/z_velocity_calibration.h"
+#include "run_config.h"
 
 namespace lf::app {
 
@@ -28,6 +30,11 @@ std::string_view procedure_name(const ProcedureConfig& config);
 
 /// The `procedure` section appended to the log's config.yaml.
 std::string procedure_config_yaml(const ProcedureConfig& config);
+
+/// A procedure's config.yaml at path: the run config it ran with (the twin or the rig), then the
+/// procedure's own section.
+void write_procedure_run_config(const std::filesystem::path& path, const RunConfig& run,
+                                const ProcedureConfig& config);
 
 /// The procedure recorded in a run's config.yaml; nullopt for a scan's. Throws lf::InputError
 /// "<file>:<line>: procedure.<key>: <problem>" for an unknown procedure, a missing, unknown or

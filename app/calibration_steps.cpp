@@ -180,4 +180,20 @@ void run_calibrations(const std::string& what, CalibrationContext& s) {
   if (all || what == "z-velocity") calibrate_z_velocity(s);
 }
 
+int save_calibrations(const CalibrationFile& file, const std::string& path, bool no_save) {
+  // What would be saved must read back: a scan refuses the file otherwise.
+  if (const auto problem = calibration_problem(file)) {
+    std::cerr << "linefocus: calibration failed: " << *problem << " ("
+              << (no_save ? "--no-save" : "not saved to " + path) << ")\n";
+    return 1;
+  }
+  if (no_save) {
+    std::cout << "  not saved (--no-save)\n";
+  } else {
+    write_calibration_file(path, file);
+    std::cout << "  saved to " << path << "\n";
+  }
+  return 0;
+}
+
 }  // namespace lf::app

@@ -16,6 +16,12 @@
 
 namespace lf::app {
 
+// The block x-steps sweeps: the laser's 2.1 mm spot blurs the ends of a shorter one into one
+// climb; a longer one, with the 15 mm back-off and margin either side, leaves the X stage's
+// 490 mm travel.
+inline constexpr double kMinBlockLengthMm = 5.0;
+inline constexpr double kMaxBlockLengthMm = 400.0;
+
 struct CalibrationContext {
   RunConfig cfg;    ///< the beliefs the procedures plan with, and on the twin its truth
   std::string rig;  ///< the rig's identity, recorded with every result
@@ -48,5 +54,9 @@ void check_calibration_name(const std::string& what);
 
 /// Runs what (one of them, or all four in order) through s.run, updating s.file.
 void run_calibrations(const std::string& what, CalibrationContext& s);
+
+/// Writes file to path (unless no_save), once it reads back as a scan would read it; prints what
+/// it did. The exit code: 0, or 1 with the problem on stderr (the file left as it was).
+int save_calibrations(const CalibrationFile& file, const std::string& path, bool no_save);
 
 }  // namespace lf::app

@@ -217,9 +217,8 @@ int run_focus(const FocusOptions& opt) {
                    false);
   RunConfig recorded = cfg;
   recorded.scene_path = opt.scene_path ? *opt.scene_path : "(embedded) scenes/lego.yaml";
-  write_file_atomically(
-      folder.file("config.yaml"),
-      resolved_config_yaml(recorded) + procedure_config_yaml(sim::focus_procedure_config(opt.run)));
+  write_procedure_run_config(folder.file("config.yaml"), recorded,
+                             sim::focus_procedure_config(opt.run));
   EventLogWriter events(folder.file("events.jsonl").string());
   const auto wall_start = std::chrono::steady_clock::now();
   const sim::FocusSweepRunResult r =

@@ -8,7 +8,6 @@
 #include "calibration_procedure_log.h"
 #include "lf/core/focus_sweep_procedure.h"
 #include "lf/core/scan_controller.h"
-#include "lf/log/atomic_file.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/runtime/session.h"
 #include "lf/sim/line_quality_probe.h"
@@ -22,12 +21,11 @@ namespace {
 class InitialFocusRun {
  public:
   InitialFocusRun(RunFolder& folder, const RunConfig& cfg, const sim::FocusSweepRunConfig& sweep)
-      : procedure_(sim::focus_procedure_config(sweep)),
+      : config_(sim::focus_procedure_config(sweep)),
+        procedure_(config_),
         events_((create_dir(folder.file("focus")) / "events.jsonl").string()),
         session_(procedure_, &events_) {
-    write_file_atomically(
-        folder.file("focus") / "config.yaml",
-        resolved_config_yaml(cfg) + procedure_config_yaml(sim::focus_procedure_config(sweep)));
+    write_procedure_run_config(folder.file("focus") / "config.yaml", cfg, config_);
   }
   Session& session() { return session_; }
 
@@ -54,6 +52,7 @@ class InitialFocusRun {
     return dir;
   }
 
+  FocusSweepProcedureConfig config_;
   FocusSweepProcedure procedure_;
   EventLogWriter events_;
   Session session_;

@@ -15,7 +15,6 @@
 #include "interrupt_flag.h"
 #include "lf/core/input_error.h"
 #include "lf/hw/realtime_harness.h"
-#include "lf/log/atomic_file.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/runtime/session.h"
 #include "rig_command.h"
@@ -72,8 +71,7 @@ struct RigProcedureRunner {
     const std::string scene_path =
         scene_override ? *scene_override : default_calibration_scene(what);
     recorded.scene_path = global.emulate ? scene_path : "(real rig)";
-    write_file_atomically(folder.file("config.yaml"),
-                          resolved_config_yaml(recorded) + procedure_config_yaml(config));
+    write_procedure_run_config(folder.file("config.yaml"), recorded, config);
     EventLogWriter events(folder.file("events.jsonl").string());
     Session session(procedure, &events);
     const hw::RealtimeClock clock;
@@ -159,9 +157,10 @@ int run_rig_calibrate(const RigGlobalOptions& global, const RigCalibrateOptions&
   if (opt.scene_path && !global.emulate) {
     throw InputError("a scene file needs --emulate: on real ports the object is on the table");
   }
-  if (!(opt.length_mm >= 5.0 && opt.length_mm <= 400.0)) {
+  if (!(opt.length_mm >= kMinBlockLengthMm && opt.length_mm <= kMaxBlockLengthMm)) {
     throw InputError("--length-mm " + fmt("%g", opt.length_mm) +
-                     ": out of range, the block must be 5 to 400 mm long");
+                     ": out of range, the block must be " + fmt("%g", kMinBlockLengthMm) + " to " +
+                     fmt("%g", kMaxBlockLengthMm) + " mm long");
   }
   const RigFile rig =
       global.config.empty() ? RigFile::thesis_defaults() : load_rig_file(global.config);
@@ -193,18 +192,7 @@ int run_rig_calibrate(const RigGlobalOptions& global, const RigCalibrateOptions&
     std::cerr << "linefocus: calibration failed: " << e.what() << "\n";
     return install_interrupt_flag().load() ? 130 : 1;
   }
-  if (const auto problem = calibration_problem(s.file)) {
-    std::cerr << "linefocus: calibration failed: " << *problem << " ("
-              << (opt.no_save ? "--no-save" : "not saved to " + path) << ")\n";
-    return 1;
-  }
-  if (opt.no_save) {
-    std::cout << "  not saved (--no-save)\n";
-  } else {
-    write_calibration_file(path, s.file);
-    std::cout << "  saved to " << path << "\n";
-  }
-  return 0;
+  return save_calibrations(s.file, path, opt.no_save);
 }
 
 }  // namespace

@@ -19,7 +19,6 @@
 #include "lf/core/focus_sweep_procedure.h"
 #include "lf/core/input_error.h"
 #include "lf/hw/realtime_harness.h"
-#include "lf/log/atomic_file.h"
 #include "lf/log/event_log_writer.h"
 #include "lf/runtime/session.h"
 #include "rig_command.h"
@@ -98,8 +97,7 @@ int run_rig_focus(const RigGlobalOptions& global, const RigFocusOptions& opt) {
 
   RunFolder folder(opt.log ? std::filesystem::path(*opt.log) : first_free_name("runs/rig-focus"),
                    false);
-  write_file_atomically(folder.file("config.yaml"),
-                        resolved_config_yaml(cfg) + procedure_config_yaml(config));
+  write_procedure_run_config(folder.file("config.yaml"), cfg, config);
   EventLogWriter events(folder.file("events.jsonl").string());
   Session session(procedure, &events);
   const hw::RealtimeClock clock;
